@@ -1,0 +1,13 @@
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE FABRICQA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT FABRICQA_GIT_REVISION)
+  set(FABRICQA_GIT_REVISION "unknown")
+endif()
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/common/version.h @ONLY)
+
+fabricqa_add_library(common
+  SOURCES atomic_file.cpp image_io.cpp json.cpp library_versions.cpp log.cpp option_set.cpp
+          paths.cpp pfm.cpp
+  DEPS opencv_core opencv_imgcodecs Eigen3::Eigen Threads::Threads
+  PRIVATE_DEPS PkgConfig::GPHOTO2 libsvm::svm PkgConfig::SQLITE3)

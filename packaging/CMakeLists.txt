@@ -1,0 +1,1 @@
+# Packaging is completed in packaging/ (CPack DEB, desktop file, AppStream metainfo).

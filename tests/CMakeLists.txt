@@ -1,0 +1,12 @@
+# Tests mirror the module tree: tests/core/<module>, tests/ui.
+foreach(module IN LISTS FABRICQA_CORE_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/${module}/CMakeLists.txt AND TARGET fabricqa_${module})
+    add_subdirectory(core/${module})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()
+if(FABRICQA_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()

@@ -1,0 +1,3 @@
+fabricqa_add_test(test_common
+  SOURCES test_json.cpp test_pfm.cpp test_option_set.cpp test_atomic_file.cpp test_log.cpp
+  DEPS fabricqa::common)
