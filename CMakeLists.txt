@@ -67,7 +67,7 @@ if(FABRICQA_BUILD_TESTS)
 endif()
 
 # Engine modules in dependency order (core/<module>, tests/core/<module>).
-set(FABRICQA_CORE_MODULES common jobs camera sim calib stereo surface wrinkle pilling grade store
+set(FABRICQA_CORE_MODULES common jobs calib camera sim stereo surface wrinkle pilling grade store
     report pipeline)
 add_subdirectory(core)
 add_subdirectory(app)

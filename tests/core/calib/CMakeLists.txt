@@ -1,0 +1,1 @@
+fabricqa_add_test(test_calib SOURCES test_stereo_calibration.cpp DEPS fabricqa::calib)
