@@ -33,7 +33,8 @@ void WriteHeightMap(const std::string& pfm_path, const std::string& json_path, c
   Json& pose = j["plane_to_left"];
   pose["R"] = std::vector<double>(map.plane_to_left_R.val, map.plane_to_left_R.val + 9);
   pose["t"] = std::vector<double>{map.plane_to_left_t[0], map.plane_to_left_t[1], map.plane_to_left_t[2]};
-  pose["convention"] = "X_left = R * (u, v, h) + t, row-major R, mm";
+  pose["convention"] =
+      "X_left = R * (u, v, -h) + t; row-major R; u right, v down, w = u x v into the table, h = -w; mm";
   WritePfm(pfm_path, map.height_mm);
   WriteFileAtomically(json_path, j.Dump(2) + "\n");
 }

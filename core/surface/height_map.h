@@ -12,7 +12,10 @@ struct HeightMap {
   cv::Mat height_mm;          // CV_32FC1; NaN where the surface is unknown
   double spacing_mm = 0.1;    // grid spacing, the same along both axes
   cv::Point2d origin_mm;      // plane coordinates (u, v) of sample (col 0, row 0)
-  // Maps plane coordinates (u, v, h) in mm to the left camera frame (mm): X = R p + t.
+  // The plane frame is right-handed: u along the left image's rows (right), v along its columns
+  // (down), w = u x v pointing INTO the table, so the map reads like the photo. Height is
+  // measured towards the cameras: h = -w. A point (u, v, h) is X = R (u, v, -h) + t in the left
+  // camera frame (mm). R is a proper rotation, so renderers keep their triangle winding.
   cv::Matx33d plane_to_left_R = cv::Matx33d::eye();
   cv::Vec3d plane_to_left_t;
 
@@ -25,7 +28,7 @@ struct HeightMap {
   }
   cv::Vec3d ToLeftCamera(double col, double row, double height) const {
     const cv::Point2d p = PlanePoint(col, row);
-    return plane_to_left_R * cv::Vec3d(p.x, p.y, height) + plane_to_left_t;
+    return plane_to_left_R * cv::Vec3d(p.x, p.y, -height) + plane_to_left_t;
   }
   double valid_fraction() const;
 };

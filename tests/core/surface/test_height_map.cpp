@@ -24,7 +24,7 @@ TEST(HeightMap, RoundTripsWithPose) {
   const cv::Vec3d p = back.ToLeftCamera(10, 5, 0.25);
   EXPECT_NEAR(p[0], -4 + 2 + 1, 1e-12);
   EXPECT_NEAR(p[1], -3 + 1 + 2, 1e-12);
-  EXPECT_NEAR(p[2], 350.25, 1e-12);
+  EXPECT_NEAR(p[2], 350 - 0.25, 1e-12);  // heights point towards the camera
 }
 
 }  // namespace fabricqa
