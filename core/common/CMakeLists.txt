@@ -7,7 +7,7 @@ endif()
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/common/version.h @ONLY)
 
 fabricqa_add_library(common
-  SOURCES atomic_file.cpp image_io.cpp json.cpp library_versions.cpp log.cpp option_set.cpp
+  SOURCES atomic_file.cpp clock.cpp image_io.cpp json.cpp library_versions.cpp log.cpp option_set.cpp
           paths.cpp pfm.cpp sha256.cpp
   DEPS opencv_core opencv_imgcodecs Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS PkgConfig::GPHOTO2 libsvm::svm PkgConfig::SQLITE3)
