@@ -1,0 +1,261 @@
+#include "core/pilling/measure_pilling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/common/stopwatch.h"
+#include "core/pilling/surface_statistics.h"
+
+namespace fabricqa {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+void Report(const PillingProgress& progress, const CancellationToken* cancel, double fraction,
+            const std::string& stage) {
+  if (cancel && cancel->cancelled()) throw JobCancelled();
+  if (progress) progress(fraction, stage);
+}
+
+// The analysed region: finite samples at least edge_margin_mm inside the valid area.
+cv::Mat AnalysedMask(const cv::Mat& height_mm, double spacing_mm, double margin_mm) {
+  cv::Mat valid(height_mm.size(), CV_8U);
+  for (int r = 0; r < height_mm.rows; ++r) {
+    const float* p = height_mm.ptr<float>(r);
+    uchar* v = valid.ptr<uchar>(r);
+    for (int c = 0; c < height_mm.cols; ++c) v[c] = std::isfinite(p[c]) ? 255 : 0;
+  }
+  const int margin = static_cast<int>(std::lround(margin_mm / spacing_mm));
+  if (margin > 0) {
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 2 * margin + 1});
+    cv::erode(valid, valid, kernel, {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  }
+  return valid;
+}
+
+struct ClusterAccumulator {
+  float peak = -std::numeric_limits<float>::infinity();
+  cv::Point peak_px;
+};
+
+}  // namespace
+
+PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options,
+                             const PillingProgress& progress, const CancellationToken* cancel) {
+  options.Check();
+  if (map.empty() || map.height_mm.type() != CV_32FC1) {
+    ThrowBadInput("pilling needs a non-empty float32 height map");
+  }
+  if (!(map.spacing_mm > 0)) ThrowBadInput("pilling: the height map's spacing_mm must be positive");
+  PillingResult result;
+  Stopwatch total, stage;
+  const double spacing = map.spacing_mm;
+  const double pixel_area_mm2 = spacing * spacing;
+  Report(progress, cancel, 0.0, "leveling");
+
+  const cv::Mat analysed = AnalysedMask(map.height_mm, spacing, options.edge_margin_mm);
+  const int analysed_count = cv::countNonZero(analysed);
+  if (analysed_count == 0) {
+    ThrowMeasurement("pilling: the height map has no valid samples " +
+                     std::string(options.edge_margin_mm > 0 ? "inside the edge margin " : "") +
+                     "(all NaN); reconstruct the surface first or lower edge_margin_mm");
+  }
+  const cv::Rect extent = cv::boundingRect(analysed);
+  const double extent_w_mm = extent.width * spacing, extent_h_mm = extent.height * spacing;
+  if (extent_w_mm < options.min_extent_mm || extent_h_mm < options.min_extent_mm) {
+    ThrowMeasurement("pilling: the valid area is only " + std::to_string(extent_w_mm) + " x " +
+                     std::to_string(extent_h_mm) + " mm; at least " + std::to_string(options.min_extent_mm) +
+                     " mm each way is needed to level the surface (min_extent_mm)");
+  }
+  cv::Mat work(map.height_mm.size(), CV_32F, cv::Scalar(kNaN));
+  map.height_mm.copyTo(work, analysed);
+  result.analysed_area_cm2 = analysed_count * pixel_area_mm2 / 100.0;
+
+  // 1. Leveling.
+  result.leveling = FitLevelingSurface(work, spacing, options.leveling);
+  const cv::Mat surface = result.leveling.Evaluate();
+  result.leveled_mm = work - surface;  // NaN stays NaN
+  result.timings_ms.emplace_back("leveling", stage.ElapsedMs());
+  Report(progress, cancel, 0.5, "reference plane");
+  stage.Restart();
+
+  // 2. Reference plane.
+  const ArealStatistics stats = ComputeArealStatistics(result.leveled_mm);
+  const HeightPercentiles pct = ComputeHeightPercentiles(result.leveled_mm, options.reference_tail_percent);
+  result.texture_relief_mm = pct.median_mm - pct.low_tail_mm;
+  double reference = 0;
+  if (options.reference_mode == "fixed") {
+    reference = stats.mean_mm + options.reference_offset_mm;
+    result.reference_source = "fixed: leveled mean + reference_offset_mm";
+  } else {
+    reference = pct.median_mm + options.reference_factor * result.texture_relief_mm;
+    result.reference_source = "auto: median + reference_factor * (median - P" +
+                              std::to_string(options.reference_tail_percent).substr(0, 4) + ")";
+    if (reference - stats.mean_mm < options.min_reference_offset_mm) {
+      reference = stats.mean_mm + options.min_reference_offset_mm;
+      result.reference_source = "auto, raised to min_reference_offset_mm";
+    }
+  }
+  if (result.texture_relief_mm < options.min_relief_mm) {
+    result.warnings.push_back("no texture relief: the leveled surface varies by only " +
+                              std::to_string(result.texture_relief_mm) +
+                              " mm below its median; the reference plane is at the minimum offset and "
+                              "clusters are whatever stands above it");
+  }
+  Report(progress, cancel, 0.6, "clusters");
+
+  // 3. Clusters above the plane.
+  cv::Mat above(result.leveled_mm.size(), CV_8U, cv::Scalar(0));
+  for (int r = 0; r < above.rows; ++r) {
+    const float* p = result.leveled_mm.ptr<float>(r);
+    uchar* a = above.ptr<uchar>(r);
+    for (int c = 0; c < above.cols; ++c) a[c] = p[c] > reference ? 255 : 0;  // NaN compares false
+  }
+  cv::Mat labels, cc_stats, centroids;
+  const int label_count = cv::connectedComponentsWithStats(above, labels, cc_stats, centroids, 8, CV_32S);
+
+  // Peak heights on a lightly smoothed surface: the maximum of raw samples is biased upwards by
+  // the reconstruction noise.
+  cv::Mat smooth;
+  {
+    cv::Mat filled = result.leveled_mm.clone();
+    filled.setTo(cv::Scalar(pct.median_mm), ~analysed);
+    const int k = 2 * options.peak_smoothing_px + 1;
+    if (k > 1) cv::blur(filled, smooth, {k, k}, {-1, -1}, cv::BORDER_REPLICATE);
+    else smooth = filled;
+  }
+  std::vector<ClusterAccumulator> acc(static_cast<std::size_t>(label_count));
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* l = labels.ptr<int>(r);
+    const float* s = smooth.ptr<float>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      if (l[c] == 0) continue;
+      ClusterAccumulator& a = acc[static_cast<std::size_t>(l[c])];
+      if (s[c] > a.peak) {
+        a.peak = s[c];
+        a.peak_px = {c, r};
+      }
+    }
+  }
+  // Fabric level: the leveled mean where no fibre cluster stands.
+  double fabric_sum = 0;
+  long long fabric_n = 0;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* l = labels.ptr<int>(r);
+    const float* p = result.leveled_mm.ptr<float>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      if (l[c] == 0 && std::isfinite(p[c])) {
+        fabric_sum += p[c];
+        ++fabric_n;
+      }
+    }
+  }
+  const double fabric_level = fabric_n > 0 ? fabric_sum / static_cast<double>(fabric_n) : stats.mean_mm;
+
+  const int min_pixels = std::max(1, static_cast<int>(std::ceil(options.min_cluster_area_mm2 / pixel_area_mm2)));
+  result.cluster_mask = cv::Mat::zeros(labels.size(), CV_8U);
+  for (int id = 1; id < label_count; ++id) {
+    const int area_px = cc_stats.at<int>(id, cv::CC_STAT_AREA);
+    if (area_px < min_pixels) continue;
+    FibreCluster cluster;
+    cluster.bbox_px = {cc_stats.at<int>(id, cv::CC_STAT_LEFT), cc_stats.at<int>(id, cv::CC_STAT_TOP),
+                       cc_stats.at<int>(id, cv::CC_STAT_WIDTH), cc_stats.at<int>(id, cv::CC_STAT_HEIGHT)};
+    cluster.center_px = {centroids.at<double>(id, 0), centroids.at<double>(id, 1)};
+    cluster.center_mm = map.PlanePoint(cluster.center_px.x, cluster.center_px.y);
+    cluster.area_mm2 = area_px * pixel_area_mm2;
+    cluster.peak_px = acc[static_cast<std::size_t>(id)].peak_px;
+    const double peak = acc[static_cast<std::size_t>(id)].peak;
+    cluster.height_mm = peak - fabric_level;
+    cluster.height_above_reference_mm = std::max(0.0, peak - reference);
+    cluster.kind = cluster.height_mm >= options.pill_min_height_mm && cluster.area_mm2 >= options.pill_min_area_mm2
+                       ? ClusterKind::kPill
+                       : ClusterKind::kFuzz;
+    // The centre on the specimen's actual (unleveled) surface, at the pill's top.
+    const int cc = std::clamp(static_cast<int>(std::lround(cluster.center_px.x)), 0, map.cols() - 1);
+    const int cr = std::clamp(static_cast<int>(std::lround(cluster.center_px.y)), 0, map.rows() - 1);
+    double h = map.height_mm.at<float>(cr, cc);
+    if (!std::isfinite(h)) h = surface.at<float>(cr, cc) + peak;
+    cluster.center_left_mm = map.ToLeftCamera(cluster.center_px.x, cluster.center_px.y, h);
+
+    const cv::Mat roi_labels = labels(cluster.bbox_px);
+    cv::Mat roi_mask = roi_labels == id;
+    result.cluster_mask(cluster.bbox_px).setTo(cv::Scalar(255), roi_mask);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(roi_mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
+                     cluster.bbox_px.tl());
+    if (!contours.empty()) {
+      const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+        return a.size() < b.size();
+      });
+      std::vector<cv::Point> poly;
+      cv::approxPolyDP(*largest, poly, 0.5, true);
+      for (const auto& p : poly) cluster.outline_px.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    }
+    result.clusters.push_back(std::move(cluster));
+  }
+  std::sort(result.clusters.begin(), result.clusters.end(),
+            [](const FibreCluster& a, const FibreCluster& b) { return a.height_mm > b.height_mm; });
+  result.timings_ms.emplace_back("clusters", stage.ElapsedMs());
+  Report(progress, cancel, 0.85, "features");
+  stage.Restart();
+
+  // 4. Features.
+  PillingFeatures& f = result.features;
+  f.Sq_mm = stats.Sq_mm;
+  f.Ssk = stats.Ssk;
+  f.Sku = stats.Sku;
+  f.Sp_mm = stats.Sp_mm;
+  f.Sv_mm = stats.Sv_mm;
+  f.Sz_mm = stats.Sz_mm;
+  f.Rq_mm = stats.Sq_mm;
+  f.Sk = stats.Ssk;
+  f.tp = MaterialRatio(result.leveled_mm, stats.mean_mm, options.bearing_height_mm);
+  f.Smr = MaterialRatio(result.leveled_mm, stats.mean_mm, options.smr_height_mm);
+  f.Np = static_cast<int>(result.clusters.size());
+  double height_sum = 0, pill_height_sum = 0, pill_area_sum = 0;
+  for (const auto& c : result.clusters) {
+    f.Sa_mm2 += c.area_mm2;
+    height_sum += c.height_above_reference_mm;
+    if (c.kind == ClusterKind::kPill) {
+      ++f.pill_count;
+      pill_height_sum += c.height_mm;
+      pill_area_sum += c.area_mm2;
+    } else {
+      ++f.fuzz_count;
+    }
+  }
+  f.Ha_mm = f.Np > 0 ? height_sum / f.Np : 0.0;
+  f.Np_per_cm2 = f.Np / result.analysed_area_cm2;
+  f.Sa_percent = 100.0 * f.Sa_mm2 / (result.analysed_area_cm2 * 100.0);
+  f.pills_per_cm2 = f.pill_count / result.analysed_area_cm2;
+  f.fuzz_per_cm2 = f.fuzz_count / result.analysed_area_cm2;
+  f.pill_mean_height_mm = f.pill_count > 0 ? pill_height_sum / f.pill_count : 0.0;
+  f.pill_mean_area_mm2 = f.pill_count > 0 ? pill_area_sum / f.pill_count : 0.0;
+
+  PillingOverlay& o = result.overlay;
+  o.reference_height_mm = reference;
+  o.reference_offset_mm = reference - stats.mean_mm;
+  o.fabric_level_mm = fabric_level;
+  o.leveled_mean_mm = stats.mean_mm;
+  o.grid_step_px = std::max(1.0, options.overlay_grid_mm / spacing);
+  const int grid_cols = static_cast<int>(std::floor((map.cols() - 1) / o.grid_step_px)) + 1;
+  const int grid_rows = static_cast<int>(std::floor((map.rows() - 1) / o.grid_step_px)) + 1;
+  o.leveling_grid_mm.create(grid_rows, grid_cols, CV_32F);
+  for (int r = 0; r < grid_rows; ++r) {
+    for (int c = 0; c < grid_cols; ++c) {
+      o.leveling_grid_mm.at<float>(r, c) = static_cast<float>(result.leveling.At(c * o.grid_step_px, r * o.grid_step_px));
+    }
+  }
+  result.timings_ms.emplace_back("features", stage.ElapsedMs());
+  result.timings_ms.emplace_back("total", total.ElapsedMs());
+  for (const auto& w : result.warnings) FQA_LOG_WARNING << "pilling: " << w;
+  Report(progress, cancel, 1.0, "done");
+  return result;
+}
+
+}  // namespace fabricqa

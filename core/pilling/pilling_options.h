@@ -1,0 +1,47 @@
+#pragma once
+// Every parameter of the pilling measurement (METHOD.md §5), in physical units. docs/pilling.md
+// explains how each one enters the formulas.
+#include <string>
+
+#include "core/common/option_set.h"
+#include "core/pilling/bspline_leveling.h"
+
+namespace fabricqa {
+
+struct PillingOptions {
+  LevelingOptions leveling;
+
+  // The analysed region: the valid area shrunk by this margin, because the specimen's rim (edge
+  // taper, frayed cut edge, reconstruction fringe) is neither fabric level nor pill.
+  double edge_margin_mm = 3.0;
+
+  // Reference plane. "auto": the yarn texture's upward extent mirrored from its lower tail,
+  // which pills (all above the fabric) do not contaminate:
+  //   z_ref = median + reference_factor * (median - P_low),  P_low = reference_tail_percent
+  // "fixed": z_ref = leveled mean + reference_offset_mm.
+  std::string reference_mode = "auto";
+  double reference_offset_mm = 0.15;
+  double reference_tail_percent = 0.5;
+  double reference_factor = 1.1;
+  double min_reference_offset_mm = 0.03;   // floor of the auto offset (surfaces without relief)
+  double min_relief_mm = 0.005;            // below this the texture counts as "no relief"
+
+  // Clusters and the pill / fuzz separation (thesis §5.2: by height and size).
+  double min_cluster_area_mm2 = 0.05;      // smaller blobs above the plane are noise
+  double pill_min_height_mm = 0.25;        // peak above the fabric level
+  double pill_min_area_mm2 = 0.8;          // projected area above the reference plane
+  int peak_smoothing_px = 1;               // box radius for the peak height (stereo noise)
+
+  // Heights at which the bearing ratio tp and the material ratio Smr(c) are taken, above the
+  // leveled mean.
+  double bearing_height_mm = 0.15;
+  double smr_height_mm = 0.3;
+
+  double overlay_grid_mm = 2.0;            // leveling-surface grid spacing in the overlay
+  double min_extent_mm = 10.0;             // smaller maps cannot be leveled meaningfully
+
+  void Check() const;
+  void Describe(OptionSet& set);
+};
+
+}  // namespace fabricqa

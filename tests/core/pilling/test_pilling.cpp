@@ -1,0 +1,307 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "core/common/error.h"
+#include "core/pilling/measure_pilling.h"
+#include "core/pilling/surface_statistics.h"
+#include "tests/core/pilling/synthetic_surface.h"
+
+namespace fabricqa {
+namespace {
+
+using testing::SyntheticPill;
+using testing::SyntheticSurface;
+
+// Pills on a jittered grid, far enough apart and from the edges not to touch.
+std::vector<SyntheticPill> GridPills(const SyntheticSurface& s, int nx, int ny, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> height(0.3, 0.9), radius(0.9, 1.8), jitter(-1.0, 1.0);
+  std::vector<SyntheticPill> pills;
+  const double w = s.cols * s.spacing_mm, h = s.rows * s.spacing_mm;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      SyntheticPill p;
+      p.center_mm = {8 + (w - 16) * (i + 0.5) / nx + jitter(rng), 8 + (h - 16) * (j + 0.5) / ny + jitter(rng)};
+      p.height_mm = height(rng);
+      p.radius_mm = radius(rng);
+      pills.push_back(p);
+    }
+  }
+  return pills;
+}
+
+const FibreCluster* Nearest(const PillingResult& r, cv::Point2d mm, double max_mm) {
+  const FibreCluster* best = nullptr;
+  double best_d = max_mm;
+  for (const auto& c : r.clusters) {
+    const double d = cv::norm(c.center_mm - mm);
+    if (d < best_d) {
+      best_d = d;
+      best = &c;
+    }
+  }
+  return best;
+}
+
+double LevelingErrorRms(const PillingResult& r, const SyntheticSurface& s, const HeightMap& map) {
+  // The leveled surface minus what is really there beyond the drape (relief and pills): what
+  // the leveling failed to remove, up to a constant.
+  double sum = 0, sum2 = 0;
+  long long n = 0;
+  for (int row = 0; row < map.rows(); ++row) {
+    for (int col = 0; col < map.cols(); ++col) {
+      const float v = r.leveled_mm.at<float>(row, col);
+      if (!std::isfinite(v)) continue;
+      const double x = col * s.spacing_mm, y = row * s.spacing_mm;
+      const double e = v - std::max(s.Relief(x, y), s.PillHeight(x, y));
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+TEST(CubicBasis, IsAPartitionOfUnityAndNonNegative) {
+  for (int spans : {1, 2, 7}) {
+    for (double t = 0; t <= spans; t += 0.037) {
+      const CubicBasis b = EvaluateCubicBasis(t, spans);
+      double sum = 0;
+      for (double v : b.value) {
+        EXPECT_GE(v, -1e-12);
+        sum += v;
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-12) << "t=" << t;
+      EXPECT_GE(b.first, 0);
+      EXPECT_LE(b.first + 3, spans + 2);
+    }
+  }
+  // Clamped ends interpolate the end control points.
+  EXPECT_NEAR(EvaluateCubicBasis(0.0, 5).value[0], 1.0, 1e-12);
+  EXPECT_NEAR(EvaluateCubicBasis(5.0, 5).value[3], 1.0, 1e-12);
+}
+
+TEST(Leveling, FollowsDrapeAndIgnoresPills) {
+  SyntheticSurface s;
+  s.drape_mm = 5.0;
+  s.tilt_mm_per_mm = 0.02;
+  s.pills = GridPills(s, 8, 6, 3);
+  const HeightMap map = s.Build();
+  const LevelingSurface fit = FitLevelingSurface(map.height_mm, map.spacing_mm, LevelingOptions{});
+  const cv::Mat surface = fit.Evaluate();
+  double max_err = 0, sum = 0;
+  for (int r = 0; r < map.rows(); r += 3) {
+    for (int c = 0; c < map.cols(); c += 3) {
+      const double e = surface.at<float>(r, c) - s.Drape(c * s.spacing_mm, r * s.spacing_mm);
+      sum += e;
+      max_err = std::max(max_err, std::abs(e));
+    }
+  }
+  EXPECT_LT(max_err, 0.03);
+  // Evaluate() and At() are the same surface.
+  EXPECT_NEAR(surface.at<float>(123, 456), fit.At(456, 123), 1e-4);
+  EXPECT_GT(fit.downweighted_fraction, 0.0);  // the pills were recognised as outliers
+}
+
+TEST(Leveling, HolesStayWellPosed) {
+  SyntheticSurface s;
+  s.drape_mm = 3.0;
+  HeightMap map = s.Build();
+  // A hole wider than a control span.
+  map.height_mm(cv::Rect(200, 150, 300, 300)).setTo(cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  const LevelingSurface fit = FitLevelingSurface(map.height_mm, map.spacing_mm, LevelingOptions{});
+  const cv::Mat surface = fit.Evaluate();
+  ASSERT_TRUE(cv::checkRange(surface));
+  // Outside the hole the fit is unaffected.
+  EXPECT_NEAR(surface.at<float>(50, 50), s.Drape(5.0, 5.0), 0.03);
+  EXPECT_NEAR(surface.at<float>(550, 750), s.Drape(75.0, 55.0), 0.03);
+}
+
+TEST(Leveling, RationalFitIsAtLeastAsGood) {
+  SyntheticSurface s;
+  s.drape_mm = 5.0;
+  const HeightMap map = s.Build();
+  LevelingOptions plain, nurbs;
+  nurbs.rational = true;
+  const LevelingSurface a = FitLevelingSurface(map.height_mm, map.spacing_mm, plain);
+  const LevelingSurface b = FitLevelingSurface(map.height_mm, map.spacing_mm, nurbs);
+  double min_w, max_w;
+  cv::minMaxLoc(b.weights, &min_w, &max_w);
+  EXPECT_GE(min_w, 0.1);
+  EXPECT_LE(max_w, 10.0);
+  EXPECT_LT(b.fit_rms_mm, a.fit_rms_mm * 1.2 + 1e-3);
+  const cv::Mat surface = b.Evaluate();
+  EXPECT_NEAR(surface.at<float>(300, 400), s.Drape(40.0, 30.0), 0.05);
+}
+
+TEST(SurfaceStatistics, SinusoidHasKnownMoments) {
+  cv::Mat z(200, 400, CV_32F);
+  for (int r = 0; r < z.rows; ++r)
+    for (int c = 0; c < z.cols; ++c) z.at<float>(r, c) = static_cast<float>(0.1 * std::sin(2 * CV_PI * c / 40.0));
+  const ArealStatistics s = ComputeArealStatistics(z);
+  EXPECT_NEAR(s.mean_mm, 0.0, 1e-6);
+  EXPECT_NEAR(s.Sq_mm, 0.1 / std::sqrt(2.0), 1e-4);
+  EXPECT_NEAR(s.Ssk, 0.0, 1e-3);
+  EXPECT_NEAR(s.Sku, 1.5, 1e-3);
+  EXPECT_NEAR(s.Sp_mm, 0.1, 1e-6);
+  EXPECT_NEAR(s.Sz_mm, 0.2, 1e-6);
+  // sin > 0.05 on a third of the period.
+  EXPECT_NEAR(MaterialRatio(z, s.mean_mm, 0.05), 1.0 / 3.0, 0.01);
+  const HeightPercentiles p = ComputeHeightPercentiles(z, 0.5);
+  EXPECT_NEAR(p.median_mm, 0.0, 0.01);
+  EXPECT_NEAR(p.low_tail_mm, -0.1, 0.002);
+}
+
+TEST(MeasurePilling, FindsEveryPillWithHeightAndArea) {
+  SyntheticSurface s;
+  s.drape_mm = 4.0;
+  s.noise_mm = 0.005;
+  s.pills = GridPills(s, 7, 5, 11);
+  const HeightMap map = s.Build();
+  const PillingOptions options;
+  const PillingResult r = MeasurePilling(map, options);
+  EXPECT_EQ(r.features.pill_count, static_cast<int>(s.pills.size()));
+  const double reference = s.relief_mm;  // the yarn's top
+  for (const auto& p : s.pills) {
+    const FibreCluster* c = Nearest(r, p.center_mm, p.radius_mm);
+    ASSERT_NE(c, nullptr) << "pill at " << p.center_mm;
+    EXPECT_EQ(c->kind, ClusterKind::kPill);
+    EXPECT_NEAR(c->height_mm, p.height_mm, 0.03);
+    EXPECT_NEAR(c->area_mm2, p.AreaAbove(reference), 0.12 * p.AreaAbove(reference));
+    EXPECT_NEAR(c->center_mm.x, p.center_mm.x, 0.1);
+    EXPECT_NEAR(c->height_above_reference_mm, c->height_mm - (r.overlay.reference_height_mm - r.overlay.fabric_level_mm), 1e-6);
+    const cv::Vec3d expected = map.ToLeftCamera(c->center_px.x, c->center_px.y,
+                                                map.height_mm.at<float>(cvRound(c->center_px.y), cvRound(c->center_px.x)));
+    EXPECT_LT(cv::norm(c->center_left_mm - expected), 1e-9);
+    EXPECT_GE(c->outline_px.size(), 4u);
+  }
+  // Reference plane just above the yarn relief.
+  EXPECT_GT(r.overlay.reference_offset_mm, s.relief_mm * 0.9);
+  EXPECT_LT(r.overlay.reference_offset_mm, s.relief_mm * 1.5);
+  EXPECT_NEAR(r.texture_relief_mm, s.relief_mm, 0.015);
+  // The six features are consistent with the clusters.
+  EXPECT_EQ(r.features.Np, static_cast<int>(r.clusters.size()));
+  double area = 0;
+  for (const auto& c : r.clusters) area += c.area_mm2;
+  EXPECT_NEAR(r.features.Sa_mm2, area, 1e-9);
+  EXPECT_GT(r.features.Sk, 1.0);  // pills skew the height distribution upwards
+  EXPECT_GT(r.features.tp, 0.0);
+  EXPECT_LT(LevelingErrorRms(r, s, map), 0.02);
+}
+
+TEST(MeasurePilling, PillFreeDrapedSpecimenHasNoPills) {
+  SyntheticSurface s;
+  s.cols = 1200;
+  s.rows = 900;
+  s.drape_mm = 5.0;
+  s.noise_mm = 0.005;
+  const HeightMap map = s.Build();
+  const PillingResult r = MeasurePilling(map, PillingOptions{});
+  EXPECT_EQ(r.features.pill_count, 0);
+  EXPECT_LT(LevelingErrorRms(r, s, map), 0.02);
+  EXPECT_NEAR(r.features.Rq_mm, s.relief_mm / 2.0, 0.01);  // product of two cosines: RMS a/2
+}
+
+TEST(MeasurePilling, SeparatesFuzzFromPills) {
+  SyntheticSurface s;
+  s.pills = {{{20, 20}, 0.6, 1.5}, {{50, 30}, 0.15, 0.4}, {{60, 45}, 0.12, 0.5}};
+  const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+  EXPECT_EQ(r.features.pill_count, 1);
+  EXPECT_EQ(r.features.fuzz_count, 2);
+  const Json pills = ClustersJson(r, false);
+  ASSERT_EQ(pills.size(), 1u);
+  EXPECT_EQ(pills[0].At("kind").AsString(), "pill");
+  EXPECT_EQ(ClustersJson(r, true).size(), 3u);
+}
+
+TEST(MeasurePilling, JsonHasContractFields) {
+  SyntheticSurface s;
+  s.pills = {{{20, 20}, 0.6, 1.5}};
+  const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+  const Json j = PillingFeaturesJson(r);
+  for (const char* key : {"Rq_mm", "Sk", "tp", "Np", "Sa_mm2", "Ha_mm"}) EXPECT_TRUE(j.Contains(key)) << key;
+  for (const char* key : {"Sq_mm", "Ssk", "Sku", "Sp_mm", "Sv_mm", "Sz_mm", "Smr"})
+    EXPECT_TRUE(j.At("iso25178").Contains(key)) << key;
+  const Json overlay = PillingOverlayJson(r);
+  EXPECT_EQ(overlay.At("outlines").size(), r.clusters.size());
+  EXPECT_GT(overlay.At("leveling_grid").At("rows").AsInt(), 10);
+  const Json round_trip = Json::Parse(overlay.Dump());
+  EXPECT_NEAR(round_trip.At("reference_height_mm").AsDouble(), r.overlay.reference_height_mm, 1e-9);
+}
+
+TEST(MeasurePilling, FlatSurfaceWithoutReliefWarnsAndStillFindsPills) {
+  SyntheticSurface s;
+  s.relief_mm = 0.0;
+  s.pills = {{{30, 30}, 0.5, 1.5}};
+  const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("no texture relief"), std::string::npos);
+  EXPECT_EQ(r.features.pill_count, 1);
+  EXPECT_NEAR(r.overlay.reference_offset_mm, PillingOptions{}.min_reference_offset_mm, 0.01);
+}
+
+TEST(MeasurePilling, BadInputGivesClearErrors) {
+  HeightMap empty;
+  EXPECT_THROW(MeasurePilling(empty), Error);
+  HeightMap nan_map;
+  nan_map.height_mm = cv::Mat(300, 300, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  try {
+    MeasurePilling(nan_map);
+    FAIL() << "all-invalid map accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kMeasurement);
+    EXPECT_NE(std::string(e.what()).find("no valid samples"), std::string::npos);
+  }
+  HeightMap tiny;
+  tiny.height_mm = cv::Mat(40, 40, CV_32F, cv::Scalar(0.0f));
+  PillingOptions no_margin;
+  no_margin.edge_margin_mm = 0;
+  try {
+    MeasurePilling(tiny, no_margin);
+    FAIL() << "tiny map accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kMeasurement);
+    EXPECT_NE(std::string(e.what()).find("min_extent_mm"), std::string::npos);
+  }
+}
+
+TEST(MeasurePilling, CancellationStopsTheMeasurement) {
+  SyntheticSurface s;
+  CancellationToken token;
+  token.Cancel();
+  EXPECT_THROW(MeasurePilling(s.Build(), PillingOptions{}, {}, &token), JobCancelled);
+}
+
+TEST(PillingOptions, CheckNamesTheOptionAndDescribeListsEachFieldOnce) {
+  PillingOptions o;
+  OptionSet set;
+  o.Describe(set);
+  std::set<std::string> names;
+  for (const auto& info : set.options()) EXPECT_TRUE(names.insert(info.name).second) << info.name;
+  EXPECT_GE(names.size(), 20u);
+  set.Set("control_spacing_mm", "20");
+  EXPECT_DOUBLE_EQ(o.leveling.control_spacing_mm, 20.0);
+  o.reference_mode = "sideways";
+  try {
+    o.Check();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("reference_mode"), std::string::npos);
+  }
+}
+
+TEST(PillingFeatures, NamesResolve) {
+  PillingFeatures f;
+  f.Rq_mm = 0.07;
+  f.Np = 12;
+  EXPECT_DOUBLE_EQ(PillingFeatureValue(f, "Rq_mm"), 0.07);
+  EXPECT_DOUBLE_EQ(PillingFeatureValue(f, "Np"), 12.0);
+  EXPECT_THROW(PillingFeatureValue(f, "nonsense"), Error);
+  for (const auto& n : PillingFeatureNames()) EXPECT_NO_THROW(PillingFeatureValue(f, n));
+}
+
+}  // namespace
+}  // namespace fabricqa
