@@ -1,0 +1,3 @@
+fabricqa_add_test(test_camera
+  SOURCES scripted_gphoto_api.cpp test_gphoto_camera.cpp test_lib_gphoto_api.cpp
+  DEPS fabricqa::camera LABELS tsan)
