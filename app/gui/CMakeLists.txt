@@ -1,0 +1,5 @@
+add_executable(fabricqa main.cpp)
+fabricqa_target_defaults(fabricqa)
+target_include_directories(fabricqa PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fabricqa PRIVATE fabricqa::ui Qt6::Gui Qt6::Widgets)
+install(TARGETS fabricqa RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

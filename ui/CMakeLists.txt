@@ -1,0 +1,30 @@
+# The Qt 6 Widgets shell. It is a leaf: the engine (core/) never includes Qt; this library drives
+# it through the job queue and shows what the shared log writes.
+set(FABRICQA_UI_SOURCES
+  about/about_dialog.cpp
+  about/gui_library_versions.cpp
+  i18n/language_manager.cpp
+  jobs/job_cancel_delegate.cpp
+  jobs/job_event_bridge.cpp
+  jobs/job_progress_delegate.cpp
+  jobs/job_table_model.cpp
+  jobs/jobs_dock.cpp
+  jobs/self_test_job.cpp
+  log/log_dock.cpp
+  log/log_sink_bridge.cpp
+  settings/general_settings.cpp
+  settings/job_queue_settings.cpp
+  settings/option_settings.cpp
+  settings/settings_dialog.cpp
+  widgets/option_form.cpp
+  main_window.cpp
+  welcome_panel.cpp)
+# Absolute paths: translations/ hands the same list to lupdate.
+list(TRANSFORM FABRICQA_UI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(FABRICQA_UI_SOURCES ${FABRICQA_UI_SOURCES} CACHE INTERNAL "sources scanned for tr() strings")
+
+fabricqa_add_library(ui
+  SOURCES ${FABRICQA_UI_SOURCES}
+  DEPS fabricqa::common fabricqa::jobs Qt6::Core Qt6::Gui Qt6::Widgets
+  # Only for vtkVersion in the About box; the 3D viewer brings the rendering modules later.
+  PRIVATE_DEPS VTK::CommonCore opencv_imgcodecs)

@@ -1,0 +1,241 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDesktopServices>
+#include <QDir>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QUrl>
+
+#include "core/common/log.h"
+#include "ui/about/about_dialog.h"
+#include "ui/i18n/language_manager.h"
+#include "ui/jobs/job_event_bridge.h"
+#include "ui/jobs/job_table_model.h"
+#include "ui/jobs/jobs_dock.h"
+#include "ui/jobs/self_test_job.h"
+#include "ui/log/log_dock.h"
+#include "ui/settings/settings_dialog.h"
+#include "ui/welcome_panel.h"
+
+namespace fabricqa::ui {
+
+MainWindow::MainWindow(JobQueue& queue, QSettings& settings, LanguageManager& languages,
+                       QWidget* parent)
+    : QMainWindow(parent), queue_(queue), settings_(settings), languages_(languages) {
+  setObjectName(QStringLiteral("mainWindow"));
+  general_ = GeneralSettings::Load(settings_);
+
+  job_model_ = new JobTableModel(this);
+  job_events_ = new JobEventBridge(queue_, this);
+  connect(job_events_, &JobEventBridge::jobChanged, this, &MainWindow::onJobChanged);
+  // Jobs submitted before the window existed (none today, but the queue is shared) still show.
+  for (const auto& snapshot : queue_.Jobs()) job_model_->upsert(snapshot);
+
+  welcome_ = new WelcomePanel(job_model_, settings_.fileName(), this);
+  setCentralWidget(welcome_);
+  jobs_dock_ = new JobsDock(job_model_, queue_, this);
+  addDockWidget(Qt::BottomDockWidgetArea, jobs_dock_);
+  log_dock_ = new LogDock(this);
+  addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+  splitDockWidget(jobs_dock_, log_dock_, Qt::Horizontal);
+  resizeDocks({jobs_dock_, log_dock_}, {3, 2}, Qt::Horizontal);
+
+  createActions();
+  createMenus();
+  createToolBar();
+  jobs_status_ = new QLabel(this);
+  statusBar()->addPermanentWidget(jobs_status_);
+  connect(job_model_, &JobTableModel::summaryChanged, this, &MainWindow::updateStatus);
+  connect(welcome_, &WelcomePanel::selfTestRequested, this, [this] { runSelfTest(); });
+  connect(welcome_, &WelcomePanel::openDataFolderRequested, this, &MainWindow::openDataFolder);
+  connect(&languages_, &LanguageManager::languageChanged, this, [this](const QString& code) {
+    for (QAction* action : language_group_->actions()) action->setChecked(action->data() == code);
+  });
+
+  applyGeneralSettings(general_);
+  retranslateUi();
+  resize(1280, 820);
+  restoreGeometry(settings_.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions() {
+  QStyle* s = style();
+  open_folder_action_ = new QAction(s->standardIcon(QStyle::SP_DirOpenIcon), QString(), this);
+  connect(open_folder_action_, &QAction::triggered, this, &MainWindow::openDataFolder);
+  quit_action_ = new QAction(this);
+  quit_action_->setShortcut(QKeySequence::Quit);
+  quit_action_->setMenuRole(QAction::QuitRole);
+  connect(quit_action_, &QAction::triggered, this, &QWidget::close);
+
+  self_test_action_ = new QAction(s->standardIcon(QStyle::SP_MediaPlay), QString(), this);
+  self_test_action_->setObjectName(QStringLiteral("selfTestAction"));
+  connect(self_test_action_, &QAction::triggered, this, [this] { runSelfTest(); });
+  settings_action_ = new QAction(s->standardIcon(QStyle::SP_FileDialogDetailedView), QString(), this);
+  settings_action_->setShortcut(QKeySequence::Preferences);
+  settings_action_->setMenuRole(QAction::PreferencesRole);
+  connect(settings_action_, &QAction::triggered, this, &MainWindow::showSettings);
+
+  about_action_ = new QAction(s->standardIcon(QStyle::SP_MessageBoxInformation), QString(), this);
+  about_action_->setMenuRole(QAction::AboutRole);
+  connect(about_action_, &QAction::triggered, this, &MainWindow::showAbout);
+  about_qt_action_ = new QAction(this);
+  about_qt_action_->setMenuRole(QAction::AboutQtRole);
+  connect(about_qt_action_, &QAction::triggered, qApp, &QApplication::aboutQt);
+
+  language_group_ = new QActionGroup(this);
+  language_group_->setExclusive(true);
+  for (const auto& choice : LanguageManager::available()) {
+    auto* action = new QAction(choice.native_name, language_group_);
+    action->setCheckable(true);
+    action->setData(choice.code);
+    action->setChecked(choice.code == languages_.language());
+    connect(action, &QAction::triggered, this, [this, code = choice.code] { setLanguage(code); });
+  }
+}
+
+void MainWindow::createMenus() {
+  file_menu_ = menuBar()->addMenu(QString());
+  file_menu_->setObjectName(QStringLiteral("fileMenu"));
+  file_menu_->addAction(open_folder_action_);
+  file_menu_->addSeparator();
+  file_menu_->addAction(quit_action_);
+
+  view_menu_ = menuBar()->addMenu(QString());
+  view_menu_->setObjectName(QStringLiteral("viewMenu"));
+  view_menu_->addAction(jobs_dock_->toggleViewAction());
+  view_menu_->addAction(log_dock_->toggleViewAction());
+  view_menu_->addSeparator();
+  language_menu_ = view_menu_->addMenu(QString());
+  language_menu_->setObjectName(QStringLiteral("languageMenu"));
+  language_menu_->addActions(language_group_->actions());
+
+  tools_menu_ = menuBar()->addMenu(QString());
+  tools_menu_->setObjectName(QStringLiteral("toolsMenu"));
+  tools_menu_->addAction(self_test_action_);
+  tools_menu_->addSeparator();
+  tools_menu_->addAction(settings_action_);
+
+  help_menu_ = menuBar()->addMenu(QString());
+  help_menu_->setObjectName(QStringLiteral("helpMenu"));
+  help_menu_->addAction(about_action_);
+  help_menu_->addAction(about_qt_action_);
+}
+
+void MainWindow::createToolBar() {
+  toolbar_ = addToolBar(QString());
+  toolbar_->setObjectName(QStringLiteral("mainToolBar"));
+  toolbar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toolbar_->setMovable(false);
+  toolbar_->addAction(self_test_action_);
+  toolbar_->addAction(open_folder_action_);
+  toolbar_->addSeparator();
+  toolbar_->addAction(settings_action_);
+  view_menu_->insertAction(view_menu_->actions().value(2), toolbar_->toggleViewAction());
+}
+
+JobId MainWindow::runSelfTest() {
+  const JobId id = queue_.Submit(MakeSelfTestJob(general_.data_folder.toStdString()));
+  jobs_dock_->show();
+  jobs_dock_->raise();
+  return id;
+}
+
+void MainWindow::showSettings() {
+  SettingsDialog dialog(settings_, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  applyGeneralSettings(dialog.general());
+  FQA_LOG_INFO << "settings saved to " << settings_.fileName().toStdString();
+}
+
+void MainWindow::showAbout() {
+  AboutDialog dialog(this);
+  dialog.exec();
+}
+
+void MainWindow::setLanguage(const QString& code) {
+  if (!languages_.setLanguage(code)) return;
+  general_.language = languages_.language();
+  settings_.setValue(QStringLiteral("general/language"), general_.language);
+}
+
+void MainWindow::applyGeneralSettings(const GeneralSettings& general) {
+  general_ = general;
+  SetStderrLogLevel(general_.log_level);
+  log_dock_->setMinimumLevel(general_.log_level);
+  if (general_.language != languages_.language()) languages_.setLanguage(general_.language);
+  welcome_->setGeneralSettings(general_);
+  retranslateUi();
+}
+
+void MainWindow::openDataFolder() {
+  QDir().mkpath(general_.data_folder);
+  if (!QDesktopServices::openUrl(QUrl::fromLocalFile(general_.data_folder))) {
+    FQA_LOG_WARNING << "no file manager could open " << general_.data_folder.toStdString();
+  }
+}
+
+void MainWindow::onJobChanged(const JobSnapshot& snapshot) {
+  job_model_->upsert(snapshot);
+  if (snapshot.state == JobState::kDone) {
+    statusBar()->showMessage(tr("%1 finished in %2")
+                                 .arg(QString::fromStdString(snapshot.name),
+                                      JobTableModel::elapsedText(snapshot.elapsed_ms())),
+                             8000);
+  } else if (snapshot.state == JobState::kFailed) {
+    statusBar()->showMessage(tr("%1 failed: %2")
+                                 .arg(QString::fromStdString(snapshot.name),
+                                      QString::fromStdString(snapshot.error)),
+                             15000);
+  }
+}
+
+void MainWindow::updateStatus() { jobs_status_->setText(welcome_->jobsSummaryText()); }
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslateUi();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  settings_.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings_.setValue(QStringLiteral("window/state"), saveState());
+  // Jobs stop at their next cancellation point; the queue's owner joins the workers.
+  queue_.CancelAll();
+  event->accept();
+}
+
+void MainWindow::retranslateUi() {
+  setWindowTitle(general_.lab_name.isEmpty()
+                     ? tr("FabricQA")
+                     : tr("FabricQA - %1").arg(general_.lab_name));
+  file_menu_->setTitle(tr("&File"));
+  open_folder_action_->setText(tr("&Open Data Folder"));
+  open_folder_action_->setStatusTip(tr("Show the folder where sessions and results are kept"));
+  quit_action_->setText(tr("&Quit"));
+  view_menu_->setTitle(tr("&View"));
+  language_menu_->setTitle(tr("&Language"));
+  toolbar_->setWindowTitle(tr("Toolbar"));
+  tools_menu_->setTitle(tr("&Tools"));
+  self_test_action_->setText(tr("&Self-test"));
+  self_test_action_->setStatusTip(
+      tr("Check the resources folder, the data folder and the image codecs in a short job"));
+  settings_action_->setText(tr("S&ettings..."));
+  settings_action_->setStatusTip(tr("Language, lab name, data folder, log level and job queue"));
+  help_menu_->setTitle(tr("&Help"));
+  about_action_->setText(tr("&About FabricQA"));
+  about_qt_action_->setText(tr("About &Qt"));
+  updateStatus();
+}
+
+}  // namespace fabricqa::ui

@@ -1,0 +1,571 @@
+#include "ui/viewer/surface_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QTemporaryDir>
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYWriter.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSTLWriter.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTexture.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkPointData.h>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "ui/viewer/overlay_geometry.h"
+#include "ui/viewer/surface_mesh.h"
+
+namespace fabricqa::ui {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+vtkSmartPointer<vtkActor> MakeOverlayActor(double r, double g, double b, double line_width) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(line_width));
+  actor->GetProperty()->LightingOff();
+  actor->PickableOff();
+  actor->VisibilityOff();
+  return actor;
+}
+
+void SetActorData(vtkActor* actor, vtkPolyData* data) {
+  vtkMapper* mapper = actor->GetMapper();
+  static_cast<vtkPolyDataMapper*>(mapper)->SetInputData(data);
+}
+
+bool HasGeometry(vtkActor* actor) {
+  auto* mapper = static_cast<vtkPolyDataMapper*>(actor->GetMapper());
+  vtkPolyData* data = mapper->GetInput();
+  return data != nullptr && data->GetNumberOfCells() > 0;
+}
+
+}  // namespace
+
+void ViewerOptions::Check() const {
+  CheckOption(max_still_triangles >= 2, "max_still_triangles", "at least 2");
+  CheckOption(max_interactive_triangles >= 2 && max_interactive_triangles <= max_still_triangles,
+              "max_interactive_triangles", "at least 2 and at most max_still_triangles");
+}
+
+SurfaceScene::SurfaceScene(ViewerOptions options)
+    : options_(options),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      lookup_table_(MakeViridisLookupTable()),
+      surface_property_(vtkSmartPointer<vtkProperty>::New()) {
+  options_.Check();
+  renderer_->SetBackground(0.16, 0.17, 0.20);
+  renderer_->SetBackground2(0.32, 0.34, 0.38);
+  renderer_->GradientBackgroundOn();
+
+  surface_property_->SetAmbient(0.12);
+  surface_property_->SetDiffuse(0.88);
+  surface_property_->SetSpecular(0.12);
+  surface_property_->SetSpecularPower(20.0);
+  surface_property_->SetInterpolationToGouraud();
+
+  for (auto* slot : {&still_mapper_, &interactive_mapper_}) {
+    *slot = vtkSmartPointer<vtkPolyDataMapper>::New();
+    (*slot)->SetLookupTable(lookup_table_);
+    (*slot)->SetScalarModeToUsePointData();
+    (*slot)->SetColorModeToMapScalars();
+    (*slot)->InterpolateScalarsBeforeMappingOn();
+    (*slot)->UseLookupTableScalarRangeOn();
+  }
+  still_actor_ = vtkSmartPointer<vtkActor>::New();
+  still_actor_->SetMapper(still_mapper_);
+  interactive_actor_ = vtkSmartPointer<vtkActor>::New();
+  interactive_actor_->SetMapper(interactive_mapper_);
+  for (vtkActor* actor : {still_actor_.Get(), interactive_actor_.Get()}) {
+    actor->SetProperty(surface_property_);
+    actor->VisibilityOff();
+    renderer_->AddActor(actor);
+  }
+
+  color_bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+  color_bar_->SetLookupTable(lookup_table_);
+  color_bar_->SetTitle("height (mm)");
+  color_bar_->SetNumberOfLabels(5);
+  color_bar_->SetLabelFormat("%.2f");
+  color_bar_->SetBarRatio(0.25);
+  color_bar_->GetPositionCoordinate()->SetValue(0.90, 0.10);
+  color_bar_->SetWidth(0.09);
+  color_bar_->SetHeight(0.80);
+  color_bar_->UnconstrainedFontSizeOn();
+  color_bar_->GetTitleTextProperty()->SetFontSize(13);
+  color_bar_->GetLabelTextProperty()->SetFontSize(12);
+  color_bar_->VisibilityOff();
+  renderer_->AddViewProp(color_bar_);
+
+  axes_ = vtkSmartPointer<vtkCubeAxesActor>::New();
+  axes_->SetCamera(renderer_->GetActiveCamera());
+  axes_->SetXTitle("x (mm)");
+  axes_->SetYTitle("y (mm)");
+  axes_->SetZTitle("h (mm)");
+  axes_->SetXLabelFormat("%.0f");
+  axes_->SetYLabelFormat("%.0f");
+  axes_->SetZLabelFormat("%.1f");
+  axes_->SetFlyModeToOuterEdges();
+  axes_->SetTickLocationToOutside();
+  for (int axis = 0; axis < 3; ++axis) {
+    axes_->GetTitleTextProperty(axis)->SetColor(0.9, 0.9, 0.9);
+    axes_->GetLabelTextProperty(axis)->SetColor(0.9, 0.9, 0.9);
+  }
+  axes_->PickableOff();
+  axes_->VisibilityOff();
+  renderer_->AddViewProp(axes_);
+
+  ridges_ = MakeOverlayActor(1.0, 0.25, 0.25, 2.5);
+  valleys_ = MakeOverlayActor(0.2, 0.85, 1.0, 2.5);
+  pills_ = MakeOverlayActor(1.0, 0.2, 1.0, 2.0);
+  boundary_ = MakeOverlayActor(1.0, 1.0, 1.0, 2.0);
+  hovered_pill_outline_ = MakeOverlayActor(1.0, 1.0, 1.0, 4.0);
+  cross_section_ = MakeOverlayActor(1.0, 0.95, 0.3, 3.0);
+  leveling_ = MakeOverlayActor(0.85, 0.85, 0.85, 1.0);
+  leveling_->GetProperty()->SetRepresentationToWireframe();
+  leveling_->GetProperty()->SetOpacity(0.6);
+  reference_plane_ = MakeOverlayActor(1.0, 0.6, 0.2, 1.0);
+  reference_plane_->GetProperty()->SetOpacity(0.35);
+  reference_plane_->GetProperty()->LightingOn();
+  for (vtkActor* actor : {ridges_.Get(), valleys_.Get(), pills_.Get(), boundary_.Get(),
+                          hovered_pill_outline_.Get(), cross_section_.Get(), leveling_.Get(),
+                          reference_plane_.Get()}) {
+    renderer_->AddActor(actor);
+  }
+  pill_label_ = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  pill_label_->GetTextProperty()->SetFontSize(16);
+  pill_label_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+  pill_label_->GetTextProperty()->SetBackgroundColor(0.1, 0.1, 0.1);
+  pill_label_->GetTextProperty()->SetBackgroundOpacity(0.7);
+  pill_label_->GetTextProperty()->SetJustificationToCentered();
+  pill_label_->PickableOff();
+  pill_label_->VisibilityOff();
+  renderer_->AddViewProp(pill_label_);
+}
+
+SurfaceScene::~SurfaceScene() = default;
+
+std::int64_t SurfaceScene::stillTriangles() const {
+  vtkPolyData* mesh = still_mapper_->GetInput();
+  return mesh != nullptr ? mesh->GetNumberOfPolys() : 0;
+}
+
+void SurfaceScene::setHeightMap(HeightMap map) {
+  if (map.empty() || map.height_mm.type() != CV_32FC1) {
+    ThrowBadInput("3D viewer: the height map is empty or not CV_32FC1 (height.pfm)");
+  }
+  const HeightRange range = ComputeHeightRange(map);
+  if (!range.valid) {
+    ThrowBadInput("3D viewer: the height map has no known heights; reconstruct the surface again");
+  }
+  const bool first = map_.empty();
+  map_ = std::move(map);
+  range_ = range;
+  still_stride_ = StrideForTriangleBudget(map_, options_.max_still_triangles);
+  interactive_stride_ =
+      std::max(still_stride_, StrideForTriangleBudget(map_, options_.max_interactive_triangles));
+  vtkSmartPointer<vtkPolyData> still = BuildSurfaceMesh(map_, still_stride_, true);
+  still_mapper_->SetInputData(still);
+  interactive_mapper_->SetInputData(
+      interactive_stride_ == still_stride_ ? still : BuildSurfaceMesh(map_, interactive_stride_, true));
+  hovered_pill_ = -1;
+  autoColorRange();
+  setInteractive(interactive_);
+  updateWorldBounds();
+  rebuildOverlays();
+  applyColoring();
+  if (first) {
+    applyPreset(CameraPreset::kOblique);
+  }
+}
+
+void SurfaceScene::setTexture(const QImage& image) {
+  if (image.isNull()) {
+    texture_ = nullptr;
+    setTextured(false);
+    return;
+  }
+  // GL_MAX_TEXTURE_SIZE is 16384 on llvmpipe, 8192 on older drivers; 4096 keeps ~0.06 mm per
+  // texel on a 254 mm specimen and bounds memory.
+  QImage rgb = image.convertToFormat(QImage::Format_RGB888);
+  if (rgb.width() > 4096 || rgb.height() > 4096) {
+    rgb = rgb.scaled(4096, 4096, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+  }
+  auto pixels = vtkSmartPointer<vtkImageData>::New();
+  pixels->SetDimensions(rgb.width(), rgb.height(), 1);
+  pixels->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(pixels->GetScalarPointer());
+  // Image row r goes to texture row r: the mesh's t coordinate grows with the map row.
+  for (int r = 0; r < rgb.height(); ++r) {
+    std::copy_n(rgb.constScanLine(r), 3 * rgb.width(), out + size_t{3} * rgb.width() * r);
+  }
+  texture_ = vtkSmartPointer<vtkTexture>::New();
+  texture_->SetInputData(pixels);
+  texture_->InterpolateOn();
+  texture_->MipmapOn();
+  texture_->SetColorModeToDirectScalars();
+  setTextured(true);
+}
+
+void SurfaceScene::setTextured(bool textured) {
+  textured_ = textured && texture_ != nullptr;
+  applyColoring();
+}
+
+void SurfaceScene::applyColoring() {
+  lookup_table_->SetRange(color_range_[0], color_range_[1]);
+  for (vtkActor* actor : {still_actor_.Get(), interactive_actor_.Get()}) {
+    actor->SetTexture(textured_ ? texture_.Get() : nullptr);
+  }
+  still_mapper_->SetScalarVisibility(!textured_);
+  interactive_mapper_->SetScalarVisibility(!textured_);
+  surface_property_->SetColor(1.0, 1.0, 1.0);
+  color_bar_->SetVisibility(hasSurface() && color_bar_visible_ && !textured_);
+  axes_->SetVisibility(hasSurface() && axes_visible_);
+}
+
+void SurfaceScene::setColorRange(double min_mm, double max_mm) {
+  if (!(max_mm > min_mm)) {
+    max_mm = min_mm + 1e-3;
+  }
+  color_range_ = {min_mm, max_mm};
+  applyColoring();
+}
+
+void SurfaceScene::autoColorRange() {
+  const HeightRange q = ComputeHeightQuantiles(map_, 0.01, 0.99);
+  if (q.valid) {
+    setColorRange(q.min_mm, q.max_mm);
+  }
+}
+
+void SurfaceScene::setColorBarVisible(bool visible) {
+  color_bar_visible_ = visible;
+  applyColoring();
+}
+
+void SurfaceScene::setAxesVisible(bool visible) {
+  axes_visible_ = visible;
+  applyColoring();
+}
+
+void SurfaceScene::setExaggeration(double factor) {
+  exaggeration_ = std::clamp(factor, 0.01, 1000.0);
+  updateWorldBounds();
+  updatePillHighlight();
+}
+
+void SurfaceScene::updateWorldBounds() {
+  vtkActor* all[] = {still_actor_, interactive_actor_, ridges_, valleys_, pills_, boundary_,
+                     hovered_pill_outline_, cross_section_, leveling_, reference_plane_};
+  for (vtkActor* actor : all) {
+    actor->SetScale(1.0, 1.0, exaggeration_);
+  }
+  if (!hasSurface()) {
+    return;
+  }
+  const double u0 = map_.origin_mm.x, u1 = map_.PlanePoint(map_.cols() - 1, 0).x;
+  const double v0 = map_.origin_mm.y, v1 = map_.PlanePoint(0, map_.rows() - 1).y;
+  double z0 = range_.min_mm * exaggeration_, z1 = range_.max_mm * exaggeration_;
+  if (z1 - z0 < 1e-6) {
+    z1 = z0 + 1e-3;
+  }
+  axes_->SetBounds(u0, u1, -v1, -v0, z0, z1);
+  axes_->SetXAxisRange(u0, u1);
+  // World y = -v: label the axis with v, which runs down the photo.
+  axes_->SetYAxisRange(v1, v0);
+  axes_->SetZAxisRange(range_.min_mm, std::max(range_.max_mm, range_.min_mm + 1e-3));
+  axes_->SetYTitle("y (mm)");
+}
+
+void SurfaceScene::setInteractive(bool interactive) {
+  interactive_ = interactive;
+  const bool has = hasSurface();
+  still_actor_->SetVisibility(has && !interactive_);
+  interactive_actor_->SetVisibility(has && interactive_);
+}
+
+double SurfaceScene::overlayLift() const {
+  // Enough to clear the surface's facets at the still stride, small against the relief.
+  const double relief = std::max(range_.max_mm - range_.min_mm, 0.05);
+  return 0.01 * relief + 0.002 * still_stride_ * map_.spacing_mm * 10.0;
+}
+
+vtkActor* SurfaceScene::overlayActor(OverlayKind kind) const {
+  switch (kind) {
+    case OverlayKind::kRidges: return ridges_;
+    case OverlayKind::kValleys: return valleys_;
+    case OverlayKind::kPills: return pills_;
+    case OverlayKind::kReferencePlane: return reference_plane_;
+    case OverlayKind::kLeveling: return leveling_;
+    case OverlayKind::kBoundary: return boundary_;
+  }
+  return nullptr;
+}
+
+void SurfaceScene::setOverlays(const SurfaceOverlays& overlays) {
+  overlays_ = overlays;
+  hovered_pill_ = -1;
+  rebuildOverlays();
+}
+
+void SurfaceScene::rebuildOverlays() {
+  if (!hasSurface()) {
+    return;
+  }
+  const double lift = overlayLift();
+  std::vector<PixelPolyline> ridges, valleys, pills, boundary;
+  for (const WrinkleLine& line : overlays_.wrinkle_lines) {
+    (line.type == WrinkleLineType::kRidge ? ridges : valleys).push_back({line.points_px, false});
+  }
+  for (const PillOverlay& pill : overlays_.pills) {
+    pills.push_back({pill.outline_px, true});
+  }
+  if (!overlays_.boundary_px.empty()) {
+    boundary.push_back({overlays_.boundary_px, true});
+  }
+  SetActorData(ridges_, BuildDrapedLines(map_, ridges, lift));
+  SetActorData(valleys_, BuildDrapedLines(map_, valleys, lift));
+  SetActorData(pills_, BuildDrapedLines(map_, pills, lift));
+  SetActorData(boundary_, BuildDrapedLines(map_, boundary, lift));
+  if (!overlays_.leveling.empty()) {
+    SetActorData(leveling_, BuildLevelingMesh(map_, overlays_.leveling, 0.0));
+  } else {
+    SetActorData(leveling_, vtkSmartPointer<vtkPolyData>::New());
+  }
+  if (overlays_.reference_plane) {
+    const ReferencePlane& plane = *overlays_.reference_plane;
+    SetActorData(reference_plane_,
+                 plane.above_leveling && !overlays_.leveling.empty()
+                     ? BuildLevelingMesh(map_, overlays_.leveling, plane.height_mm)
+                     : BuildFlatPlane(map_, plane.height_mm));
+  } else {
+    SetActorData(reference_plane_, vtkSmartPointer<vtkPolyData>::New());
+  }
+  for (OverlayKind kind : {OverlayKind::kRidges, OverlayKind::kValleys, OverlayKind::kPills,
+                           OverlayKind::kReferencePlane, OverlayKind::kLeveling,
+                           OverlayKind::kBoundary}) {
+    vtkActor* actor = overlayActor(kind);
+    actor->SetVisibility(overlay_visible_[static_cast<size_t>(kind)] && HasGeometry(actor));
+  }
+  updatePillHighlight();
+}
+
+void SurfaceScene::setOverlayVisible(OverlayKind kind, bool visible) {
+  overlay_visible_[static_cast<size_t>(kind)] = visible;
+  vtkActor* actor = overlayActor(kind);
+  actor->SetVisibility(visible && HasGeometry(actor));
+  if (kind == OverlayKind::kPills) {
+    updatePillHighlight();
+  }
+}
+
+bool SurfaceScene::overlayVisible(OverlayKind kind) const {
+  return overlay_visible_[static_cast<size_t>(kind)];
+}
+
+void SurfaceScene::setHoveredPill(int index) {
+  hovered_pill_ = (index >= 0 && index < static_cast<int>(overlays_.pills.size())) ? index : -1;
+  updatePillHighlight();
+}
+
+void SurfaceScene::updatePillHighlight() {
+  const bool show = hovered_pill_ >= 0 && hasSurface() && overlayVisible(OverlayKind::kPills);
+  hovered_pill_outline_->SetVisibility(show);
+  pill_label_->SetVisibility(show);
+  if (!show) {
+    return;
+  }
+  const PillOverlay& pill = overlays_.pills[static_cast<size_t>(hovered_pill_)];
+  const double lift = overlayLift();
+  SetActorData(hovered_pill_outline_, BuildDrapedLines(map_, {{pill.outline_px, true}}, 2 * lift));
+  double h = SampleHeight(map_, pill.centre_px.x, pill.centre_px.y);
+  if (!std::isfinite(h)) {
+    h = range_.max_mm;
+  }
+  const double above = 0.15 * std::max(range_.max_mm - range_.min_mm, 0.1);
+  pill_label_->SetPosition(WorldX(map_, pill.centre_px.x), WorldY(map_, pill.centre_px.y),
+                           (h + above) * exaggeration_);
+  char text[64];
+  std::snprintf(text, sizeof text, "pill %d: %.2f mm", pill.id, pill.height_mm);
+  pill_label_->SetInput(text);
+}
+
+void SurfaceScene::setCrossSection(const cv::Point2d& start_uv_mm, const cv::Point2d& end_uv_mm) {
+  if (!hasSurface()) {
+    return;
+  }
+  auto to_pixel = [this](const cv::Point2d& uv) {
+    return cv::Point2f(static_cast<float>((uv.x - map_.origin_mm.x) / map_.spacing_mm),
+                       static_cast<float>((uv.y - map_.origin_mm.y) / map_.spacing_mm));
+  };
+  SetActorData(cross_section_, BuildDrapedLines(map_, {{{to_pixel(start_uv_mm), to_pixel(end_uv_mm)}, false}},
+                                                2 * overlayLift()));
+  cross_section_->VisibilityOn();
+}
+
+void SurfaceScene::clearCrossSection() { cross_section_->VisibilityOff(); }
+
+void SurfaceScene::applyPreset(CameraPreset preset) {
+  if (!hasSurface()) {
+    return;
+  }
+  double bounds[6];
+  axes_->GetBounds(bounds);
+  const double centre[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+                            0.5 * (bounds[4] + bounds[5])};
+  double direction[3] = {0.0, 0.0, 1.0};
+  double up[3] = {0.0, 1.0, 0.0};
+  switch (preset) {
+    case CameraPreset::kTop:
+      break;
+    case CameraPreset::kOblique: {
+      const double elevation = 45.0 * kPi / 180.0, azimuth = 25.0 * kPi / 180.0;
+      direction[0] = std::cos(elevation) * std::sin(azimuth);
+      direction[1] = -std::cos(elevation) * std::cos(azimuth);
+      direction[2] = std::sin(elevation);
+      up[0] = 0.0, up[1] = 0.0, up[2] = 1.0;
+      break;
+    }
+    case CameraPreset::kSide:
+      direction[0] = 0.0, direction[1] = -1.0, direction[2] = 0.0;
+      up[0] = 0.0, up[1] = 0.0, up[2] = 1.0;
+      break;
+  }
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + direction[0], centre[1] + direction[1], centre[2] + direction[2]);
+  camera->SetViewUp(up);
+  camera->OrthogonalizeViewUp();
+  renderer_->ResetCamera(bounds);
+  renderer_->ResetCameraClippingRange();
+}
+
+void SurfaceScene::setOrthographic(bool orthographic) {
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  if (static_cast<bool>(camera->GetParallelProjection()) == orthographic) {
+    return;
+  }
+  camera->SetParallelProjection(orthographic);
+  if (orthographic) {
+    // Keep the focal plane's apparent size: the perspective frustum's half height there.
+    const double distance = camera->GetDistance();
+    camera->SetParallelScale(distance * std::tan(0.5 * camera->GetViewAngle() * kPi / 180.0));
+  }
+  renderer_->ResetCameraClippingRange();
+}
+
+bool SurfaceScene::orthographic() const {
+  return renderer_->GetActiveCamera()->GetParallelProjection() != 0;
+}
+
+std::optional<SurfacePoint> SurfaceScene::pick(double display_x, double display_y) const {
+  if (!hasSurface()) {
+    return std::nullopt;
+  }
+  double world[2][4];
+  for (int end = 0; end < 2; ++end) {
+    renderer_->SetDisplayPoint(display_x, display_y, end == 0 ? 0.0 : 1.0);
+    renderer_->DisplayToWorld();
+    renderer_->GetWorldPoint(world[end]);
+    if (world[end][3] != 0.0) {
+      for (int k = 0; k < 3; ++k) {
+        world[end][k] /= world[end][3];
+      }
+    }
+  }
+  // World (x, y, z) -> plane (u, v, h): v = -y, h = z / exaggeration.
+  const cv::Vec3d near_uvh(world[0][0], -world[0][1], world[0][2] / exaggeration_);
+  const cv::Vec3d far_uvh(world[1][0], -world[1][1], world[1][2] / exaggeration_);
+  return IntersectRay(map_, range_, near_uvh, far_uvh - near_uvh);
+}
+
+cv::Point2d SurfaceScene::toDisplay(const cv::Vec3d& uvh) const {
+  renderer_->SetWorldPoint(uvh[0], -uvh[1], uvh[2] * exaggeration_, 1.0);
+  renderer_->WorldToDisplay();
+  double display[3];
+  renderer_->GetDisplayPoint(display);
+  return {display[0], display[1]};
+}
+
+MeshFormat SurfaceScene::FormatForPath(const std::string& path) {
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  auto ends_with = [&lower](const char* suffix) {
+    const std::string s(suffix);
+    return lower.size() >= s.size() && lower.compare(lower.size() - s.size(), s.size(), s) == 0;
+  };
+  if (ends_with(".ply")) return MeshFormat::kPly;
+  if (ends_with(".stl")) return MeshFormat::kStl;
+  if (ends_with(".obj")) return MeshFormat::kObj;
+  ThrowUsage("3D viewer export: '" + path + "' must end in .ply, .stl or .obj");
+}
+
+void SurfaceScene::exportMesh(const std::string& path, MeshFormat format) const {
+  if (!hasSurface()) {
+    ThrowUsage("3D viewer export: no surface is loaded");
+  }
+  vtkSmartPointer<vtkPolyData> mesh = BuildSurfaceMesh(map_, 1, format == MeshFormat::kObj);
+  if (format == MeshFormat::kPly) {
+    auto writer = vtkSmartPointer<vtkPLYWriter>::New();
+    writer->SetInputData(mesh);
+    writer->SetFileTypeToBinary();
+    // Vertex colours as on screen (height colour map and range).
+    writer->SetArrayName("height_mm");
+    writer->SetLookupTable(lookup_table_);
+    writer->SetColorModeToDefault();
+    writer->WriteToOutputStringOn();
+    if (writer->Write() != 1) {
+      ThrowBadInput("3D viewer export: VTK could not encode the PLY for '" + path + "'");
+    }
+    WriteFileAtomically(path, writer->GetOutputString());
+    return;
+  }
+  // STL and OBJ writers only write files: write into a private directory, then publish the
+  // bytes atomically under the requested name.
+  QTemporaryDir scratch;
+  if (!scratch.isValid()) {
+    ThrowBadInput("3D viewer export: no temporary directory for '" + path + "' (" +
+                  scratch.errorString().toStdString() + ")");
+  }
+  const std::string temporary = scratch.filePath("mesh").toStdString();
+  int ok = 0;
+  if (format == MeshFormat::kStl) {
+    auto writer = vtkSmartPointer<vtkSTLWriter>::New();
+    writer->SetInputData(mesh);
+    writer->SetFileTypeToBinary();
+    writer->SetFileName(temporary.c_str());
+    ok = writer->Write();
+  } else {
+    auto writer = vtkSmartPointer<vtkOBJWriter>::New();
+    writer->SetInputData(mesh);
+    writer->SetFileName(temporary.c_str());
+    ok = writer->Write();
+  }
+  if (ok != 1) {
+    ThrowBadInput("3D viewer export: VTK could not write the mesh for '" + path +
+                  "' (temporary disk space?)");
+  }
+  WriteFileAtomically(path, ReadFileBytes(temporary));
+}
+
+}  // namespace fabricqa::ui
