@@ -1,0 +1,193 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/json.h"
+#include "core/report/csv_report.h"
+#include "core/report/pdf_report.h"
+#include "core/report/result_fields.h"
+#include "core/store/results_store.h"
+
+namespace fabricqa {
+namespace fs = std::filesystem;
+namespace {
+
+std::string RunCommand(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string out;
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe.get())) out.append(buffer, n);
+  return out;
+}
+
+fs::path Dir() {
+  const fs::path dir = fs::temp_directory_path() / "fqa_report_tests";
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A graded specimen as the pipeline stores it, with report images on disk.
+std::vector<ResultRow> MakeRows(ResultsStore& store, int count) {
+  cv::Mat photo(300, 450, CV_8UC3);
+  cv::randu(photo, 60, 200);
+  cv::imwrite((Dir() / "photo.jpg").string(), photo);
+  cv::Mat range(300, 450, CV_8UC3);
+  for (int r = 0; r < range.rows; ++r) range.row(r).setTo(cv::Scalar(r % 255, 100, 255 - r % 255));
+  cv::imwrite((Dir() / "range.png").string(), range);
+  for (int i = 0; i < count; ++i) {
+    SpecimenRecord s;
+    s.code = "SP-" + std::to_string(i + 1);
+    s.lot = "LOT-7";
+    s.description = "white plain-weave cotton, \"easy care\"";
+    s.fibre_content = "100 % cotton";
+    s.test_method = "AATCC TM124";
+    s.cycles = "5 home launderings";
+    s.operator_name = "Jürgen";
+    CaptureRecord c;
+    c.specimen_id = store.AddSpecimen(s);
+    c.left_path = "/x/l.png";
+    c.right_path = "/x/r.png";
+    c.left_sha256 = std::string(64, 'c');
+    c.right_sha256 = std::string(64, 'd');
+    c.calibration_id = "";
+    MeasurementRecord m;
+    m.capture_id = store.AddCapture(c);
+    m.software_version = "0.1.0 (test)";
+    m.valid_fraction = 0.991;
+    Json result = Json::MakeObject();
+    result["wrinkle"]["amplitude_mm"] = 0.64 + 0.1 * i;
+    result["wrinkle"]["sharpness"] = 0.509;
+    result["wrinkle"]["density_mm_per_cm2"] = 0.16;
+    result["pilling"]["Rq_mm"] = 0.052;
+    result["pilling"]["Sk"] = 1.2;
+    result["pilling"]["tp"] = 0.031;
+    result["pilling"]["Np"] = 17;
+    result["pilling"]["Sa_mm2"] = 55.5;
+    result["pilling"]["Ha_mm"] = 0.41;
+    result["specimen_area_cm2"] = 420.0;
+    result["artifacts"]["photo"] = (Dir() / "photo.jpg").string();
+    result["artifacts"]["range_map"] = (Dir() / "range.png").string();
+    result["histograms"]["wrinkle_amplitude_mm"]["edges"] = std::vector<double>{0, 0.5, 1, 1.5};
+    result["histograms"]["wrinkle_amplitude_mm"]["counts"] = std::vector<double>{3, 9, 2};
+    result["observer_ratings"]["AATCC TM124"] = std::vector<double>{3.5, 3.5, 3};
+    m.result_json = result.Dump();
+    m.grades = {{0, "AATCC TM124", 3.5 - 0.5 * i, 3.45 - 0.5 * i, "smoothness_tm124_v1"},
+                {0, "ASTM D3512", 4, {}, "pilling_astm_v1"}};
+    store.AddMeasurement(m);
+  }
+  auto rows = store.Query({});
+  store.OverrideGrade(rows[0].measurement.grades[0].id, 3.0, "supervisor", "edge curl seen under the lamp");
+  return store.Query({});
+}
+
+}  // namespace
+
+TEST(Reports, SpecimenPdfHasTheRequiredFieldsAndNonBlankPages) {
+  if (RunCommand("command -v pdftotext").empty()) GTEST_SKIP() << "poppler-utils missing";
+  const std::string db = (Dir() / "report.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(db + s);
+  auto store = ResultsStore::Open(db);
+  const auto rows = MakeRows(*store, 3);
+  ReportOptions options;
+  options.lab_name = "Acme Textile Lab";
+  options.report_number = "R-2026-0042";
+  const std::string pdf = (Dir() / "specimen.pdf").string();
+  WriteSpecimenReport(pdf, rows, ReportCalibration{"calib-7", "2026-11-30T10:00:00Z", 0.21}, options);
+  const std::string text = RunCommand("pdftotext -layout '" + pdf + "' -");
+  for (const char* required :
+       {"Acme Textile Lab", "R-2026-0042", "AATCC TM124", "SP-1", "LOT-7", "100 % cotton", "5 home launderings",
+        "Jürgen", "conditioned", "edge curl seen under the lamp", "3.5, 3.5, 3", "calib-7", "0.210 px",
+        "FabricQA", "smoothness_tm124_v1", "Tested by", "Test grade", "Wrinkle amplitude", "0.640 mm"}) {
+    EXPECT_NE(text.find(required), std::string::npos) << "missing '" << required << "' in\n" << text;
+  }
+  // Triplicate: grades 3.0 (override), 3.0, 2.5 -> average 2.83 -> reported 3.
+  EXPECT_NE(text.find("2.83"), std::string::npos) << text;
+  const std::string pages = (Dir() / "page").string();
+  RunCommand("pdftoppm -r 30 -png '" + pdf + "' '" + pages + "'");
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(Dir())) {
+    if (entry.path().filename().string().rfind("page", 0) != 0) continue;
+    const cv::Mat page = cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(page.empty());
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(page, mean, stddev);
+    EXPECT_GT(stddev[0], 5.0) << entry.path() << " looks blank";
+    ++checked;
+    fs::remove(entry.path());
+  }
+  EXPECT_GE(checked, 1);
+  for (const char* paper : {"Letter"}) {
+    options.paper = paper;
+    WriteSpecimenReport(pdf, {rows[0]}, std::nullopt, options);
+    EXPECT_NE(RunCommand("pdfinfo '" + pdf + "'").find("612 x 792"), std::string::npos);
+  }
+}
+
+TEST(Reports, CsvParsesBackToTheStoredValues) {
+  const std::string db = (Dir() / "csv.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(db + s);
+  auto store = ResultsStore::Open(db);
+  const auto rows = MakeRows(*store, 2);
+  const std::string path = (Dir() / "results.csv").string();
+  WriteResultsCsv(path, rows);
+  const auto table = ParseCsv(ReadFileBytes(path));
+  ASSERT_EQ(table.size(), 3u);
+  const auto& header = table[0];
+  ASSERT_EQ(header.size(), ResultCsvColumns().size());
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  EXPECT_EQ(table[1][column("specimen_id")], "SP-1");
+  EXPECT_EQ(table[1][column("description")], "white plain-weave cotton, \"easy care\"");
+  EXPECT_EQ(table[1][column("operator")], "Jürgen");
+  EXPECT_DOUBLE_EQ(std::stod(table[2][column("wrinkle_amplitude_mm")]), 0.74);
+  EXPECT_EQ(table[1][column("smoothness_grade_measured")], "3.5");
+  EXPECT_EQ(table[1][column("smoothness_grade")], "3.0");
+  EXPECT_EQ(table[1][column("override_reason")], "edge curl seen under the lamp");
+  EXPECT_EQ(table[2][column("override_reason")], "");
+  EXPECT_DOUBLE_EQ(std::stod(table[1][column("pilling_Np")]), 17);
+  EXPECT_EQ(table[1][column("left_sha256")], std::string(64, 'c'));
+}
+
+TEST(Reports, EmptySelectionIsAClearError) {
+  try {
+    WriteSummaryReport((Dir() / "empty.pdf").string(), {}, "lot X from 2030-01-01", ReportOptions{});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("lot X from 2030-01-01"), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(Dir() / "empty.pdf"));
+}
+
+TEST(Reports, SummaryListsEverySpecimenAndLotMeans) {
+  if (RunCommand("command -v pdftotext").empty()) GTEST_SKIP() << "poppler-utils missing";
+  const std::string db = (Dir() / "summary.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(db + s);
+  auto store = ResultsStore::Open(db);
+  const auto rows = MakeRows(*store, 3);
+  const std::string pdf = (Dir() / "summary.pdf").string();
+  WriteSummaryReport(pdf, rows, "lot LOT-7", ReportOptions{});
+  const std::string text = RunCommand("pdftotext -layout '" + pdf + "' -");
+  for (const char* required : {"Summary Report", "SP-1", "SP-2", "SP-3", "LOT-7", "2.83 -> 3", "Grade distribution"}) {
+    EXPECT_NE(text.find(required), std::string::npos) << required << "\n" << text;
+  }
+}
+
+TEST(Reports, HalfGradeRounding) {
+  EXPECT_DOUBLE_EQ(RoundToHalfGrade(2.83), 3.0);
+  EXPECT_DOUBLE_EQ(RoundToHalfGrade(3.2), 3.0);
+  EXPECT_DOUBLE_EQ(RoundToHalfGrade(3.25), 3.5);
+  EXPECT_DOUBLE_EQ(RoundToHalfGrade(4.74), 4.5);
+}
+
+}  // namespace fabricqa
