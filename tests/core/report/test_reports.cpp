@@ -191,3 +191,17 @@ TEST(Reports, HalfGradeRounding) {
 }
 
 }  // namespace fabricqa
+
+namespace fabricqa {
+
+TEST(Reports, EveryCsvColumnIsDocumented) {
+  const std::string doc = ReadFileBytes(std::string(FABRICQA_SOURCE_DIR) + "/docs/csv.md");
+  int index = 1;
+  for (const CsvColumn& c : ResultCsvColumns()) {
+    EXPECT_NE(doc.find("| " + std::to_string(index) + " | `" + c.name + "` |"), std::string::npos)
+        << "docs/csv.md does not document column " << index << " '" << c.name << "'";
+    ++index;
+  }
+}
+
+}  // namespace fabricqa
