@@ -1,0 +1,91 @@
+// `fabricqa-cli report`: the manager's export, headless. PDF summary (or one specimen's / one
+// test's report) plus the CSV of the same selection.
+#include "app/cli/cli_command.h"
+#include "core/common/error.h"
+#include "core/report/csv_report.h"
+#include "core/report/pdf_report.h"
+#include "core/store/results_store.h"
+
+namespace fabricqa::cli {
+namespace {
+
+int RunReport(CliArgs& args) {
+  ResultQuery query;
+  const std::string db_path = args.Optional("db", ResultsStore::DefaultPath());
+  query.from_date = args.Optional("from", "");
+  query.to_date = args.Optional("to", "");
+  query.lot = args.Optional("lot", "");
+  query.test_method = args.Optional("method", "");
+  query.specimen_code = args.Optional("specimen", "");
+  const std::string test_code = args.Optional("test", "");
+  const std::string pdf = args.Optional("pdf", "");
+  const std::string csv = args.Optional("csv", "");
+  ReportOptions options;
+  OptionSet set("report");
+  options.Describe(set);
+  args.Bind(set);
+  args.RejectUnknown();
+  options.Check();
+  for (const std::string* date : {&query.from_date, &query.to_date}) {
+    if (!date->empty() && (date->size() < 10 || (*date)[4] != '-' || (*date)[7] != '-')) {
+      ThrowUsage("dates are ISO 8601 (YYYY-MM-DD), got '" + *date + "'");
+    }
+  }
+  if (pdf.empty() && csv.empty()) ThrowUsage("'report' needs --pdf P.pdf and/or --csv C.csv");
+
+  auto store = ResultsStore::Open(db_path, SqliteDb::Mode::kReadOnly);
+  std::vector<ResultRow> rows;
+  std::string selection;
+  if (!test_code.empty()) {
+    const auto test = store->GetTest(test_code);
+    if (!test) ThrowBadInput("test '" + test_code + "' is not in '" + db_path + "'");
+    for (std::int64_t id : test->specimen_ids) {
+      ResultQuery one;
+      one.specimen_code = store->GetSpecimen(id)->code;
+      for (auto& r : store->Query(one)) rows.push_back(std::move(r));
+    }
+    selection = "test " + test_code;
+  } else {
+    rows = store->Query(query);
+    selection = query.specimen_code.empty() ? "" : "specimen " + query.specimen_code + " ";
+    if (!query.lot.empty()) selection += "lot " + query.lot + " ";
+    if (!query.test_method.empty()) selection += query.test_method + " ";
+    selection += "from " + (query.from_date.empty() ? std::string("the beginning") : query.from_date) + " to " +
+                 (query.to_date.empty() ? std::string("today") : query.to_date);
+  }
+  if (rows.empty()) ThrowBadInput("no graded specimens match " + selection + " in '" + db_path + "'");
+
+  Json summary = Json::MakeObject();
+  summary["selection"] = selection;
+  summary["specimens"] = static_cast<int>(rows.size());
+  if (!pdf.empty()) {
+    if (!test_code.empty() || !query.specimen_code.empty()) {
+      std::optional<ReportCalibration> calibration;
+      if (const auto c = store->GetCalibration(rows.front().capture.calibration_id)) {
+        calibration = ReportCalibration{c->id, c->created_utc, c->rms_px};
+      }
+      WriteSpecimenReport(pdf, rows, calibration, options);
+    } else {
+      WriteSummaryReport(pdf, rows, selection, options);
+    }
+    summary["pdf"] = pdf;
+  }
+  if (!csv.empty()) {
+    WriteResultsCsv(csv, rows);
+    summary["csv"] = csv;
+  }
+  PrintSummary(summary);
+  return 0;
+}
+
+}  // namespace
+
+FABRICQA_CLI_COMMAND("report", "PDF / CSV reports from stored results",
+                     "--db DB [--from YYYY-MM-DD] [--to YYYY-MM-DD] [--lot L] [--method M] [--specimen ID | --test ID]\n"
+                     "       --pdf P.pdf --csv C.csv [--lab-name NAME] [--paper A4|Letter] ...\n\n"
+                     "Without --specimen/--test: a summary report of every graded specimen in the selection.\n"
+                     "With --specimen ID: that specimen's test report; with --test ID: the triplicate's report.\n"
+                     "The CSV columns are documented in docs/csv.md. An empty selection is bad input (exit 3).",
+                     RunReport);
+
+}  // namespace fabricqa::cli
