@@ -1,0 +1,163 @@
+#include "core/pipeline/reconstruct.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/error.h"
+#include "core/common/log.h"
+#include "core/common/pfm.h"
+#include "core/common/stopwatch.h"
+#include "core/stereo/matcher.h"
+#include "core/surface/ply_writer.h"
+#include "core/surface/triangulation.h"
+
+namespace fabricqa {
+
+void ReconstructOptions::Check() const {
+  match.Check();
+  plane.Check();
+  height.Check();
+  CheckOption(min_depth_mm > 10 && min_depth_mm < max_depth_mm, "min_depth_mm", "above 10 and below max_depth_mm");
+  CheckOption(max_depth_mm < 100000, "max_depth_mm", "below 100 m");
+  CheckOption(rectify_alpha >= -1 && rectify_alpha <= 1, "rectify_alpha", "-1 (automatic) or in [0, 1]");
+  CheckOption(mesh_step >= 1 && mesh_step <= 64, "mesh_step", "in [1, 64]");
+}
+
+void ReconstructOptions::Describe(OptionSet& set) {
+  match.Describe(set);
+  plane.Describe(set);
+  height.Describe(set);
+  set.Add("min_depth_mm", &min_depth_mm, "nearest surface searched, from the left camera (mm)", 10, 100000);
+  set.Add("max_depth_mm", &max_depth_mm, "farthest surface searched, from the left camera (mm)", 10, 100000);
+  set.Add("rectify_alpha", &rectify_alpha, "rectification free scaling (0 = valid pixels only)", -1, 1);
+  set.Add("mesh_step", &mesh_step, "surface.ply keeps every n-th height-map cell", 1, 64);
+}
+
+std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_depth_mm, double max_depth_mm) {
+  // Q maps (x, y, d, 1) to (X, Y, Z, W) with Z = Q(2,3) and W = Q(3,2) d + Q(3,3): Z/W = depth.
+  const auto disparity = [&](double depth) { return (Q(2, 3) / depth - Q(3, 3)) / Q(3, 2); };
+  const double a = disparity(min_depth_mm), b = disparity(max_depth_mm);
+  return {static_cast<int>(std::floor(std::min(a, b))), static_cast<int>(std::ceil(std::max(a, b)))};
+}
+
+namespace {
+
+cv::Mat ToEightBit(const cv::Mat& image, const std::string& which) {
+  if (image.empty()) ThrowBadInput("the " + which + " image is empty");
+  if (image.depth() == CV_8U) return image;
+  if (image.depth() == CV_16U) {
+    cv::Mat out;
+    image.convertTo(out, CV_8U, 1.0 / 257);
+    return out;
+  }
+  ThrowBadInput("the " + which + " image must be 8- or 16-bit");
+}
+
+RectifiedGeometry GeometryOf(const Rectification& r, const StereoCalibration& c) {
+  RectifiedGeometry g;
+  g.original_size = r.image_size;
+  g.rectified_size = r.image_size;
+  g.K1 = c.K1;
+  g.D1 = cv::Mat(c.D1).clone();
+  g.R1 = r.R1;
+  g.P1 = r.P1;
+  g.Q = r.Q;
+  return g;
+}
+
+}  // namespace
+
+Reconstruction Reconstruct(const cv::Mat& left_in, const cv::Mat& right_in, const StereoCalibration& calibration_in,
+                           const ReconstructOptions& options, const StageProgress& progress,
+                           const CancellationToken* cancel) {
+  options.Check();
+  const auto report = [&](double f, const std::string& stage) {
+    if (cancel && cancel->cancelled()) throw JobCancelled();
+    if (progress) progress(f, stage);
+  };
+  const cv::Mat left = ToEightBit(left_in, "left"), right = ToEightBit(right_in, "right");
+  if (left.size() != right.size()) {
+    ThrowBadInput("the left image is " + std::to_string(left.cols) + " x " + std::to_string(left.rows) +
+                  " but the right image is " + std::to_string(right.cols) + " x " + std::to_string(right.rows) +
+                  "; both must come from the calibrated rig at the same size");
+  }
+  const StereoCalibration calibration = calibration_in.ForImageSize(left.size());
+
+  Reconstruction rec;
+  Stopwatch watch;
+  report(0.0, "rectify");
+  rec.rectification = ComputeRectification(calibration, left.size(), options.rectify_alpha);
+  cv::Mat right_rectified;
+  rec.rectification.RectifyPair(left, right, rec.left_rectified, right_rectified);
+  rec.timings_ms.emplace_back("rectify", watch.ElapsedMs());
+
+  watch.Restart();
+  const auto [dmin, dmax] = DisparityRangeForDepths(rec.rectification.Q, options.min_depth_mm, options.max_depth_mm);
+  rec.min_disparity = dmin;
+  rec.max_disparity = dmax;
+  if (dmax <= 0) {
+    ThrowBadInput("with this calibration every surface between " + std::to_string(int(options.min_depth_mm)) +
+                  " and " + std::to_string(int(options.max_depth_mm)) +
+                  " mm has a negative disparity: the left and right images (or cameras) are swapped");
+  }
+  const stereo::MatchResult match = stereo::Match(
+      rec.left_rectified, right_rectified, dmin, dmax, options.match,
+      [&](double f, const std::string& stage) { report(0.05 + 0.75 * f, "match: " + stage); }, cancel);
+  rec.disparity = match.disparity;
+  rec.confidence = match.confidence;
+  rec.valid_fraction = match.valid_fraction;
+  for (const auto& [stage, ms] : match.timings_ms) rec.timings_ms.emplace_back("match." + stage, ms);
+  rec.timings_ms.emplace_back("match", watch.ElapsedMs());
+
+  watch.Restart();
+  report(0.8, "surface");
+  const RectifiedGeometry geometry = GeometryOf(rec.rectification, calibration);
+  const cv::Mat points_rectified = TriangulateRectified(rec.disparity, geometry);
+  rec.xyz_left = XyzAtOriginalLeftGrid(rec.disparity, geometry, OriginalToRectifiedMap(geometry));
+  rec.plane = FitBasePlane(points_rectified, options.plane);
+  double depth = 0;
+  {
+    const cv::Vec3d foot = -rec.plane.offset * rec.plane.normal;
+    depth = cv::norm(foot);
+  }
+  const double spacing = options.height.spacing_mm > 0
+                             ? options.height.spacing_mm
+                             : DefaultSpacingMm(rec.rectification.focal_px(), depth);
+  rec.height = ResampleHeightMap(points_rectified, rec.plane, spacing, options.height);
+  rec.timings_ms.emplace_back("surface", watch.ElapsedMs());
+  report(1.0, "surface");
+  return rec;
+}
+
+void WriteReconstruction(const std::string& dir, const Reconstruction& rec, int mesh_step) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) ThrowBadInput("cannot create output folder '" + dir + "': " + ec.message());
+  WritePfm((fs::path(dir) / "xyz_left.pfm").string(), rec.xyz_left);
+  WritePfm((fs::path(dir) / "disparity.pfm").string(), rec.disparity);
+  WriteHeightMap((fs::path(dir) / "height.pfm").string(), (fs::path(dir) / "height.json").string(), rec.height);
+  WriteHeightMapPly((fs::path(dir) / "surface.ply").string(), rec.height, mesh_step);
+}
+
+Json ReconstructionSummary(const Reconstruction& rec) {
+  Json j = Json::MakeObject();
+  j["valid_fraction"] = rec.valid_fraction;
+  j["height_valid_fraction"] = rec.height.valid_fraction();
+  j["plane"]["normal"] = std::vector<double>{rec.plane.normal[0], rec.plane.normal[1], rec.plane.normal[2]};
+  j["plane"]["offset"] = rec.plane.offset;
+  j["plane"]["rms_mm"] = rec.plane.rms_mm;
+  j["plane"]["inlier_fraction"] = rec.plane.inlier_fraction;
+  j["image_size"] = std::vector<int>{rec.xyz_left.cols, rec.xyz_left.rows};
+  j["disparity_range"] = std::vector<int>{rec.min_disparity, rec.max_disparity};
+  j["height_map"]["size"] = std::vector<int>{rec.height.cols(), rec.height.rows()};
+  j["height_map"]["spacing_mm"] = rec.height.spacing_mm;
+  Json& timings = j["timings_ms"];
+  timings = Json::MakeObject();
+  for (const auto& [stage, ms] : rec.timings_ms) timings[stage] = ms;
+  return j;
+}
+
+}  // namespace fabricqa

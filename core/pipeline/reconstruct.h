@@ -1,0 +1,69 @@
+#pragma once
+// From a raw (unrectified) pair and its calibration to the metric surface: rectify, match,
+// triangulate onto the original left grid, fit the base plane, resample the height map.
+// Every stage is timed; the same function runs in the GUI's job queue and in fabricqa-cli.
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/calib/rectification.h"
+#include "core/calib/stereo_calibration.h"
+#include "core/common/json.h"
+#include "core/common/option_set.h"
+#include "core/jobs/job.h"
+#include "core/stereo/match_options.h"
+#include "core/surface/base_plane.h"
+#include "core/surface/height_map.h"
+#include "core/surface/height_resampler.h"
+
+namespace fabricqa {
+
+struct ReconstructOptions {
+  stereo::MatchOptions match;
+  PlaneFitOptions plane;
+  HeightMapOptions height;
+  // The depth range searched (mm from the left camera): it becomes the disparity range through
+  // the rectified geometry. The reference rig works at ~350 mm.
+  double min_depth_mm = 250;
+  double max_depth_mm = 480;
+  double rectify_alpha = 0;  // cv::stereoRectify alpha: 0 keeps only valid pixels
+  int mesh_step = 2;         // surface.ply: every n-th height-map cell
+
+  void Check() const;
+  void Describe(OptionSet& set);
+};
+
+using StageProgress = std::function<void(double fraction, const std::string& stage)>;
+
+struct Reconstruction {
+  Rectification rectification;
+  cv::Mat left_rectified;   // 8-bit, as matched
+  cv::Mat disparity;        // rectified left view, Middlebury convention, +inf invalid
+  cv::Mat confidence;
+  cv::Mat xyz_left;         // CV_32FC3 on the ORIGINAL left grid, left camera frame, NaN unknown
+  Plane plane;
+  HeightMap height;
+  double valid_fraction = 0;    // of the rectified left view's pixels with a disparity
+  int min_disparity = 0, max_disparity = 0;
+  std::vector<std::pair<std::string, double>> timings_ms;
+};
+
+// left / right: 8-bit grey or BGR images as captured, of the calibration's size (or an exact
+// integer down-scale). Throws Error(kBadInput) for size mismatches, Error(kMeasurement) when the
+// surface cannot be reconstructed (no texture, specimen out of view), JobCancelled.
+Reconstruction Reconstruct(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                           const ReconstructOptions& options, const StageProgress& progress = {},
+                           const CancellationToken* cancel = nullptr);
+
+// The disparity range covering [min_depth_mm, max_depth_mm] in a rectified geometry.
+std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_depth_mm, double max_depth_mm);
+
+// xyz_left.pfm, disparity.pfm, height.pfm + height.json, surface.ply into dir (each atomic).
+void WriteReconstruction(const std::string& dir, const Reconstruction& reconstruction, int mesh_step);
+// The CONTRACTS.md summary: valid_fraction, plane {normal, offset}, timings_ms, image_size, ...
+Json ReconstructionSummary(const Reconstruction& reconstruction);
+
+}  // namespace fabricqa
