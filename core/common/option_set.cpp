@@ -20,6 +20,13 @@ std::string FormatNumber(double v) {
   return out.str();
 }
 
+void RequireNewName(const std::vector<OptionInfo>& options, const std::string& name) {
+  for (const auto& o : options) {
+    // Two structs describing the same flag would silently share one command-line value.
+    if (o.name == name) throw Error(ErrorKind::kInternal, "option '" + name + "' is described twice");
+  }
+}
+
 }  // namespace
 
 std::string OptionValueText(const OptionInfo& info) {
@@ -34,18 +41,21 @@ std::string OptionValueText(const OptionInfo& info) {
 
 void OptionSet::Add(const std::string& name, double* value, const std::string& help, double min,
                     double max) {
+  RequireNewName(options_, name);
   OptionInfo info{name, help, OptionInfo::Kind::kDouble, value, min, max, {}, {}};
   info.default_text = OptionValueText(info);
   options_.push_back(std::move(info));
 }
 
 void OptionSet::Add(const std::string& name, int* value, const std::string& help, int min, int max) {
+  RequireNewName(options_, name);
   OptionInfo info{name, help, OptionInfo::Kind::kInt, value, double(min), double(max), {}, {}};
   info.default_text = OptionValueText(info);
   options_.push_back(std::move(info));
 }
 
 void OptionSet::Add(const std::string& name, bool* value, const std::string& help) {
+  RequireNewName(options_, name);
   OptionInfo info{name, help, OptionInfo::Kind::kBool, value, 0, 1, {}, {}};
   info.default_text = OptionValueText(info);
   options_.push_back(std::move(info));
@@ -53,6 +63,7 @@ void OptionSet::Add(const std::string& name, bool* value, const std::string& hel
 
 void OptionSet::Add(const std::string& name, std::string* value, const std::string& help,
                     std::vector<std::string> choices) {
+  RequireNewName(options_, name);
   OptionInfo info{name, help, OptionInfo::Kind::kString, value, 0, 0, std::move(choices), {}};
   info.default_text = OptionValueText(info);
   options_.push_back(std::move(info));

@@ -42,3 +42,14 @@ TEST(OptionSet, ParsesValidatesAndNamesFlags) {
 }
 
 }  // namespace fabricqa
+
+namespace fabricqa {
+
+TEST(OptionSet, DescribingANameTwiceIsABug) {
+  double a = 1, b = 2;
+  OptionSet set;
+  set.Add("spacing_mm", &a, "a", 0, 10);
+  EXPECT_THROW(set.Add("spacing_mm", &b, "b", 0, 10), Error);
+}
+
+}  // namespace fabricqa
