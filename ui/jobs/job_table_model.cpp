@@ -2,6 +2,7 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QLocale>
 
 #include <algorithm>
 
@@ -33,7 +34,7 @@ QString JobTableModel::stateText(JobState state) {
 
 QString JobTableModel::elapsedText(double elapsed_ms) {
   const double seconds = std::max(0.0, elapsed_ms) / 1000.0;
-  if (seconds < 60.0) return tr("%1 s").arg(seconds, 0, 'f', 1);
+  if (seconds < 60.0) return tr("%1 s").arg(QLocale().toString(seconds, 'f', 1));
   const int whole = static_cast<int>(seconds);
   return QStringLiteral("%1:%2").arg(whole / 60).arg(whole % 60, 2, 10, QLatin1Char('0'));
 }

@@ -10,7 +10,7 @@ namespace fabricqa::ui {
 
 struct GeneralSettings {
   QString language;     // "en", "de" or "zh_CN"
-  QString lab_name;     // shown in the title bar and, later, on reports
+  QString lab_name;     // shown in the title bar
   QString data_folder;  // sessions and results; defaults to the XDG data folder
   LogLevel log_level = LogLevel::kInfo;  // stderr and the Log dock's filter
 

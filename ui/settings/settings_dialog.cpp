@@ -157,7 +157,7 @@ void SettingsDialog::retranslateUi() {
   tabs_->setTabText(1, tr("Jobs"));
   language_label_->setText(tr("&Language:"));
   lab_label_->setText(tr("La&b name:"));
-  lab_edit_->setPlaceholderText(tr("shown in the title bar and on reports"));
+  lab_edit_->setPlaceholderText(tr("shown in the title bar"));
   folder_label_->setText(tr("&Data folder:"));
   browse_button_->setText(tr("Browse..."));
   log_label_->setText(tr("Log le&vel:"));

@@ -25,10 +25,11 @@ QString HelpLabel(const std::string& help) {
   return s;
 }
 
-// Enough decimals for a step of 1/100 of the range and to show `value` exactly, at most 6.
+// A resolution of 1/10000 of the range (the arrows step by 1/100), more if `value` needs it to
+// show exactly; between 2 and 6 decimals.
 int DecimalsFor(const OptionInfo& option, double value) {
   const double span = option.max - option.min;
-  int decimals = span > 0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(span / 100.0))), 2, 6) : 2;
+  int decimals = span > 0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(span / 10000.0))), 2, 6) : 2;
   for (; decimals < 6; ++decimals) {
     const double scale = std::pow(10.0, decimals);
     if (std::abs(std::round(value * scale) / scale - value) <= 1e-12 * std::max(1.0, std::abs(value))) break;

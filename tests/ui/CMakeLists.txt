@@ -1,0 +1,6 @@
+# QtTest suites for the GUI shell; each runs offscreen unless QT_QPA_PLATFORM says otherwise.
+fabricqa_add_test(test_ui_jobs SOURCES test_job_adapter.cpp ui_test_main.h DEPS fabricqa::ui QT)
+fabricqa_add_test(test_ui_log SOURCES test_log_dock.cpp ui_test_main.h DEPS fabricqa::ui QT)
+fabricqa_add_test(test_ui_option_form SOURCES test_option_form.cpp ui_test_main.h DEPS fabricqa::ui QT)
+fabricqa_add_test(test_ui_main_window SOURCES test_main_window.cpp ui_test_main.h DEPS fabricqa::ui QT)
+add_subdirectory(viewer)
