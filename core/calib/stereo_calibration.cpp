@@ -97,6 +97,14 @@ void WriteCalibration(const std::string& path, const StereoCalibration& c) {
   fs << "target" << m.target << "model" << m.model << "source" << m.source;
   if (!m.per_view_rms_left.empty()) fs << "per_view_rms_left" << m.per_view_rms_left;
   if (!m.per_view_rms_right.empty()) fs << "per_view_rms_right" << m.per_view_rms_right;
+  if (!m.views.empty()) fs << "views" << m.views;
+  if (m.rectified_vertical_error_px >= 0) fs << "rectified_vertical_error_px" << m.rectified_vertical_error_px;
+  const StoredRectification& r = c.rectification;
+  if (r.valid) {
+    fs << "rectify_alpha" << r.alpha;
+    fs << "R1" << cv::Mat(r.R1) << "R2" << cv::Mat(r.R2) << "P1" << cv::Mat(r.P1) << "P2" << cv::Mat(r.P2);
+    fs << "Q" << cv::Mat(r.Q) << "roi1" << r.roi1 << "roi2" << r.roi2;
+  }
   WriteFileAtomically(path, fs.releaseAndGetString());
 }
 
@@ -132,6 +140,22 @@ StereoCalibration ReadCalibration(const std::string& path) {
     c.meta.source = ReadString(fs, "source");
     if (!fs["per_view_rms_left"].empty()) fs["per_view_rms_left"] >> c.meta.per_view_rms_left;
     if (!fs["per_view_rms_right"].empty()) fs["per_view_rms_right"] >> c.meta.per_view_rms_right;
+    if (!fs["views"].empty()) fs["views"] >> c.meta.views;
+    if (!fs["rectified_vertical_error_px"].empty()) {
+      c.meta.rectified_vertical_error_px = static_cast<double>(fs["rectified_vertical_error_px"]);
+    }
+    if (!fs["R1"].empty() && !fs["P1"].empty() && !fs["R2"].empty() && !fs["P2"].empty() && !fs["Q"].empty()) {
+      StoredRectification& r = c.rectification;
+      r.R1 = ReadMatrix<3, 3>(fs, "R1", path);
+      r.R2 = ReadMatrix<3, 3>(fs, "R2", path);
+      r.P1 = ReadMatrix<3, 4>(fs, "P1", path);
+      r.P2 = ReadMatrix<3, 4>(fs, "P2", path);
+      r.Q = ReadMatrix<4, 4>(fs, "Q", path);
+      if (!fs["roi1"].empty()) fs["roi1"] >> r.roi1;
+      if (!fs["roi2"].empty()) fs["roi2"] >> r.roi2;
+      if (!fs["rectify_alpha"].empty()) r.alpha = static_cast<double>(fs["rectify_alpha"]);
+      r.valid = true;
+    }
   } catch (const cv::Exception& e) {
     ThrowBadInput("calibration '" + path + "' is corrupt: " + e.what());
   }

@@ -17,6 +17,20 @@ struct CalibrationMetadata {
   std::string model;         // distortion model, e.g. "full5" or "k1_fx=fy"
   std::string source;        // "calibrate", "simulated rig", ...
   std::vector<double> per_view_rms_left, per_view_rms_right;
+  std::vector<std::string> views;     // file names of the view pairs used
+  double rectified_vertical_error_px = -1;  // RMS; < 0 when unknown
+};
+
+// stereoRectify's output for image_size, stored with the calibration (keys R1 R2 P1 P2 Q roi1
+// roi2 rectify_alpha) so every consumer rectifies identically. Optional: absent in files from
+// other tools, then recomputed.
+struct StoredRectification {
+  bool valid = false;
+  double alpha = 0;
+  cv::Matx33d R1 = cv::Matx33d::eye(), R2 = cv::Matx33d::eye();
+  cv::Matx34d P1 = cv::Matx34d::zeros(), P2 = cv::Matx34d::zeros();
+  cv::Matx44d Q = cv::Matx44d::zeros();
+  cv::Rect roi1, roi2;
 };
 
 struct StereoCalibration {
@@ -27,6 +41,7 @@ struct StereoCalibration {
   cv::Vec3d T;                          // mm, stereoCalibrate's convention (X_r = R X_l + T)
   double rms = -1;                      // stereo reprojection RMS (px); < 0 when unknown
   CalibrationMetadata meta;
+  StoredRectification rectification;
 
   double baseline_mm() const { return cv::norm(T); }
   // A calibration for image_size, applied to an exact integer down-scale (1/2, 1/3, ...) of it:

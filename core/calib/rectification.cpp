@@ -1,0 +1,132 @@
+#include "core/calib/rectification.h"
+
+#include <list>
+#include <mutex>
+#include <sstream>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/calib/target_detection_internal.h"
+#include "core/common/error.h"
+
+namespace fabricqa {
+
+StoredRectification RectifyMatrices(const StereoCalibration& c, double alpha) {
+  StoredRectification r;
+  cv::Mat R1, R2, P1, P2, Q;
+  cv::stereoRectify(c.K1, c.D1, c.K2, c.D2, c.image_size, c.R, c.T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, alpha,
+                    c.image_size, &r.roi1, &r.roi2);
+  r.R1 = calib_internal::ToMatx<3, 3>(R1);
+  r.R2 = calib_internal::ToMatx<3, 3>(R2);
+  r.P1 = calib_internal::ToMatx<3, 4>(P1);
+  r.P2 = calib_internal::ToMatx<3, 4>(P2);
+  r.Q = calib_internal::ToMatx<4, 4>(Q);
+  r.alpha = alpha;
+  r.valid = true;
+  return r;
+}
+
+namespace {
+
+std::string CacheKey(const StereoCalibration& c, cv::Size size, double alpha) {
+  // The id alone is not trusted: a test or the wizard may edit a calibration in memory.
+  std::ostringstream key;
+  key.precision(17);
+  key << c.meta.id << '|' << size.width << 'x' << size.height << '|' << alpha << '|' << c.image_size.width << 'x'
+      << c.image_size.height;
+  for (const double* m : {c.K1.val, c.K2.val, c.R.val}) for (int i = 0; i < 9; ++i) key << ',' << m[i];
+  for (const double* m : {c.D1.val, c.D2.val}) for (int i = 0; i < 5; ++i) key << ',' << m[i];
+  for (int i = 0; i < 3; ++i) key << ',' << c.T[i];
+  return key.str();
+}
+
+std::mutex g_cache_mutex;
+std::list<std::pair<std::string, Rectification>> g_cache;  // most recent first
+constexpr std::size_t kCacheEntries = 4;                     // a 10-Mpixel pair's maps are ~120 MB
+
+}  // namespace
+
+Rectification ComputeRectification(const StereoCalibration& calibration, cv::Size image_size, double alpha) {
+  const std::string key = CacheKey(calibration, image_size, alpha);
+  {
+    std::lock_guard<std::mutex> lock(g_cache_mutex);
+    for (auto it = g_cache.begin(); it != g_cache.end(); ++it) {
+      if (it->first == key) {
+        g_cache.splice(g_cache.begin(), g_cache, it);
+        return g_cache.front().second;
+      }
+    }
+  }
+  const StereoCalibration c = calibration.ForImageSize(image_size);
+  StoredRectification m;
+  if (calibration.rectification.valid && calibration.image_size == image_size &&
+      calibration.rectification.alpha == alpha) {
+    m = calibration.rectification;
+  } else {
+    m = RectifyMatrices(c, alpha);
+  }
+  Rectification r;
+  r.image_size = image_size;
+  r.alpha = alpha;
+  r.R1 = m.R1, r.R2 = m.R2, r.P1 = m.P1, r.P2 = m.P2, r.Q = m.Q, r.roi1 = m.roi1, r.roi2 = m.roi2;
+  r.K1 = c.K1, r.K2 = c.K2, r.D1 = c.D1, r.D2 = c.D2;
+  cv::initUndistortRectifyMap(c.K1, c.D1, r.R1, r.P1, image_size, CV_16SC2, r.left_map1, r.left_map2);
+  cv::initUndistortRectifyMap(c.K2, c.D2, r.R2, r.P2, image_size, CV_16SC2, r.right_map1, r.right_map2);
+  std::lock_guard<std::mutex> lock(g_cache_mutex);
+  g_cache.emplace_front(key, r);
+  if (g_cache.size() > kCacheEntries) g_cache.pop_back();
+  return r;
+}
+
+void Rectification::RectifyPair(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified,
+                                cv::Mat& right_rectified, int interpolation) const {
+  if (left.size() != image_size || right.size() != image_size) {
+    ThrowBadInput("cannot rectify: images are " + std::to_string(left.cols) + " x " + std::to_string(left.rows) +
+                  " and " + std::to_string(right.cols) + " x " + std::to_string(right.rows) +
+                  " but the rectification is for " + std::to_string(image_size.width) + " x " +
+                  std::to_string(image_size.height));
+  }
+  cv::remap(left, left_rectified, left_map1, left_map2, interpolation, cv::BORDER_CONSTANT);
+  cv::remap(right, right_rectified, right_map1, right_map2, interpolation, cv::BORDER_CONSTANT);
+}
+
+cv::Point2d Rectification::RectifiedLeftToOriginal(const cv::Point2d& p) const {
+  // Rectified pixel -> ray in the rectified frame -> left camera frame (R1^T) -> distort, project.
+  const double f = P1(0, 0), fy = P1(1, 1), cx = P1(0, 2), cy = P1(1, 2);
+  const cv::Vec3d ray_rect((p.x - cx) / f, (p.y - cy) / fy, 1.0);
+  const cv::Vec3d ray = R1.t() * ray_rect;
+  std::vector<cv::Point3d> pts = {{ray[0], ray[1], ray[2]}};
+  std::vector<cv::Point2d> out;
+  cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K1, D1, out);
+  return out[0];
+}
+
+cv::Point2d Rectification::OriginalLeftToRectified(const cv::Point2d& p) const {
+  std::vector<cv::Point2d> in = {p}, out;
+  cv::undistortPoints(in, out, K1, D1, R1, P1);
+  return out[0];
+}
+
+const cv::Mat& Rectification::OriginalLeftToRectifiedMap() const {
+  LazyMap& lazy = *original_to_rectified_;
+  std::call_once(lazy.once, [&] {
+    std::vector<cv::Point2f> pixels;
+    pixels.reserve(image_size.area());
+    for (int y = 0; y < image_size.height; ++y)
+      for (int x = 0; x < image_size.width; ++x) pixels.emplace_back(float(x), float(y));
+    std::vector<cv::Point2f> rectified(pixels.size());
+    // undistortPoints iterates per point; split over the cores.
+    cv::parallel_for_(cv::Range(0, image_size.height), [&](const cv::Range& rows) {
+      const std::size_t a = std::size_t(rows.start) * image_size.width, b = std::size_t(rows.end) * image_size.width;
+      std::vector<cv::Point2f> in(pixels.begin() + a, pixels.begin() + b), out;
+      cv::undistortPoints(in, out, K1, D1, R1, P1,
+                          cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-6));
+      std::copy(out.begin(), out.end(), rectified.begin() + a);
+    });
+    lazy.map = cv::Mat(rectified, true).reshape(2, image_size.height);
+  });
+  return lazy.map;
+}
+
+}  // namespace fabricqa

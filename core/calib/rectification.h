@@ -1,0 +1,60 @@
+#pragma once
+// Rectification of a calibrated pair to the parallel-axis geometry (cv::stereoRectify with
+// CALIB_ZERO_DISPARITY, so x_right = x_left - d with d > 0 for a rig whose right camera is at +x),
+// the remap tables, and the way back from rectified-left pixels to the original left image — the
+// grid every output (xyz_left.pfm, pill positions) is reported on.
+#include <memory>
+#include <mutex>
+
+#include <opencv2/core.hpp>
+
+#include "core/calib/stereo_calibration.h"
+
+namespace fabricqa {
+
+struct Rectification {
+  cv::Size image_size;
+  double alpha = 0;
+  cv::Matx33d R1, R2;
+  cv::Matx34d P1, P2;
+  cv::Matx44d Q;          // disparity-to-depth, mm
+  cv::Rect roi1, roi2;    // valid pixels of each rectified image
+  // cv::initUndistortRectifyMap tables, fixed point (CV_16SC2 + CV_16UC1): rectified <- original.
+  cv::Mat left_map1, left_map2, right_map1, right_map2;
+  // Rectified-left coordinates of every ORIGINAL left pixel (CV_32FC2), for cv::remap of
+  // rectified-grid results onto the original grid. Computed on first use.
+  const cv::Mat& OriginalLeftToRectifiedMap() const;
+
+  double focal_px() const { return P1(0, 0); }
+  double baseline_mm() const { return -P2(0, 3) / P2(0, 0); }
+
+  // Rectifies both images (any type cv::remap accepts). Throws Error(kBadInput) if a size differs.
+  void RectifyPair(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified, cv::Mat& right_rectified,
+                   int interpolation = 1 /* cv::INTER_LINEAR */) const;
+  // Rectified-left pixel -> original (distorted) left pixel, exact (no iteration).
+  cv::Point2d RectifiedLeftToOriginal(const cv::Point2d& p) const;
+  // Original left pixel -> rectified-left pixel (cv::undistortPoints with R1, P1).
+  cv::Point2d OriginalLeftToRectified(const cv::Point2d& p) const;
+
+  // Internal: the calibration the maps were made from.
+  cv::Matx33d K1, K2;
+  cv::Matx<double, 1, 5> D1, D2;
+
+ private:
+  struct LazyMap {
+    std::once_flag once;
+    cv::Mat map;
+  };
+  std::shared_ptr<LazyMap> original_to_rectified_ = std::make_shared<LazyMap>();  // shared by copies
+};
+
+// Maps for `image_size` (the calibration is scaled for exact integer down-scales). alpha as for
+// cv::stereoRectify: 0 = only valid pixels, 1 = all source pixels. When the calibration carries
+// stored rectification for the same size and alpha, that is used as is. Results are cached per
+// (calibration id and contents, size, alpha); copies share the maps.
+Rectification ComputeRectification(const StereoCalibration& calibration, cv::Size image_size, double alpha);
+
+// Just stereoRectify's matrices for the calibration's own size (no maps), to store in calib.yaml.
+StoredRectification RectifyMatrices(const StereoCalibration& calibration, double alpha);
+
+}  // namespace fabricqa
