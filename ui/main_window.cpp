@@ -47,6 +47,7 @@ MainWindow::MainWindow(JobQueue& queue, QSettings& settings, LanguageManager& la
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
   splitDockWidget(jobs_dock_, log_dock_, Qt::Horizontal);
   resizeDocks({jobs_dock_, log_dock_}, {3, 2}, Qt::Horizontal);
+  resizeDocks({jobs_dock_}, {300}, Qt::Vertical);
 
   createActions();
   createMenus();
@@ -81,7 +82,8 @@ void MainWindow::createActions() {
   self_test_action_ = new QAction(s->standardIcon(QStyle::SP_MediaPlay), QString(), this);
   self_test_action_->setObjectName(QStringLiteral("selfTestAction"));
   connect(self_test_action_, &QAction::triggered, this, [this] { runSelfTest(); });
-  settings_action_ = new QAction(s->standardIcon(QStyle::SP_FileDialogDetailedView), QString(), this);
+  // No stock icon says "settings"; a text-only button reads better than a borrowed one.
+  settings_action_ = new QAction(this);
   settings_action_->setShortcut(QKeySequence::Preferences);
   settings_action_->setMenuRole(QAction::PreferencesRole);
   connect(settings_action_, &QAction::triggered, this, &MainWindow::showSettings);

@@ -36,12 +36,12 @@ JobsDock::JobsDock(JobTableModel* model, JobQueue& queue, QWidget* parent)
   view_->setItemDelegateForColumn(JobTableModel::kCancel, cancel_delegate_);
   QHeaderView* header = view_->horizontalHeader();
   header->setStretchLastSection(true);
-  header->resizeSection(JobTableModel::kName, 200);
-  header->resizeSection(JobTableModel::kStage, 220);
-  header->resizeSection(JobTableModel::kProgress, 150);
-  header->resizeSection(JobTableModel::kElapsed, 80);
-  header->resizeSection(JobTableModel::kState, 90);
-  header->resizeSection(JobTableModel::kCancel, 90);
+  header->resizeSection(JobTableModel::kName, 150);
+  header->resizeSection(JobTableModel::kStage, 200);
+  header->resizeSection(JobTableModel::kProgress, 130);
+  header->resizeSection(JobTableModel::kElapsed, 70);
+  header->resizeSection(JobTableModel::kState, 80);
+  header->resizeSection(JobTableModel::kCancel, 80);
   layout->addWidget(view_);
 
   auto* buttons = new QHBoxLayout;
