@@ -1,0 +1,1 @@
+fabricqa_add_test(test_wrinkle SOURCES test_wrinkle_measure.cpp DEPS fabricqa::wrinkle)
