@@ -32,6 +32,8 @@ MainWindow::MainWindow(JobQueue& queue, QSettings& settings, LanguageManager& la
     : QMainWindow(parent), queue_(queue), settings_(settings), languages_(languages) {
   setObjectName(QStringLiteral("mainWindow"));
   general_ = GeneralSettings::Load(settings_);
+  // The caller already chose the language (saved setting or --language); keep it.
+  general_.language = languages_.language();
 
   job_model_ = new JobTableModel(this);
   job_events_ = new JobEventBridge(queue_, this);

@@ -1,5 +1,7 @@
 // The main window: live language switch, the About box's library list, a real self-test job.
+#include <QLineEdit>
 #include <QMenu>
+#include <QSpinBox>
 #include <QSettings>
 #include <QTableWidget>
 
@@ -12,6 +14,8 @@
 #include "ui/jobs/job_table_model.h"
 #include "ui/jobs/jobs_dock.h"
 #include "ui/main_window.h"
+#include "ui/settings/settings_dialog.h"
+#include "ui/widgets/option_form.h"
 
 using namespace fabricqa;
 using namespace fabricqa::ui;
@@ -50,6 +54,33 @@ class TestMainWindow : public QObject {
     window.setLanguage(QStringLiteral("en"));
     QTRY_COMPARE(file_menu->title(), QStringLiteral("&File"));
     QCOMPARE(window.jobsDock()->windowTitle(), QStringLiteral("Jobs"));
+  }
+
+  void keepsTheLanguageChosenBeforeTheWindowExisted() {
+    // --language de overrides the saved "en": the window must not switch back.
+    JobQueue queue;
+    LanguageManager languages;
+    QVERIFY(languages.setLanguage(QStringLiteral("de")));
+    MainWindow window(queue, *settings_, languages);
+    QCoreApplication::processEvents();
+    QCOMPARE(languages.language(), QStringLiteral("de"));
+    QCOMPARE(window.findChild<QMenu*>(QStringLiteral("fileMenu"))->title(), QStringLiteral("&Datei"));
+    languages.setLanguage(QStringLiteral("en"));
+  }
+
+  void settingsDialogSavesGeneralAndJobOptions() {
+    SettingsDialog dialog(*settings_);
+    dialog.findChild<QLineEdit*>(QStringLiteral("labNameEdit"))->setText(QStringLiteral("  Prüflabor 3 "));
+    auto* form = dialog.findChild<OptionForm*>(QStringLiteral("jobOptionForm"));
+    QVERIFY(form);
+    auto* workers = qobject_cast<QSpinBox*>(form->editor("analysis_workers"));
+    QVERIFY(workers);
+    workers->setValue(3);
+    dialog.accept();
+    QCOMPARE(dialog.result(), int(QDialog::Accepted));
+    QCOMPARE(settings_->value(QStringLiteral("general/lab_name")).toString(), QStringLiteral("Prüflabor 3"));
+    QCOMPARE(settings_->value(QStringLiteral("jobs/analysis_workers")).toString(), QStringLiteral("3"));
+    QCOMPARE(GeneralSettings::Load(*settings_).lab_name, QStringLiteral("Prüflabor 3"));
   }
 
   void aboutListsTheLinkedLibraries() {

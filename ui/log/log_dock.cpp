@@ -38,6 +38,7 @@ LogDock::LogDock(QWidget* parent) : QDockWidget(parent) {
   level_label_ = new QLabel(content);
   level_combo_ = new QComboBox(content);
   level_combo_->setObjectName(QStringLiteral("logLevelCombo"));
+  level_combo_->setSizeAdjustPolicy(QComboBox::AdjustToContents);  // texts change with the language
   level_combo_->addItems({QString(), QString(), QString(), QString()});  // texts in retranslateUi
   level_label_->setBuddy(level_combo_);
   clear_button_ = new QPushButton(content);
