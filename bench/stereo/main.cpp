@@ -1,0 +1,196 @@
+// fabricqa-bench-stereo: our matcher (proposed method and the baselines of the accuracy ladder)
+// beside OpenCV StereoSGBM, measured in the same run. Prints Markdown tables for
+// docs/benchmarks.md.
+//
+//   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-baselines-large]
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/stopwatch.h"
+#include "core/stereo/evaluate.h"
+#include "core/stereo/matcher.h"
+#include "core/stereo/synthetic_pair.h"
+
+
+using namespace fabricqa;
+using namespace fabricqa::stereo;
+
+namespace {
+
+// OpenCV's SGBM with the "dense" settings of the data READMEs: colour input, 5 x 5 blocks,
+// P1 = 8*3*25, P2 = 32*3*25, no uniqueness / speckle / left-right filtering, the invalid left
+// border filled with the first valid value of each row.
+cv::Mat SgbmDense(const cv::Mat& left, const cv::Mat& right, int min_d, int num_d, double* ms) {
+  const int cn = left.channels();
+  auto sgbm = cv::StereoSGBM::create(min_d, num_d, 5, 8 * cn * 25, 32 * cn * 25, -1, 63, 0, 0, 0,
+                                     cv::StereoSGBM::MODE_SGBM_3WAY);
+  cv::Mat raw;
+  Stopwatch watch;
+  sgbm->compute(left, right, raw);
+  if (ms) *ms = watch.ElapsedMs();
+  cv::Mat d;
+  raw.convertTo(d, CV_32F, 1.0 / 16.0);
+  const float invalid = static_cast<float>(min_d - 1);
+  for (int y = 0; y < d.rows; ++y) {
+    float* r = d.ptr<float>(y);
+    int first = 0;
+    while (first < d.cols && r[first] <= invalid) ++first;
+    if (first == d.cols) continue;
+    for (int x = 0; x < first; ++x) r[x] = r[first];
+    for (int x = first + 1; x < d.cols; ++x) {
+      if (r[x] <= invalid) r[x] = r[x - 1];
+    }
+  }
+  return d;
+}
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+long PeakRssMb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) / 1024;
+  }
+  return -1;
+}
+
+struct Row {
+  std::string matcher;
+  std::string region;
+  DisparityErrors e;
+  double ms;
+};
+
+void PrintMiddlebury(const std::string& data_dir) {
+  const std::vector<std::string> pairs = {"middlebury-tsukuba", "middlebury-venus",
+                                          "middlebury-teddy", "middlebury-aloe-opencv"};
+  const std::vector<double> thresholds = {0.5, 1.0, 2.0};
+  std::cout << "### Middlebury (dense maps, every pixel of the mask counts)\n\n";
+  for (const auto& name : pairs) {
+    const MiddleburyPair pair = LoadMiddleburyPair(data_dir + "/" + name);
+    std::vector<Row> rows;
+    auto add = [&](const std::string& matcher, const cv::Mat& d, double ms) {
+      for (const auto& [region, mask] : pair.masks) {
+        rows.push_back({matcher, region, EvaluateDisparity(d, pair.ground_truth, mask, thresholds), ms});
+      }
+    };
+    for (const char* method : {"proposed", "integer", "parabola", "gaussian"}) {
+      MatchOptions o;
+      o.method = method;
+      Stopwatch watch;
+      MatchResult r = Match(pair.left, pair.right, 0, pair.num_disparities - 1, o);
+      const double ms = watch.ElapsedMs();
+      add(std::string("ours ") + method, DensifyForEvaluation(r.disparity), ms);
+    }
+    double sgbm_ms = 0;
+    cv::Mat sgbm = SgbmDense(pair.left, pair.right, 0, pair.num_disparities, &sgbm_ms);
+    add("OpenCV SGBM_3WAY dense", sgbm, sgbm_ms);
+    std::cout << "#### " << name << " (" << pair.left.cols << " x " << pair.left.rows
+              << ", disparities 0.." << pair.num_disparities - 1 << ")\n\n"
+              << "| matcher | region | bad>0.5 % | bad>1 % | bad>2 % | RMS px | time ms |\n"
+              << "|---|---|---|---|---|---|---|\n";
+    for (const auto& r : rows) {
+      std::cout << "| " << r.matcher << " | " << r.region << " | " << Fixed(r.e.bad_percent[0], 2)
+                << " | " << Fixed(r.e.bad_percent[1], 2) << " | " << Fixed(r.e.bad_percent[2], 2)
+                << " | " << Fixed(r.e.rms, 3) << " | " << Fixed(r.ms, 0) << " |\n";
+    }
+    std::cout << "\n" << std::flush;
+  }
+}
+
+void PrintLarge(double scale, bool baselines) {
+  SyntheticPlaneSpec spec;
+  spec.size = cv::Size(static_cast<int>(3888 * scale), static_cast<int>(2592 * scale));
+  // The reference rig after rectification: a large offset, a small range (~60 px) over the
+  // specimen.
+  spec.d0 = 300.0 * scale;
+  spec.dx = 40.0 / 3888.0;
+  spec.dy = 20.0 / 2592.0;
+  spec.seed = 7;
+  const SyntheticPair pair = MakeSlantedPlanePair(spec);
+  const int min_d = static_cast<int>(std::floor(spec.d0)) - 8;
+  const int num_d = 80;  // SGBM needs a multiple of 16; ours gets the same range
+  const int max_d = min_d + num_d - 1;
+  std::cout << "### Full-size synthetic slanted plane (" << spec.size.width << " x "
+            << spec.size.height << ", disparity " << spec.d0 << " + " << spec.dx << " x + "
+            << spec.dy << " y, search " << min_d << ".." << max_d << ")\n\n"
+            << "| matcher | time ms | RMS error px | bad>0.5 % | valid % | peak RSS MB |\n"
+            << "|---|---|---|---|---|---|\n";
+  // Compare where both views see the plane (leave out the left border the right view misses).
+  cv::Mat mask(spec.size, CV_8U, cv::Scalar(255));
+  mask.colRange(0, std::min(spec.size.width, max_d + 8)).setTo(0);
+  const std::vector<double> thresholds = {0.5};
+  auto row = [&](const std::string& name, const cv::Mat& d, double ms, double valid) {
+    const DisparityErrors e = EvaluateDisparity(d, pair.disparity, mask, thresholds);
+    std::cout << "| " << name << " | " << Fixed(ms, 0) << " | " << Fixed(e.rms, 4) << " | "
+              << Fixed(e.bad_percent[0], 2) << " | " << Fixed(valid * 100.0, 1) << " | "
+              << PeakRssMb() << " |\n" << std::flush;
+  };
+  std::vector<std::string> methods = {"proposed"};
+  if (baselines) {
+    methods.push_back("integer");
+    methods.push_back("parabola");
+    methods.push_back("gaussian");
+  }
+  for (const auto& m : methods) {
+    MatchOptions o;
+    o.method = m;
+    for (int rep = 0; rep < (m == "proposed" ? 3 : 1); ++rep) {
+      Stopwatch watch;
+      MatchResult r = Match(pair.left, pair.right, min_d, max_d, o);
+      const double ms = watch.ElapsedMs();
+      if (rep == 0 && m == "proposed") {
+        std::cerr << "stages (ms):";
+        for (const auto& [stage, t] : r.timings_ms) std::cerr << " " << stage << "=" << Fixed(t, 0);
+        std::cerr << "\n";
+      }
+      row("ours " + m + (m == "proposed" ? " (run " + std::to_string(rep + 1) + ")" : ""),
+          r.disparity, ms, r.valid_fraction);
+    }
+  }
+  for (int rep = 0; rep < 3; ++rep) {
+    double ms = 0;
+    cv::Mat d = SgbmDense(pair.left, pair.right, min_d, num_d, &ms);
+    row("OpenCV SGBM_3WAY (run " + std::to_string(rep + 1) + ")", d, ms, 1.0);
+  }
+  std::cout << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = std::string(FABRICQA_SHARED_DIR) + "/data/stereo";
+  double large_scale = 1.0;
+  bool large = true, middlebury = true, baselines = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--data" && i + 1 < argc) data = argv[++i];
+    else if (a == "--large-scale" && i + 1 < argc) large_scale = std::stod(argv[++i]);
+    else if (a == "--skip-large") large = false;
+    else if (a == "--skip-middlebury") middlebury = false;
+    else if (a == "--skip-baselines-large") baselines = false;
+    else {
+      std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
+                   "[--skip-middlebury] [--skip-baselines-large]\n";
+      return 2;
+    }
+  }
+  std::cout << "OpenCV " << CV_VERSION << ", " << cv::getNumThreads() << " threads\n\n";
+  if (middlebury) PrintMiddlebury(data);
+  if (large) PrintLarge(large_scale, baselines);
+  return 0;
+}

@@ -1,0 +1,79 @@
+#include "core/stereo/match_options.h"
+
+#include "core/common/error.h"
+
+namespace fabricqa::stereo {
+
+SubpixelMethod ParseSubpixelMethod(const std::string& name) {
+  if (name == "proposed") return SubpixelMethod::kProposed;
+  if (name == "integer") return SubpixelMethod::kInteger;
+  if (name == "parabola") return SubpixelMethod::kParabola;
+  if (name == "gaussian") return SubpixelMethod::kGaussian;
+  ThrowUsage("option '--method' must be one of proposed, integer, parabola, gaussian, got '" +
+             name + "'");
+}
+
+const char* SubpixelMethodName(SubpixelMethod method) {
+  switch (method) {
+    case SubpixelMethod::kProposed: return "proposed";
+    case SubpixelMethod::kInteger: return "integer";
+    case SubpixelMethod::kParabola: return "parabola";
+    case SubpixelMethod::kGaussian: return "gaussian";
+  }
+  return "?";
+}
+
+void MatchOptions::Check() const {
+  CheckOption(window_px >= 3 && window_px <= 31 && window_px % 2 == 1, "window_px",
+              "an odd number in [3, 31]");
+  CheckOption(sigma_t >= 0.0, "sigma_t", ">= 0 (grey levels)");
+  CheckOption(rho_t > -1.0 && rho_t < 1.0, "rho_t", "in (-1, 1)");
+  CheckOption(lr_tolerance_px >= 0.0, "lr_tolerance_px", ">= 0");
+  CheckOption(median_px >= 1 && median_px <= 63 && median_px % 2 == 1, "median_px",
+              "an odd number in [1, 63] (1 = off)");
+  CheckOption(lambda0 >= 0.0, "lambda0", ">= 0");
+  CheckOption(beta > 0.0 && beta <= 0.2, "beta", "in (0, 0.2] (larger diverges)");
+  CheckOption(alpha >= 0.0 && alpha < 1.0, "alpha", "in [0, 1)");
+  CheckOption(iterations_per_level >= 0 && iterations_per_level <= 1000, "iterations_per_level",
+              "in [0, 1000]");
+  CheckOption(pyramid_levels >= 1 && pyramid_levels <= 8, "pyramid_levels", "in [1, 8]");
+  CheckOption(min_coarse_px >= 16, "min_coarse_px", ">= 16");
+  CheckOption(band_px >= 1 && band_px <= 8, "band_px", "in [1, 8]");
+  CheckOption(refits_per_level >= 0 && refits_per_level <= 10, "refits_per_level", "in [0, 10]");
+  CheckOption(refit_step_px > 0.0 && refit_step_px <= 1.0, "refit_step_px", "in (0, 1]");
+  ParseSubpixelMethod(method);
+  CheckOption(vertical_search_px >= 0.0 && vertical_search_px <= 4.0, "vertical_search_px",
+              "in [0, 4]");
+  CheckOption(support_radius_px >= 0, "support_radius_px", ">= 0");
+  CheckOption(min_valid_fraction >= 0.0 && min_valid_fraction <= 1.0, "min_valid_fraction",
+              "in [0, 1]");
+  CheckOption(threads >= 0, "threads", ">= 0 (0 = all cores)");
+}
+
+void MatchOptions::Describe(OptionSet& set) {
+  set.Add("window_px", &window_px, "NCC window size (odd)", 3, 31);
+  set.Add("sigma_t", &sigma_t, "minimum grey-level std deviation in the left window", 0.0, 255.0);
+  set.Add("rho_t", &rho_t, "minimum NCC of a good match", -0.99, 0.99);
+  set.Add("lr_tolerance_px", &lr_tolerance_px, "left-right check tolerance (coarse px)", 0.0, 16.0);
+  set.Add("median_px", &median_px, "median filter size at the coarsest level (odd, 1 = off)", 1, 63);
+  set.Add("lambda0", &lambda0, "smoothness weight of the refinement", 0.0, 1000.0);
+  set.Add("beta", &beta, "gradient-descent learning rate", 1e-6, 0.2);
+  set.Add("alpha", &alpha, "gradient-descent momentum", 0.0, 0.999);
+  set.Add("iterations_per_level", &iterations_per_level, "refinement iterations per level", 0, 1000);
+  set.Add("pyramid_levels", &pyramid_levels, "pyramid levels (upper bound)", 1, 8);
+  set.Add("min_coarse_px", &min_coarse_px, "smallest image side at the coarsest level", 16, 4096);
+  set.Add("band_px", &band_px, "search band around the upsampled estimate at finer levels", 1, 8);
+  set.Add("refits_per_level", &refits_per_level,
+          "re-fits of the data term at fractional disparity per level", 0, 10);
+  set.Add("refit_step_px", &refit_step_px, "sample spacing of the fractional re-fit", 0.05, 1.0);
+  set.Add("method", &method, "disparity method", {"proposed", "integer", "parabola", "gaussian"});
+  set.Add("vertical_search_px", &vertical_search_px,
+          "residual vertical disparity tolerated after rectification (0 = off)", 0.0, 4.0);
+  set.Add("support_radius_px", &support_radius_px,
+          "invalid unless a good match lies this close (px)", 0, 1000);
+  set.Add("min_valid_fraction", &min_valid_fraction,
+          "fail with 'no texture' below this valid fraction", 0.0, 1.0);
+  set.Add("threads", &threads, "worker threads (0 = all cores)", 0, 256);
+}
+
+}  // namespace fabricqa::stereo

@@ -1,0 +1,52 @@
+#pragma once
+// Every parameter of the stereo matcher (METHOD.md §3) in one struct, with the method's defaults.
+#include <string>
+
+#include "core/common/option_set.h"
+
+namespace fabricqa::stereo {
+
+// How the float disparity is obtained. kProposed is the two-phase coarse-to-fine method; the
+// others are the thesis' accuracy ladder: full-resolution NCC block matching (phase 1 only) with
+// that sub-pixel step.
+enum class SubpixelMethod { kProposed, kInteger, kParabola, kGaussian };
+
+SubpixelMethod ParseSubpixelMethod(const std::string& name);  // throws Error(kUsage)
+const char* SubpixelMethodName(SubpixelMethod method);
+
+struct MatchOptions {
+  // Phase 1: NCC block matching.
+  int window_px = 5;              // square NCC window (odd)
+  double sigma_t = 1.0;           // minimum grey-level standard deviation in the left window
+  double rho_t = 0.6;             // minimum NCC of a good match
+  double lr_tolerance_px = 1.0;   // left-right check tolerance (coarse-level pixels)
+  int median_px = 21;             // median filter of the coarsest disparity map (odd)
+  // Phase 2: regularized B-spline refinement.
+  double lambda0 = 10.0;          // smoothness weight
+  // Learning rate: METHOD.md gives none. With lambda ~ 2 lambda0 and momentum 0.9 a larger
+  // rate turns 15 iterations into a blur several pixels wide (the quartic data term cannot
+  // hold edges); 0.002 smooths noise over about a pixel per level.
+  double beta = 0.002;
+  double alpha = 0.9;             // momentum constant (0..1)
+  int iterations_per_level = 15;
+  // Pyramid.
+  int pyramid_levels = 5;         // upper bound; small images use fewer (coarsest >= min_coarse_px)
+  int min_coarse_px = 48;         // smallest side of the coarsest level
+  int band_px = 2;                // finer levels search +/- band_px around the upsampled estimate
+  // Beyond the thesis: the data term is re-fitted at fractional disparities around the refined
+  // estimate (right image resampled at d and d +/- refit_step_px), then refined again.
+  int refits_per_level = 1;
+  double refit_step_px = 0.25;
+  std::string method = "proposed";
+  // Beyond the thesis.
+  double vertical_search_px = 1.0;  // residual vertical disparity tolerated (full-res px); 0 = off
+  int support_radius_px = 8;        // a pixel is valid only with a good match this close (full res)
+  double min_valid_fraction = 0.01; // below this the pair has no usable texture (measurement error)
+  int threads = 0;                  // 0 = all cores
+
+  SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
+  void Check() const;
+  void Describe(OptionSet& set);
+};
+
+}  // namespace fabricqa::stereo

@@ -1,0 +1,506 @@
+#include "core/stereo/matcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/log.h"
+#include "core/common/stopwatch.h"
+#include "core/jobs/job.h"
+#include "core/stereo/bspline.h"
+#include "core/stereo/grey.h"
+#include "core/stereo/ncc.h"
+#include "core/stereo/phase1.h"
+#include "core/stereo/refine.h"
+#include "core/stereo/warp.h"
+
+namespace fabricqa::stereo {
+namespace {
+
+// cv::setNumThreads is process-wide: restore the caller's setting on the way out.
+class ThreadScope {
+ public:
+  explicit ThreadScope(int threads) : previous_(cv::getNumThreads()), active_(threads > 0) {
+    if (active_) cv::setNumThreads(threads);
+  }
+  ~ThreadScope() {
+    if (active_) cv::setNumThreads(previous_);
+  }
+  ThreadScope(const ThreadScope&) = delete;
+  ThreadScope& operator=(const ThreadScope&) = delete;
+
+ private:
+  int previous_;
+  bool active_;
+};
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
+  void Lap(const std::string& stage) {
+    out_.emplace_back(stage, watch_.ElapsedMs());
+    watch_.Restart();
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>>& out_;
+  Stopwatch watch_;
+};
+
+std::string SizeText(const cv::Mat& m) {
+  return std::to_string(m.cols) + " x " + std::to_string(m.rows);
+}
+
+void CheckInputs(const cv::Mat& left, const cv::Mat& right, int min_d, int max_d) {
+  if (left.empty() || right.empty()) {
+    ThrowBadInput(std::string("the ") + (left.empty() ? "left" : "right") +
+                  " image is empty; pass a readable rectified image");
+  }
+  if (left.size() != right.size()) {
+    ThrowBadInput("the left image is " + SizeText(left) + " px but the right image is " +
+                  SizeText(right) + " px; a rectified pair must have one size");
+  }
+  if (left.type() != right.type()) {
+    ThrowBadInput("the left and right images differ in type (channels or bit depth); save both "
+                  "views the same way");
+  }
+  const int depth = left.depth();
+  if (depth != CV_8U && depth != CV_16U && depth != CV_32F) {
+    ThrowBadInput("images must be 8-bit, 16-bit or float");
+  }
+  if (left.channels() != 1 && left.channels() != 3 && left.channels() != 4) {
+    ThrowBadInput("images must be grey or colour (1, 3 or 4 channels)");
+  }
+  if (min_d > max_d) {
+    ThrowUsage("--min-disparity (" + std::to_string(min_d) + ") is larger than --max-disparity (" +
+               std::to_string(max_d) + ")");
+  }
+  if (max_d - min_d >= left.cols || std::abs(min_d) >= left.cols || std::abs(max_d) >= left.cols) {
+    ThrowUsage("disparity range [" + std::to_string(min_d) + ", " + std::to_string(max_d) +
+               "] does not fit an image " + std::to_string(left.cols) +
+               " px wide; give the range the specimen actually spans");
+  }
+}
+
+int PyramidLevels(cv::Size size, const MatchOptions& o) {
+  int levels = 1;
+  while (levels < o.pyramid_levels &&
+         std::min(size.width, size.height) / (1 << levels) >= o.min_coarse_px) {
+    ++levels;
+  }
+  return levels;
+}
+
+// 21 x 21 is the thesis' window for a 243 x 162 coarse map; on small images (Middlebury, low
+// scales) the coarsest level is smaller, and a window beyond 1/6 of its side would erase whole
+// objects.
+int MedianSize(cv::Size coarse, int median_px) {
+  int cap = std::min(coarse.width, coarse.height) / 6;
+  if (cap % 2 == 0) --cap;
+  return std::max(1, std::min(median_px, cap));
+}
+
+int OddAtLeast(int v, int minimum) {
+  v = std::max(v, minimum);
+  return v % 2 ? v : v + 1;
+}
+
+inline int Mirror(int i, int n) {
+  if (n == 1) return 0;
+  if (i < 0) return -i;
+  if (i >= n) return 2 * n - 2 - i;
+  return i;
+}
+
+// The Gaussian model's 1/k (per px^2). A 5 x 5 NCC peak on real texture is about a pixel wide;
+// fits through a near-zero neighbour give absurdly sharp models whose gradients would make the
+// descent unstable, and flat tops give no pull at all.
+inline float ClampInvK(float inv_k) { return std::clamp(inv_k, 0.02f, 4.0f); }
+
+struct BandResult {
+  cv::Mat good;       // CV_8U
+  PeakModel model;
+  cv::Mat init;       // phase-1 disparity: the peak at good matches, the upsampled estimate else
+  cv::Mat rho_centre; // NCC at the upsampled estimate (shift 0)
+};
+
+// Phase 1 at a finer level: NCC in a band of +/- band_px around the upsampled estimate, with
+// the right image resampled along that estimate (so each window follows the current surface and
+// the peak is sampled at fractional disparities).
+BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
+                     const cv::Mat& d_up, const cv::Mat& lr_ok, const MatchOptions& opt) {
+  const int w = left.cols, h = left.rows, band = opt.band_px;
+  const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
+  ShiftTracker track;
+  track.Reset(left.size());
+  BandResult out;
+  cv::Mat rho, product, box;
+  for (int s = -band; s <= band; ++s) {
+    NccAtShift(left, ls, warped, ws, s, 0, opt.window_px, rho, product, box);
+    track.Add(s, rho);
+    if (s == 0) out.rho_centre = rho.clone();
+  }
+  out.good.create(left.size(), CV_8U);
+  out.init.create(left.size(), CV_32F);
+  out.model.mu.create(left.size(), CV_32F);
+  out.model.inv_k.create(left.size(), CV_32F);
+  out.model.rho0.create(left.size(), CV_32F);
+  const float sigma_t = static_cast<float>(opt.sigma_t), rho_t = static_cast<float>(opt.rho_t);
+  ParallelRows(h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const int* bs = track.best_shift.ptr<int>(y);
+      const float* br = track.best_rho.ptr<float>(y);
+      const float* rb = track.rho_before.ptr<float>(y);
+      const float* ra = track.rho_after.ptr<float>(y);
+      const float* sd = ls.std.ptr<float>(y);
+      const uchar* lr = lr_ok.ptr<uchar>(y);
+      const float* du = d_up.ptr<float>(y);
+      uchar* good = out.good.ptr<uchar>(y);
+      float* init = out.init.ptr<float>(y);
+      float* mu = out.model.mu.ptr<float>(y);
+      float* ik = out.model.inv_k.ptr<float>(y);
+      float* r0 = out.model.rho0.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        const int s = bs[x];
+        const bool ok = lr[x] && sd[x] > sigma_t && br[x] > rho_t && s > -band && s < band &&
+                        rb[x] > -2.0f && ra[x] > -2.0f && x - du[x] >= 0.0f &&
+                        x - du[x] <= static_cast<float>(w - 1);
+        good[x] = ok ? 255 : 0;
+        if (!ok) {
+          init[x] = du[x];
+          mu[x] = 0.0f;
+          ik[x] = 1.0f;
+          r0[x] = 0.0f;
+          continue;
+        }
+        // Shift s of the resampled image is disparity d_up + s (1 - dD/dx): the resampling
+        // followed the slope of the estimate.
+        const float slope = 0.5f * (du[Mirror(x + 1, w)] - du[Mirror(x - 1, w)]);
+        const float f = std::clamp(1.0f - slope, 0.5f, 1.5f);
+        const PeakFit fit = FitGaussian(rb[x], br[x], ra[x]);
+        mu[x] = du[x] + (static_cast<float>(s) + fit.offset) * f;
+        ik[x] = ClampInvK(fit.inv_k / (f * f));
+        r0[x] = fit.rho0;
+        init[x] = mu[x];
+      }
+    }
+  });
+  return out;
+}
+
+// The data term at fractional disparity: NCC of the left image with the right image resampled
+// at the current estimate and at +/- step, and the Gaussian model fitted to those three values.
+// Iterated around an ever better estimate this converges on the true correlation maximum,
+// where a fit through integer shifts keeps a bias that depends on the window content.
+void RefitModel(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
+                const cv::Mat& disparity, const cv::Mat& vertical, const cv::Mat& good,
+                float step, const MatchOptions& opt, PeakModel& model, cv::Mat& init) {
+  const int w = left.cols, h = left.rows;
+  cv::Mat rho[3], product, box, shifted, warped;
+  for (int k = 0; k < 3; ++k) {
+    shifted = disparity + static_cast<double>((k - 1) * step);
+    WarpRight(right, shifted, vertical, warped);
+    const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
+    NccAtShift(left, ls, warped, ws, 0, 0, opt.window_px, rho[k], product, box);
+  }
+  init = disparity.clone();
+  const float rho_t = static_cast<float>(opt.rho_t);
+  ParallelRows(h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* rm = rho[0].ptr<float>(y);
+      const float* rc = rho[1].ptr<float>(y);
+      const float* rp = rho[2].ptr<float>(y);
+      const float* d = disparity.ptr<float>(y);
+      const uchar* g = good.ptr<uchar>(y);
+      float* mu = model.mu.ptr<float>(y);
+      float* ik = model.inv_k.ptr<float>(y);
+      float* r0 = model.rho0.ptr<float>(y);
+      float* out = init.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        if (!g[x] || std::max(rc[x], std::max(rm[x], rp[x])) <= rho_t) {
+          r0[x] = 0.0f;
+          continue;
+        }
+        const PeakFit fit = FitGaussian(rm[x], rc[x], rp[x], 1.0f);
+        mu[x] = d[x] + fit.offset * step;
+        ik[x] = ClampInvK(fit.inv_k / (step * step));
+        r0[x] = fit.rho0;
+        out[x] = mu[x];
+      }
+    }
+  });
+}
+
+// Residual vertical disparity: NCC one row up and down in the resampled right image, a
+// Gaussian fit per good pixel, then a wide weighted average (the residual comes from the
+// calibration and varies slowly over the image).
+void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
+                    const BandResult& band, double limit, int window_px, cv::Mat& vertical) {
+  const int w = left.cols, h = left.rows;
+  const WindowStats ws = ComputeWindowStats(warped, window_px);
+  cv::Mat up, down, product, box;
+  NccAtShift(left, ls, warped, ws, 0, -1, window_px, up, product, box);
+  NccAtShift(left, ls, warped, ws, 0, 1, window_px, down, product, box);
+  cv::Mat num(left.size(), CV_32F), den(left.size(), CV_32F);
+  ParallelRows(h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* u = up.ptr<float>(y);
+      const float* d = down.ptr<float>(y);
+      const float* c = band.rho_centre.ptr<float>(y);
+      const uchar* g = band.good.ptr<uchar>(y);
+      float* n = num.ptr<float>(y);
+      float* e = den.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        if (g[x] && c[x] >= u[x] && c[x] >= d[x]) {
+          const float off = FitGaussian(u[x], c[x], d[x]).offset;
+          n[x] = off * c[x];
+          e[x] = c[x];
+        } else {
+          n[x] = 0.0f;
+          e[x] = 0.0f;
+        }
+      }
+    }
+  });
+  up.release();
+  down.release();
+  const int k = OddAtLeast(std::min(w, h) / 4, 15);
+  cv::Mat sn, se;
+  cv::boxFilter(num, sn, CV_32F, cv::Size(k, k), cv::Point(-1, -1), false, cv::BORDER_REFLECT_101);
+  cv::boxFilter(den, se, CV_32F, cv::Size(k, k), cv::Point(-1, -1), false, cv::BORDER_REFLECT_101);
+  if (vertical.empty()) vertical = cv::Mat::zeros(left.size(), CV_32F);
+  const float lim = static_cast<float>(limit);
+  ParallelRows(h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* a = sn.ptr<float>(y);
+      const float* b = se.ptr<float>(y);
+      float* v = vertical.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        if (b[x] > 1.0f) v[x] = std::clamp(v[x] + a[x] / b[x], -lim, lim);
+      }
+    }
+  });
+}
+
+}  // namespace
+
+MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, int max_d,
+                  const MatchOptions& opt, const MatchProgress& progress,
+                  const CancellationToken* cancel) {
+  opt.Check();
+  CheckInputs(left_in, right_in, min_d, max_d);
+  ThreadScope threads(opt.threads);
+  auto check_cancel = [&] {
+    if (cancel && cancel->cancelled()) throw JobCancelled();
+  };
+  auto report = [&](double f, const std::string& stage) {
+    if (progress) progress(f, stage);
+  };
+
+  MatchResult result;
+  result.method = opt.subpixel_method();
+  StageClock clock(result.timings_ms);
+  const int w = left_in.cols, h = left_in.rows;
+
+  report(0.0, "grey conversion");
+  auto [grey_l, grey_r] = MatchingGrey(left_in, right_in);
+  clock.Lap("grey");
+
+  const bool proposed = result.method == SubpixelMethod::kProposed;
+  const int levels = proposed ? PyramidLevels(left_in.size(), opt) : 1;
+  result.levels = levels;
+  std::vector<cv::Mat> pl(levels), pr(levels);
+  pl[0] = grey_l;
+  pr[0] = grey_r;
+  for (int l = 1; l < levels; ++l) {
+    cv::pyrDown(pl[l - 1], pl[l]);
+    cv::pyrDown(pr[l - 1], pr[l]);
+  }
+  grey_l.release();
+  grey_r.release();
+  clock.Lap("pyramid");
+  check_cancel();
+
+  // Work share of each level for the progress report (pixels, the coarse level searching the
+  // whole range counted a few times over).
+  std::vector<double> share(levels);
+  double total_share = 0.0;
+  for (int l = 0; l < levels; ++l) {
+    share[l] = static_cast<double>(pl[l].total()) * (l == levels - 1 ? 3.0 : 1.0);
+    total_share += share[l];
+  }
+  double done = 0.0;
+
+  const RefineParams refine{opt.lambda0, opt.beta, opt.alpha, opt.iterations_per_level};
+  const int coarse = levels - 1;
+  const double scale = static_cast<double>(1 << coarse);
+  const int d_lo = static_cast<int>(std::floor(min_d / scale)) - 1;
+  const int d_hi = static_cast<int>(std::ceil(max_d / scale)) + 1;
+
+  // Coarsest level: full search, checks, scanline interpolation, median, refinement.
+  report(0.02, "level " + std::to_string(coarse) + ": block matching");
+  WindowStats ls = ComputeWindowStats(pl[coarse], opt.window_px);
+  Phase1Result p1 = MatchFullRange(pl[coarse], ls, pr[coarse], d_lo, d_hi, opt, result.method);
+  if (p1.good_fraction <= 0.0) {
+    throw MatchFailure("no texture to match: not one window of the left image passed the "
+                       "texture, correlation and left-right checks (valid fraction 0); check "
+                       "that the images show the textured specimen, are not blank or "
+                       "saturated, and that the disparity range is right",
+                       0.0);
+  }
+  FillScanlines(p1.disparity, p1.good);
+  clock.Lap("level" + std::to_string(coarse) + "_phase1");
+  check_cancel();
+
+  cv::Mat good = p1.good, lr_ok = p1.lr_ok, disparity, vertical;
+  PeakModel model = p1.model;
+  cv::Mat control;
+  if (proposed) {
+    MedianFilterFloat(p1.disparity, MedianSize(pl[coarse].size(), opt.median_px));
+    control = p1.disparity;
+    BsplinePrefilter(control);
+    RefineControlVertices(control, model, refine, cancel);
+    clock.Lap("level" + std::to_string(coarse) + "_phase2");
+  } else {
+    disparity = p1.disparity;
+  }
+  p1 = Phase1Result{};
+  done += share[coarse];
+  report(done / total_share, "level " + std::to_string(coarse) + " done");
+
+  for (int l = coarse - 1; l >= 0; --l) {
+    check_cancel();
+    const cv::Size size = pl[l].size();
+    control = BsplineSubdivide(control, size);
+    control *= 2.0;
+    cv::Mat d_up;
+    BsplineEvaluate(control, d_up);
+    if (!vertical.empty()) {
+      cv::Mat v;
+      cv::resize(vertical, v, size, 0, 0, cv::INTER_LINEAR);
+      vertical = v * 2.0;
+    }
+    {
+      cv::Mat m;
+      cv::resize(lr_ok, m, size, 0, 0, cv::INTER_NEAREST);
+      lr_ok = m;
+    }
+    cv::Mat warped;
+    WarpRight(pr[l], d_up, vertical, warped);
+    ls = ComputeWindowStats(pl[l], opt.window_px);
+    BandResult band = MatchBand(pl[l], ls, warped, d_up, lr_ok, opt);
+    if (l > 0 && opt.vertical_search_px > 0.0) {
+      // Limit in this level's pixels, with room for the estimate to overshoot while it settles.
+      const double limit = opt.vertical_search_px / (1 << l) * 1.5 + 0.25;
+      UpdateVertical(pl[l], ls, warped, band, limit, opt.window_px, vertical);
+    }
+    warped.release();
+    d_up.release();
+    clock.Lap("level" + std::to_string(l) + "_phase1");
+    control = band.init;
+    good = band.good;
+    model = band.model;
+    band = BandResult{};
+    BsplinePrefilter(control);
+    RefineControlVertices(control, model, refine, cancel);
+    for (int pass = 0; pass < opt.refits_per_level; ++pass) {
+      cv::Mat current, init;
+      BsplineEvaluate(control, current);
+      RefitModel(pl[l], ls, pr[l], current, vertical, good, static_cast<float>(opt.refit_step_px),
+                 opt, model, init);
+      control = init;
+      BsplinePrefilter(control);
+      RefineControlVertices(control, model, refine, cancel);
+    }
+    clock.Lap("level" + std::to_string(l) + "_phase2");
+    done += share[l];
+    report(done / total_share, "level " + std::to_string(l) + " done");
+  }
+  if (proposed) BsplineEvaluate(control, disparity);
+  control.release();
+  pl.clear();
+  pr.clear();
+
+  // Validity and confidence at full resolution.
+  cv::Mat support;
+  {
+    cv::Mat g;
+    good.convertTo(g, CV_32F, 1.0 / 255.0);
+    const int k = 2 * opt.support_radius_px + 1;
+    cv::boxFilter(g, support, CV_32F, cv::Size(k, k), cv::Point(-1, -1), true,
+                  cv::BORDER_CONSTANT);
+  }
+  result.confidence.create(disparity.size(), CV_32F);
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  std::vector<long long> row_valid(h, 0);
+  std::vector<float> row_min(h, kInf), row_max(h, -kInf);
+  ParallelRows(h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* d = disparity.ptr<float>(y);
+      float* c = result.confidence.ptr<float>(y);
+      const uchar* g = good.ptr<uchar>(y);
+      const float* s = support.ptr<float>(y);
+      const float* mu = model.mu.ptr<float>(y);
+      const float* ik = model.inv_k.ptr<float>(y);
+      const float* r0 = model.rho0.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        const float xr = static_cast<float>(x) - d[x];
+        const bool valid = std::isfinite(d[x]) && s[x] > 0.0f && xr >= 0.0f &&
+                           xr <= static_cast<float>(w - 1);
+        if (!valid) {
+          d[x] = kInf;
+          c[x] = 0.0f;
+          continue;
+        }
+        if (g[x]) {
+          const float e = d[x] - mu[x];
+          c[x] = std::clamp(r0[x] * std::exp(-e * e * ik[x]), 0.0f, 1.0f);
+        } else {
+          // Interpolated or smoothed: as trustworthy as the share of good matches around it.
+          c[x] = std::clamp(0.5f * s[x], 0.0f, 0.5f);
+        }
+        ++row_valid[y];
+        row_min[y] = std::min(row_min[y], d[x]);
+        row_max[y] = std::max(row_max[y], d[x]);
+      }
+    }
+  });
+  long long valid = 0, good_count = cv::countNonZero(good);
+  float lo = kInf, hi = -kInf;
+  for (int y = 0; y < h; ++y) {
+    valid += row_valid[y];
+    lo = std::min(lo, row_min[y]);
+    hi = std::max(hi, row_max[y]);
+  }
+  result.valid_fraction = static_cast<double>(valid) / (static_cast<double>(w) * h);
+  result.good_fraction = static_cast<double>(good_count) / (static_cast<double>(w) * h);
+  result.min_found = valid ? lo : 0.0f;
+  result.max_found = valid ? hi : 0.0f;
+  result.disparity = disparity;
+  result.good_match = good;
+  result.vertical_disparity = vertical.empty() ? cv::Mat::zeros(disparity.size(), CV_32F) : vertical;
+  clock.Lap("finish");
+  double total = 0.0;
+  for (const auto& [name, ms] : result.timings_ms) total += ms;
+  result.timings_ms.emplace_back("total", total);
+  if (result.valid_fraction < opt.min_valid_fraction) {
+    std::ostringstream msg;
+    msg << "no texture to match: only " << result.valid_fraction * 100.0
+        << " % of the left image could be matched (valid fraction " << result.valid_fraction
+        << ", minimum " << opt.min_valid_fraction
+        << "); check that the images show the textured specimen, are not blank or saturated, "
+           "and that the disparity range is right";
+    throw MatchFailure(msg.str(), result.valid_fraction);
+  }
+  report(1.0, "done");
+  FQA_LOG_INFO << "stereo match " << w << " x " << h << " (" << SubpixelMethodName(result.method)
+               << ", " << levels << " levels): valid " << result.valid_fraction << ", "
+               << total << " ms";
+  return result;
+}
+
+}  // namespace fabricqa::stereo

@@ -1,0 +1,49 @@
+#pragma once
+// Phase 1 of the matcher (METHOD.md §3): discrete NCC block matching with the good-match checks,
+// the sub-pixel peak fits, scanline interpolation of the unmatched pixels and the coarse median.
+#include <opencv2/core/mat.hpp>
+
+#include "core/stereo/match_options.h"
+#include "core/stereo/ncc.h"
+#include "core/stereo/refine.h"
+
+namespace fabricqa::stereo {
+
+// Fit of a peak sampled at -1, 0, +1 (value at 0 the largest).
+struct PeakFit {
+  float offset = 0.0f;  // sub-pixel position of the peak relative to the centre sample
+  float rho0 = 0.0f;    // Gaussian model height
+  float inv_k = 1.0f;   // Gaussian model 1/k
+};
+// Gaussian rho0 exp(-(t - offset)^2 inv_k) through the three NCC values (the thesis' model).
+// The offset is clamped to +/- max_offset samples.
+PeakFit FitGaussian(float rho_minus, float rho_centre, float rho_plus, float max_offset = 0.5f);
+// Sub-pixel offset of the selected baseline: 0 (integer), parabola through the costs
+// (1 - rho)^2, or the Gaussian's centre.
+float SubpixelOffset(SubpixelMethod method, float rho_minus, float rho_centre, float rho_plus);
+
+struct Phase1Result {
+  cv::Mat disparity;  // CV_32F, sub-pixel at good matches, interpolated elsewhere (dense)
+  cv::Mat good;       // CV_8U, 255 = good match (the set M)
+  cv::Mat lr_ok;      // CV_8U, 255 = passed the left-right check
+  PeakModel model;    // Gaussian model at good matches (rho0 = 0 elsewhere)
+  cv::Mat best_rho;   // CV_32F, NCC at the discrete peak
+  double good_fraction = 0.0;
+};
+
+// Full search over integer disparities [d_lo, d_hi] with fronto-parallel windows; peaks on the
+// range ends are not good matches (their neighbours were not measured).
+Phase1Result MatchFullRange(const cv::Mat& left, const WindowStats& left_stats,
+                            const cv::Mat& right, int d_lo, int d_hi, const MatchOptions& options,
+                            SubpixelMethod method);
+
+// Linear interpolation along each row between the nearest good matches left and right; row ends
+// take the nearest good value; rows without any good match take the nearest row that has one.
+// Returns false when there is no good match at all.
+bool FillScanlines(cv::Mat& disparity, const cv::Mat& good);
+
+// Median of a float map over size x size windows (quantized through 16-bit steps of the map's
+// range, which at the coarse level is far below the refinement's resolution).
+void MedianFilterFloat(cv::Mat& disparity, int size);
+
+}  // namespace fabricqa::stereo

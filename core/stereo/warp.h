@@ -1,0 +1,14 @@
+#pragma once
+// Resampling of the right image along the current disparity, so NCC can be evaluated at
+// fractional disparities.
+#include <opencv2/core/mat.hpp>
+
+namespace fabricqa::stereo {
+
+// out(x, y) = right(x - disparity(x, y), y + vertical(x, y)) by cubic convolution
+// (Catmull-Rom), edges replicated. `vertical` may be empty (no vertical offset: a 4-tap
+// horizontal filter). Exact at any fractional position, unlike cv::remap's 1/32 px tables.
+void WarpRight(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& vertical,
+               cv::Mat& out);
+
+}  // namespace fabricqa::stereo
