@@ -63,6 +63,19 @@ inline float DetailWeight(double wavelength, double footprint) {
   return s * s * (3.0f - 2.0f * s);
 }
 
+// sin to ~6e-8 absolute, several times faster than libm: yarn relief and patterns evaluate it
+// tens of millions of times per frame. Height() and the rasterized grid both use it, so the
+// truth and the rendered surface stay the same function.
+inline double FastSin(double x) {
+  constexpr double kTwoPi = 6.283185307179586, kInvTwoPi = 0.15915494309189535, kPi = 3.141592653589793;
+  x -= kTwoPi * std::nearbyint(x * kInvTwoPi);  // [-pi, pi]
+  if (x > 0.5 * kPi) x = kPi - x;
+  else if (x < -0.5 * kPi) x = -kPi - x;       // [-pi/2, pi/2], sin(pi - x) = sin(x)
+  const double x2 = x * x;
+  return x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
+}
+inline double FastCos(double x) { return FastSin(x + 1.5707963267948966); }
+
 inline double SmoothStep(double edge0, double edge1, double x) {
   if (x <= edge0) return 0.0;
   if (x >= edge1) return 1.0;

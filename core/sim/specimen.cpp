@@ -71,6 +71,7 @@ void SpecimenSpec::Describe(OptionSet& set) {
   set.Add("drape_mm", &drape_mm, "peak-to-peak smooth lift of the specimen (mm)", 0, 30);
   set.Add("width_mm", &size_mm.width, "specimen width along x (mm)", 20, 400);
   set.Add("height_mm", &size_mm.height, "specimen height along y (mm)", 20, 400);
+  set.Add("yarn_relief", &yarn_relief, "yarn relief (off: a flat printed plate)");
 }
 
 // ---- height terms ------------------------------------------------------------------------
@@ -98,26 +99,27 @@ double Specimen::Relief(double u, double v) const {
   double r = 0;
   switch (texture_) {
     case kTwill:
-      r = 0.7 * std::sin(k * (u + v)) + 0.3 * std::sin(k * u) * std::sin(k * v);
+      r = 0.7 * FastSin(k * (u + v)) + 0.3 * FastSin(k * u) * FastSin(k * v);
       break;
     case kDenim:
-      r = 0.75 * std::sin(k * (u + 0.5 * v)) + 0.25 * std::sin(2 * k * u) * std::sin(2 * k * v);
+      r = 0.75 * FastSin(k * (u + 0.5 * v)) + 0.25 * FastSin(2 * k * u) * FastSin(2 * k * v);
       break;
     case kKnit: {
       const double wale = relief_period_mm_, course = 0.75 * relief_period_mm_;
-      const double vv = v + 0.35 * course * std::cos(2 * kPi * u / wale);
-      const double c = std::cos(2 * kPi * vv / course);
-      r = 0.6 * std::cos(4 * kPi * u / wale) * 0.5 * (1 + c) + 0.4 * std::sin(2 * kPi * vv / course);
+      const double vv = v + 0.35 * course * FastCos(2 * kPi * u / wale);
+      const double c = FastCos(2 * kPi * vv / course);
+      r = 0.6 * FastCos(4 * kPi * u / wale) * 0.5 * (1 + c) + 0.4 * FastSin(2 * kPi * vv / course);
       break;
     }
     default:  // plain weave, print, solid dark: over-under checker of round yarns
-      r = 0.7 * std::sin(k * u) * std::sin(k * v) + 0.15 * (std::cos(2 * k * u) + std::cos(2 * k * v));
+      r = 0.7 * FastSin(k * u) * FastSin(k * v) + 0.15 * (FastCos(2 * k * u) + FastCos(2 * k * v));
       break;
   }
   return relief_amplitude_mm_ * r;
 }
 
 double Specimen::ReliefHeight(double x, double y) const {
+  if (!spec_.yarn_relief) return 0.0;
   const double px = x - texture_shift_mm_.x, py = y - texture_shift_mm_.y;
   return Relief(texture_cos_ * px + texture_sin_ * py, -texture_sin_ * px + texture_cos_ * py);
 }

@@ -35,6 +35,7 @@ struct SpecimenSpec {
   double tilt_deg = 0;                  // specimen tilted about its top edge (y = -height/2)
   double drape_mm = 0;                  // peak-to-peak of the smooth low-frequency lift
   cv::Size2d size_mm{254, 170};
+  bool yarn_relief = true;  // false: a flat printed plate (the texture's colours, no relief)
   uint64_t seed = 1;  // 64 bits: not in Describe (OptionSet has no 64-bit type); callers bind it
 
   void Check() const;  // throws Error(kUsage) naming the field
@@ -133,8 +134,10 @@ class Specimen {
   const std::vector<int>* PillCell(double x, double y) const;
   const std::vector<int>* FuzzCell(double x, double y) const;
   cv::Vec3f FabricAlbedo(double u, double v, double footprint) const;
-  cv::Vec3f TableAlbedo(double x, double y, double footprint) const;
 };
+
+// The table around the specimen: a matte grey board with faint texture.
+cv::Vec3f TableAlbedo(double x_mm, double y_mm, double footprint_mm, uint64_t seed);
 
 // Deterministic for a spec (same spec and seed -> identical specimen). Throws Error(kUsage).
 Specimen GenerateSpecimen(const SpecimenSpec& spec);

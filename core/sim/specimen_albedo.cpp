@@ -31,10 +31,10 @@ float FibreNoise(double u, double v, double footprint, uint64_t seed) {
 
 }  // namespace
 
-cv::Vec3f Specimen::TableAlbedo(double x, double y, double footprint) const {
+cv::Vec3f TableAlbedo(double x, double y, double footprint, uint64_t seed) {
   // A matte grey board: faint blotches and a fine grain, enough to see it, too little to
   // compete with the fabric.
-  const uint64_t seed = albedo_seed_ ^ 0x7AB1Eull;
+  seed ^= 0x7AB1Eull;
   float n = 0.05f * ValueNoise(x / 6.0, y / 6.0, seed);
   n += 0.04f * DetailWeight(0.6, footprint) * ValueNoise(x / 0.6, y / 0.6, seed + 1);
   n += 0.04f * DetailWeight(0.15, footprint) * ValueNoise(x / 0.15, y / 0.15, seed + 2);
@@ -62,7 +62,7 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
       break;
     case 3: {  // denim: indigo warp floats over white weft on the twill diagonal, slubby warp
       const cv::Vec3f warp(0.06f, 0.12f, 0.30f), weft(0.70f, 0.70f, 0.66f);
-      const double m = 0.5 + 0.5 * std::sin(k * (u + 0.5 * v));
+      const double m = 0.5 + 0.5 * FastSin(k * (u + 0.5 * v));
       const float fine = DetailWeight(period, footprint);
       const float warp_fraction = static_cast<float>(SmoothStep(0.15, 0.65, m)) * fine + 0.75f * (1 - fine);
       base = Mix(weft, warp, warp_fraction);
@@ -94,7 +94,7 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
 }
 
 cv::Vec3f Specimen::Albedo(double x, double y, double footprint) const {
-  if (!Contains(x, y)) return TableAlbedo(x, y, footprint);
+  if (!Contains(x, y)) return TableAlbedo(x, y, footprint, albedo_seed_);
   const double px = x - texture_shift_mm_.x, py = y - texture_shift_mm_.y;
   const double u = texture_cos_ * px + texture_sin_ * py, v = -texture_sin_ * px + texture_cos_ * py;
   cv::Vec3f a = FabricAlbedo(u, v, footprint);

@@ -1,0 +1,49 @@
+#pragma once
+// The rendered surface: a height grid with Catmull-Rom bicubic interpolation (C1, exact at the
+// samples), and the first intersection of a ray with it. Rays step over 8 x 8-sample tiles
+// whose height bounds they clear, march inside the others with steps bounded by the tile's
+// slope, and refine the bracketed crossing by false position to ~1e-5 mm.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace fabricqa::sim {
+
+class HeightField {
+ public:
+  HeightField() = default;
+  // heights: CV_32FC1, sample (col, row) at origin + (col, row) * spacing; outside the grid the
+  // surface is the table plane h = 0 (keep a border of zeros around the data).
+  HeightField(cv::Mat heights, cv::Point2d origin_mm, double spacing_mm);
+
+  double Height(double x, double y) const;
+  // Height and its gradient (dh/dx, dh/dy).
+  double Height(double x, double y, double* dhdx, double* dhdy) const;
+  // First intersection of the ray o + s d (world frame x, y, w = -h; |d| = 1, d_w > 0) with the
+  // surface. Returns s, or a negative value if the ray never reaches the surface.
+  double Intersect(const cv::Vec3d& o, const cv::Vec3d& d) const;
+
+  double max_height() const { return max_height_; }
+  double spacing() const { return spacing_; }
+  const cv::Mat& heights() const { return heights_; }
+  cv::Point2d origin() const { return origin_; }
+
+ private:
+  struct Tile {
+    float min_h, max_h, slope;  // bounds of the interpolant over the tile
+  };
+  bool MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, const Tile& tile, double s0, double s1,
+                 double& hit) const;
+  double Refine(const cv::Vec3d& o, const cv::Vec3d& d, double above, double below) const;
+
+  cv::Mat heights_;
+  cv::Point2d origin_;
+  double spacing_ = 1;
+  double inv_spacing_ = 1;
+  static constexpr int kTile = 8;
+  int tiles_x_ = 0, tiles_y_ = 0;
+  std::vector<Tile> tiles_;
+  double max_height_ = 0, min_height_ = 0;
+};
+
+}  // namespace fabricqa::sim

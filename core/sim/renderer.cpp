@@ -1,0 +1,215 @@
+#include "core/sim/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/core/utility.hpp>
+
+#include "core/common/error.h"
+#include "core/common/stopwatch.h"
+#include "core/sim/procedural_noise.h"
+
+namespace fabricqa::sim {
+namespace {
+
+constexpr int kChunkRows = 64;  // rows per parallel batch, between progress reports
+
+struct Flash {
+  cv::Vec3d position;
+  double normalization;  // makes a level surface at the table centre receive 1
+  double ambient;
+
+  double Light(const cv::Vec3d& p, const cv::Vec3d& n) const {
+    const cv::Vec3d to_flash = position - p;
+    const double r2 = to_flash.dot(to_flash);
+    const double cosine = std::max(0.0, n.dot(to_flash) / std::sqrt(r2));
+    return ambient + (1 - ambient) * normalization * cosine / r2;
+  }
+};
+
+Flash MakeFlash(const VirtualRig& rig, double ambient) {
+  Flash f{rig.flash_world(), 1.0, ambient};
+  const cv::Vec3d to_flash = f.position;  // from the table centre (0, 0, 0)
+  const double r2 = to_flash.dot(to_flash);
+  const double cosine = -to_flash[2] / std::sqrt(r2);
+  f.normalization = r2 / cosine;
+  return f;
+}
+
+}  // namespace
+
+void RenderOptions::Check() const {
+  CheckOption(supersampling >= 1 && supersampling <= 8, "supersampling", "in [1, 8]");
+  CheckOption(target_supersampling >= 1 && target_supersampling <= 8, "target_supersampling", "in [1, 8]");
+  CheckOption(ambient >= 0 && ambient <= 1, "ambient", "in [0, 1]");
+}
+
+void RenderOptions::Describe(OptionSet& set) {
+  set.Add("supersampling", &supersampling, "N x N reflectance samples per pixel (specimens)", 1, 8);
+  set.Add("target_supersampling", &target_supersampling, "N x N exact samples per pixel (calibration targets)", 1, 8);
+  set.Add("ambient", &ambient, "share of light that is not the flash", 0, 1);
+  set.Add("sensor_noise", &sensor_noise, "add the rig's sensor noise");
+}
+
+Renderer::Renderer(const VirtualRig& rig, RenderOptions options) : rig_(rig), options_(options) {
+  options_.Check();
+  for (int i = 0; i < 2; ++i) {
+    const VirtualCamera& cam = rig_.camera(i);
+    cv::Mat rays(cam.image_size.height + 1, cam.image_size.width + 1, CV_32FC2);
+    cv::parallel_for_(cv::Range(0, rays.rows), [&](const cv::Range& range) {
+      for (int r = range.start; r < range.end; ++r) {
+        cv::Vec2f* out = rays.ptr<cv::Vec2f>(r);
+        // Corner (c, r) of the grid is pixel coordinate (c - 0.5, r - 0.5).
+        const double v = r - 0.5;
+        for (int c = 0; c < rays.cols; ++c) {
+          const double u = c - 0.5;
+          const double yd = (v - cam.K(1, 2)) / cam.K(1, 1);
+          const double xd = (u - cam.K(0, 2) - cam.K(0, 1) * yd) / cam.K(0, 0);
+          const cv::Point2d n = cam.Undistort({xd, yd});
+          out[c] = cv::Vec2f(static_cast<float>(n.x), static_cast<float>(n.y));
+        }
+      }
+    });
+    corner_rays_[i] = rays;
+  }
+}
+
+const cv::Mat& Renderer::CornerRays(int index) const { return corner_rays_[index == 0 ? 0 : 1]; }
+
+cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_left,
+                                 const RenderProgress& progress) const {
+  const VirtualCamera& cam = rig_.camera(index);
+  const VirtualCamera& left = rig_.left();
+  const cv::Size size = cam.image_size;
+  const cv::Mat& rays = CornerRays(index);
+  const cv::Matx33d to_world = cam.R.t();
+  const cv::Vec3d origin = cam.center_world();
+  const Flash flash = MakeFlash(rig_, options_.ambient);
+  const bool exact = scene.exact_supersamples();
+  const int n = exact ? options_.target_supersampling : options_.supersampling;
+  const double inv_f = 1.0 / cam.K(0, 0);
+  const double cx = cam.K(0, 2), cy = cam.K(1, 2);
+  const double corner2 = std::max(cx, size.width - 1 - cx) * std::max(cx, size.width - 1 - cx) +
+                         std::max(cy, size.height - 1 - cy) * std::max(cy, size.height - 1 - cy);
+  const cv::Vec3f gain = cv::Vec3f(cam.gain_rgb) * static_cast<float>(rig_.spec().exposure);
+  const float vignetting = static_cast<float>(rig_.spec().vignetting);
+
+  cv::Mat radiance(size, CV_32FC3);
+  if (xyz_left) xyz_left->create(size, CV_32FC3);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+
+  auto ray = [&](const cv::Vec2f* top, const cv::Vec2f* bottom, int c, double a, double b) {
+    const cv::Vec2f t = top[c] * static_cast<float>(1 - a) + top[c + 1] * static_cast<float>(a);
+    const cv::Vec2f l = bottom[c] * static_cast<float>(1 - a) + bottom[c + 1] * static_cast<float>(a);
+    const cv::Vec2f m = t * static_cast<float>(1 - b) + l * static_cast<float>(b);
+    const cv::Vec3d d = to_world * cv::Vec3d(m[0], m[1], 1.0);
+    return d / cv::norm(d);
+  };
+
+  auto render_rows = [&](const cv::Range& range) {
+    for (int r = range.start; r < range.end; ++r) {
+      const cv::Vec2f* top = rays.ptr<cv::Vec2f>(r);
+      const cv::Vec2f* bottom = rays.ptr<cv::Vec2f>(r + 1);
+      cv::Vec3f* out = radiance.ptr<cv::Vec3f>(r);
+      cv::Vec3f* xyz = xyz_left ? xyz_left->ptr<cv::Vec3f>(r) : nullptr;
+      for (int c = 0; c < size.width; ++c) {
+        const cv::Vec3d centre_dir = ray(top, bottom, c, 0.5, 0.5);
+        SurfaceHit hit;
+        const bool has_hit = scene.Intersect(origin, centre_dir, hit);
+        if (xyz) {
+          if (has_hit && hit.surface == 1) {
+            const cv::Vec3d X = left.R * hit.point + left.t;
+            xyz[c] = cv::Vec3f(static_cast<float>(X[0]), static_cast<float>(X[1]), static_cast<float>(X[2]));
+          } else {
+            xyz[c] = cv::Vec3f(nan, nan, nan);
+          }
+        }
+        cv::Vec3f sum(0, 0, 0);
+        if (exact) {
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+              const cv::Vec3d d = ray(top, bottom, c, (i + 0.5) / n, (j + 0.5) / n);
+              SurfaceHit sub;
+              if (!scene.Intersect(origin, d, sub)) continue;
+              const double footprint = sub.distance * inv_f / n / std::max(0.2, std::abs(sub.normal.dot(d)));
+              sum += scene.Albedo(sub, footprint) * static_cast<float>(flash.Light(sub.point, sub.normal));
+            }
+          sum *= 1.0f / static_cast<float>(n * n);
+        } else if (has_hit) {
+          const double facing = std::abs(hit.normal.dot(centre_dir));
+          const double footprint = hit.distance * inv_f / n / std::max(0.2, facing);
+          const double plane = hit.normal.dot(hit.point - origin);
+          cv::Vec3f albedo(0, 0, 0);
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+              SurfaceHit sub = hit;
+              if (n > 1) {
+                // The pixel's footprint on the tangent plane of its centre hit.
+                const cv::Vec3d d = ray(top, bottom, c, (i + 0.5) / n, (j + 0.5) / n);
+                const double denom = hit.normal.dot(d);
+                if (std::abs(denom) > 1e-6) sub.point = origin + (plane / denom) * d;
+              }
+              albedo += scene.Albedo(sub, footprint);
+            }
+          sum = albedo * static_cast<float>(flash.Light(hit.point, hit.normal) / (n * n));
+        }
+        const double du = c - cx, dv = r - cy;
+        const float v = 1.0f - vignetting * static_cast<float>((du * du + dv * dv) / corner2);
+        out[c] = cv::Vec3f(sum[0] * gain[0] * v, sum[1] * gain[1] * v, sum[2] * gain[2] * v);
+      }
+    }
+  };
+
+  for (int r0 = 0; r0 < size.height; r0 += kChunkRows) {
+    const int r1 = std::min(size.height, r0 + kChunkRows);
+    cv::parallel_for_(cv::Range(r0, r1), render_rows, r1 - r0);
+    if (progress) progress(static_cast<double>(r1) / size.height, "rendering " + cam.name + " camera");
+  }
+  return radiance;
+}
+
+cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, int index, uint64_t noise_seed) const {
+  CV_Assert(radiance.type() == CV_32FC3);
+  const double gamma = rig_.spec().gamma;
+  const float sigma = options_.sensor_noise ? static_cast<float>(rig_.spec().noise_sigma) : 0.0f;
+  // Encoding curve as a table: 65536 steps keep the darkest fabrics' grey levels exact.
+  static constexpr int kLut = 65536;
+  std::vector<float> lut(kLut + 1);
+  for (int i = 0; i <= kLut; ++i) lut[i] = static_cast<float>(255.0 * std::pow(static_cast<double>(i) / kLut, 1.0 / gamma));
+  cv::Mat image(radiance.size(), CV_8UC3);
+  const uint64_t seed = SplitMix64(noise_seed * 2 + static_cast<uint64_t>(index));
+  cv::parallel_for_(cv::Range(0, radiance.rows), [&](const cv::Range& range) {
+    for (int r = range.start; r < range.end; ++r) {
+      cv::RNG rng(SplitMix64(seed ^ static_cast<uint64_t>(r) * 0x9E3779B97F4A7C15ull));
+      const cv::Vec3f* in = radiance.ptr<cv::Vec3f>(r);
+      cv::Vec3b* out = image.ptr<cv::Vec3b>(r);
+      for (int c = 0; c < radiance.cols; ++c) {
+        for (int k = 0; k < 3; ++k) {
+          const float x = std::min(1.0f, std::max(0.0f, in[c][k]));
+          float g = lut[static_cast<int>(x * kLut + 0.5f)];
+          if (sigma > 0) g += static_cast<float>(rng.gaussian(sigma));
+          out[c][2 - k] = cv::saturate_cast<uchar>(g);  // R, G, B -> B, G, R
+        }
+      }
+    }
+  });
+  return image;
+}
+
+RenderedPair Renderer::RenderPair(const Scene& scene, uint64_t noise_seed, const RenderProgress& progress) const {
+  RenderedPair pair;
+  for (int i = 0; i < 2; ++i) {
+    Stopwatch clock;
+    RenderedView& view = i == 0 ? pair.left : pair.right;
+    auto sub_progress = [&](double f, const std::string& stage) {
+      if (progress) progress(0.5 * i + 0.5 * f, stage);
+    };
+    const cv::Mat radiance = RenderRadiance(scene, i, i == 0 ? &view.xyz : nullptr, sub_progress);
+    view.image = ApplySensor(radiance, i, noise_seed);
+    view.render_ms = clock.ElapsedMs();
+  }
+  return pair;
+}
+
+}  // namespace fabricqa::sim
