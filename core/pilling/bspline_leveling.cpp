@@ -203,6 +203,7 @@ void LevelingOptions::Check() const {
   CheckOption(smoothness >= 0 && smoothness <= 100, "smoothness", "in [0, 100]");
   CheckOption(robust_iterations >= 0 && robust_iterations <= 50, "robust_iterations", "in [0, 50]");
   CheckOption(robust_tuning >= 1.0 && robust_tuning <= 20.0, "robust_tuning", "in [1, 20]");
+  CheckOption(robust_min_sigma_mm >= 0 && robust_min_sigma_mm <= 1, "robust_min_sigma_mm", "in [0, 1] mm");
   CheckOption(rational_iterations >= 1 && rational_iterations <= 20, "rational_iterations", "in [1, 20]");
 }
 
@@ -215,6 +216,7 @@ void LevelingOptions::Describe(OptionSet& set) {
   set.Add("smoothness", &smoothness, "leveling second-difference penalty relative to the data term", 0.0, 100.0);
   set.Add("robust_iterations", &robust_iterations, "leveling IRLS iterations (down-weight pills)", 0, 50);
   set.Add("robust_tuning", &robust_tuning, "Tukey biweight cut-off in robust sigmas", 1.0, 20.0);
+  set.Add("robust_min_sigma_mm", &robust_min_sigma_mm, "floor of the leveling's robust residual scale (mm)", 0.0, 1.0);
   set.Add("rational", &rational, "fit NURBS weights as well (rational leveling surface)");
   set.Add("rational_iterations", &rational_iterations, "weight/control-point alternations when rational", 1, 20);
 }
@@ -294,7 +296,7 @@ LevelingSurface FitLevelingSurface(const cv::Mat& height_mm, double spacing_mm,
     const double center = Median(residual);
     std::vector<double> dev(residual.size());
     for (std::size_t k = 0; k < residual.size(); ++k) dev[k] = std::abs(residual[k] - center);
-    surface.robust_sigma_mm = std::max(1.4826 * Median(dev), 1e-6);
+    surface.robust_sigma_mm = std::max(1.4826 * Median(dev), options.robust_min_sigma_mm);
     const double cut = options.robust_tuning * surface.robust_sigma_mm;
     for (std::size_t k = 0; k < residual.size(); ++k) {
       const double u = (residual[k] - center) / cut;

@@ -27,6 +27,10 @@ struct LevelingOptions {
   double smoothness = 1e-4;        // second-difference penalty, relative to the data term
   int robust_iterations = 4;       // IRLS passes after the first least-squares fit
   double robust_tuning = 4.685;    // Tukey biweight cut-off in robust sigmas (95 % efficiency)
+  // Floor of the robust sigma. Block means average the yarn texture away, so their scatter can
+  // be far below the spline's own approximation error on a steep fold; without a floor the
+  // fold's crests would be rejected as outliers. Pills (>= 0.1 mm) stay well outside it.
+  double robust_min_sigma_mm = 0.01;
   bool rational = false;           // NURBS: also fit the control-point weights
   int rational_iterations = 2;     // alternations weights <-> control points when rational
 

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/common/stopwatch.h"
 #include "core/pilling/surface_statistics.h"
+#include "core/pilling/yarn_texture.h"
 
 namespace fabricqa {
 namespace {
@@ -39,9 +41,40 @@ cv::Mat AnalysedMask(const cv::Mat& height_mm, double spacing_mm, double margin_
 }
 
 struct ClusterAccumulator {
-  float peak = -std::numeric_limits<float>::infinity();
+  float peak = -std::numeric_limits<float>::infinity();      // de-textured (or only) surface
+  float peak_raw = -std::numeric_limits<float>::infinity();  // leveled surface with the yarn relief
   cv::Point peak_px;
 };
+
+// Whether the yarn relief shows on a cluster: a fibre ball hides the yarn under it (the
+// de-textured surface would then carry the negative relief on the pill), fuzz or a thin pill
+// can follow it. Over the cluster, z = quadratic(x, y) + beta * relief is fitted by least
+// squares; beta near 1 means the relief is there, near 0 that it is hidden.
+bool YarnReliefVisible(const cv::Mat& leveled, const cv::Mat& relief, const cv::Mat& labels, int id,
+                       const cv::Rect& bbox) {
+  Eigen::Matrix<double, 7, 7> normal = Eigen::Matrix<double, 7, 7>::Zero();
+  Eigen::Matrix<double, 7, 1> rhs = Eigen::Matrix<double, 7, 1>::Zero();
+  const double cx = bbox.x + 0.5 * bbox.width, cy = bbox.y + 0.5 * bbox.height;
+  const double scale = 0.5 * std::max(bbox.width, bbox.height) + 1.0;
+  int n = 0;
+  for (int r = bbox.y; r < bbox.y + bbox.height; ++r) {
+    const int* l = labels.ptr<int>(r);
+    const float* z = leveled.ptr<float>(r);
+    const float* t = relief.ptr<float>(r);
+    for (int c = bbox.x; c < bbox.x + bbox.width; ++c) {
+      if (l[c] != id || !std::isfinite(z[c]) || !std::isfinite(t[c])) continue;
+      const double x = (c - cx) / scale, y = (r - cy) / scale;
+      Eigen::Matrix<double, 7, 1> row;
+      row << 1, x, y, x * x, x * y, y * y, t[c];
+      normal.noalias() += row * row.transpose();
+      rhs.noalias() += row * z[c];
+      ++n;
+    }
+  }
+  if (n < 12 || normal(6, 6) <= 1e-12) return true;
+  const Eigen::Matrix<double, 7, 1> coef = normal.ldlt().solve(rhs);
+  return coef[6] > 0.5;
+}
 
 }  // namespace
 
@@ -84,27 +117,47 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   Report(progress, cancel, 0.5, "reference plane");
   stage.Restart();
 
-  // 2. Reference plane.
+  // 2. Yarn texture and reference plane.
   const ArealStatistics stats = ComputeArealStatistics(result.leveled_mm);
-  const HeightPercentiles pct = ComputeHeightPercentiles(result.leveled_mm, options.reference_tail_percent);
-  result.texture_relief_mm = pct.median_mm - pct.low_tail_mm;
+  cv::Mat clusters_surface = result.leveled_mm;  // what the pill map and heights are taken on
+  YarnTexture texture;
+  if (options.texture_removal == "spectral") {
+    YarnTextureOptions texture_options;
+    texture_options.max_period_mm = options.texture_max_period_mm;
+    texture_options.peak_ratio = options.texture_peak_ratio;
+    texture = EstimateYarnTexture(result.leveled_mm, spacing, texture_options);
+    // A new buffer: assigning the expression to the shared header would overwrite leveled_mm.
+    if (texture.peaks > 0) clusters_surface = cv::Mat(result.leveled_mm - texture.relief_mm);
+    result.texture_peaks = texture.peaks;
+    result.texture_period_mm = texture.dominant_period_mm;
+  }
+  result.timings_ms.emplace_back("texture", stage.ElapsedMs());
+  stage.Restart();
+  Report(progress, cancel, 0.55, "reference plane");
+  const HeightPercentiles pct = ComputeHeightPercentiles(clusters_surface, options.reference_tail_percent);
+  const double residual_extent = pct.median_mm - pct.low_tail_mm;
+  result.texture_relief_mm = texture.peaks > 0 ? texture.upper_extent_mm : residual_extent;
   double reference = 0;
   if (options.reference_mode == "fixed") {
     reference = stats.mean_mm + options.reference_offset_mm;
     result.reference_source = "fixed: leveled mean + reference_offset_mm";
+  } else if (texture.peaks > 0) {
+    reference = pct.median_mm + std::max(texture.upper_extent_mm, options.reference_factor * residual_extent);
+    result.reference_source = texture.upper_extent_mm >= options.reference_factor * residual_extent
+                                  ? "auto: median + yarn relief crest (P99.5 of the periodic texture)"
+                                  : "auto: median + reference_factor * (median - P_low) of the de-textured surface";
   } else {
-    reference = pct.median_mm + options.reference_factor * result.texture_relief_mm;
-    result.reference_source = "auto: median + reference_factor * (median - P" +
-                              std::to_string(options.reference_tail_percent).substr(0, 4) + ")";
-    if (reference - stats.mean_mm < options.min_reference_offset_mm) {
-      reference = stats.mean_mm + options.min_reference_offset_mm;
-      result.reference_source = "auto, raised to min_reference_offset_mm";
-    }
+    reference = pct.median_mm + options.reference_factor * residual_extent;
+    result.reference_source = "auto: median + reference_factor * (median - P_low)";
+  }
+  if (options.reference_mode != "fixed" && reference - stats.mean_mm < options.min_reference_offset_mm) {
+    reference = stats.mean_mm + options.min_reference_offset_mm;
+    result.reference_source = "auto, raised to min_reference_offset_mm";
   }
   if (result.texture_relief_mm < options.min_relief_mm) {
     result.warnings.push_back("no texture relief: the leveled surface varies by only " +
                               std::to_string(result.texture_relief_mm) +
-                              " mm below its median; the reference plane is at the minimum offset and "
+                              " mm; the reference plane is at the minimum offset and "
                               "clusters are whatever stands above it");
   }
   Report(progress, cancel, 0.6, "clusters");
@@ -112,7 +165,7 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   // 3. Clusters above the plane.
   cv::Mat above(result.leveled_mm.size(), CV_8U, cv::Scalar(0));
   for (int r = 0; r < above.rows; ++r) {
-    const float* p = result.leveled_mm.ptr<float>(r);
+    const float* p = clusters_surface.ptr<float>(r);
     uchar* a = above.ptr<uchar>(r);
     for (int c = 0; c < above.cols; ++c) a[c] = p[c] > reference ? 255 : 0;  // NaN compares false
   }
@@ -121,18 +174,22 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
 
   // Peak heights on a lightly smoothed surface: the maximum of raw samples is biased upwards by
   // the reconstruction noise.
-  cv::Mat smooth;
-  {
-    cv::Mat filled = result.leveled_mm.clone();
+  const int k = 2 * options.peak_smoothing_px + 1;
+  auto smoothed = [&](const cv::Mat& surface_mm) {
+    cv::Mat filled = surface_mm.clone(), out;
     filled.setTo(cv::Scalar(pct.median_mm), ~analysed);
-    const int k = 2 * options.peak_smoothing_px + 1;
-    if (k > 1) cv::blur(filled, smooth, {k, k}, {-1, -1}, cv::BORDER_REPLICATE);
-    else smooth = filled;
-  }
+    if (k > 1) cv::blur(filled, out, {k, k}, {-1, -1}, cv::BORDER_REPLICATE);
+    else out = filled;
+    return out;
+  };
+  const bool detextured = texture.peaks > 0;
+  const cv::Mat smooth = smoothed(clusters_surface);
+  const cv::Mat smooth_raw = detextured ? smoothed(result.leveled_mm) : cv::Mat();
   std::vector<ClusterAccumulator> acc(static_cast<std::size_t>(label_count));
   for (int r = 0; r < labels.rows; ++r) {
     const int* l = labels.ptr<int>(r);
     const float* s = smooth.ptr<float>(r);
+    const float* sr = detextured ? smooth_raw.ptr<float>(r) : nullptr;
     for (int c = 0; c < labels.cols; ++c) {
       if (l[c] == 0) continue;
       ClusterAccumulator& a = acc[static_cast<std::size_t>(l[c])];
@@ -140,6 +197,7 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
         a.peak = s[c];
         a.peak_px = {c, r};
       }
+      if (detextured) a.peak_raw = std::max(a.peak_raw, sr[c]);
     }
   }
   // Fabric level: the leveled mean where no fibre cluster stands.
@@ -147,7 +205,7 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   long long fabric_n = 0;
   for (int r = 0; r < labels.rows; ++r) {
     const int* l = labels.ptr<int>(r);
-    const float* p = result.leveled_mm.ptr<float>(r);
+    const float* p = clusters_surface.ptr<float>(r);
     for (int c = 0; c < labels.cols; ++c) {
       if (l[c] == 0 && std::isfinite(p[c])) {
         fabric_sum += p[c];
@@ -169,7 +227,10 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
     cluster.center_mm = map.PlanePoint(cluster.center_px.x, cluster.center_px.y);
     cluster.area_mm2 = area_px * pixel_area_mm2;
     cluster.peak_px = acc[static_cast<std::size_t>(id)].peak_px;
-    const double peak = acc[static_cast<std::size_t>(id)].peak;
+    const ClusterAccumulator& a = acc[static_cast<std::size_t>(id)];
+    cluster.yarn_relief_on_top =
+        detextured && YarnReliefVisible(result.leveled_mm, texture.relief_mm, labels, id, cluster.bbox_px);
+    const double peak = !detextured || cluster.yarn_relief_on_top ? a.peak : a.peak_raw;
     cluster.height_mm = peak - fabric_level;
     cluster.height_above_reference_mm = std::max(0.0, peak - reference);
     cluster.kind = cluster.height_mm >= options.pill_min_height_mm && cluster.area_mm2 >= options.pill_min_area_mm2
@@ -189,8 +250,8 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
     cv::findContours(roi_mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
                      cluster.bbox_px.tl());
     if (!contours.empty()) {
-      const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-        return a.size() < b.size();
+      const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& lhs, const auto& rhs) {
+        return lhs.size() < rhs.size();
       });
       std::vector<cv::Point> poly;
       cv::approxPolyDP(*largest, poly, 0.5, true);

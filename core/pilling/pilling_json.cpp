@@ -98,6 +98,8 @@ Json PillingFeaturesJson(const PillingResult& result) {
   j["reference_offset_mm"] = result.overlay.reference_offset_mm;
   j["reference_source"] = result.reference_source;
   j["texture_relief_mm"] = result.texture_relief_mm;
+  j["texture_peaks"] = result.texture_peaks;
+  j["texture_period_mm"] = result.texture_period_mm;
   j["analysed_area_cm2"] = result.analysed_area_cm2;
   Json& lev = j["leveling"];
   lev = Json::MakeObject();

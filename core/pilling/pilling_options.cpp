@@ -7,6 +7,9 @@ namespace fabricqa {
 void PillingOptions::Check() const {
   leveling.Check();
   CheckOption(edge_margin_mm >= 0 && edge_margin_mm <= 100, "edge_margin_mm", "in [0, 100] mm");
+  CheckOption(texture_removal == "spectral" || texture_removal == "none", "texture_removal", "'spectral' or 'none'");
+  CheckOption(texture_max_period_mm > 0 && texture_max_period_mm <= 50, "texture_max_period_mm", "in (0, 50] mm");
+  CheckOption(texture_peak_ratio > 1 && texture_peak_ratio <= 1000, "texture_peak_ratio", "in (1, 1000]");
   CheckOption(reference_mode == "auto" || reference_mode == "fixed", "reference_mode", "'auto' or 'fixed'");
   CheckOption(reference_offset_mm >= 0 && reference_offset_mm <= 10, "reference_offset_mm", "in [0, 10] mm");
   CheckOption(reference_tail_percent > 0 && reference_tail_percent < 50, "reference_tail_percent",
@@ -29,6 +32,12 @@ void PillingOptions::Check() const {
 void PillingOptions::Describe(OptionSet& set) {
   leveling.Describe(set);
   set.Add("edge_margin_mm", &edge_margin_mm, "rim of the valid area left out of the analysis (mm)", 0.0, 100.0);
+  set.Add("texture_removal", &texture_removal,
+          "spectral: remove the periodic yarn relief before the pill map and heights; none: threshold the leveled surface",
+          {"spectral", "none"});
+  set.Add("texture_max_period_mm", &texture_max_period_mm, "longest yarn-texture period (mm) removed as texture", 0.1, 50.0);
+  set.Add("texture_peak_ratio", &texture_peak_ratio, "spectral peak over local background that counts as yarn texture",
+          1.01, 1000.0);
   set.Add("reference_mode", &reference_mode,
           "reference plane: auto (from the yarn texture's height distribution) or fixed (reference_offset_mm)",
           {"auto", "fixed"});

@@ -15,9 +15,17 @@ struct PillingOptions {
   // taper, frayed cut edge, reconstruction fringe) is neither fabric level nor pill.
   double edge_margin_mm = 3.0;
 
+  // Yarn texture: "spectral" removes the periodic yarn relief (yarn_texture.h) before the pill
+  // map and the pill heights; "none" thresholds the leveled surface itself, as the thesis did.
+  std::string texture_removal = "spectral";
+  double texture_max_period_mm = 6.0;
+  double texture_peak_ratio = 12.0;
+
   // Reference plane. "auto": the yarn texture's upward extent mirrored from its lower tail,
   // which pills (all above the fabric) do not contaminate:
   //   z_ref = median + reference_factor * (median - P_low),  P_low = reference_tail_percent
+  // With the yarn relief removed, the plane is at the relief's crests (its 99.5th percentile)
+  // above the median, and at least the mirrored rule applied to what remains (noise).
   // "fixed": z_ref = leveled mean + reference_offset_mm.
   std::string reference_mode = "auto";
   double reference_offset_mm = 0.15;

@@ -24,6 +24,8 @@ struct FibreCluster {
   double area_mm2 = 0;          // projected area above the reference plane
   double height_mm = 0;         // peak above the fabric level (leveled mean outside clusters)
   double height_above_reference_mm = 0;  // peak above the reference plane (thesis' cluster height)
+  bool yarn_relief_on_top = false;  // the yarn relief shows on the cluster: height read from the
+                                    // de-textured surface (yarn_texture.h), else from the leveled one
   cv::Rect bbox_px;
   std::vector<cv::Point2f> outline_px;   // closed polygon in height-map coordinates
 };
@@ -48,7 +50,8 @@ double PillingFeatureValue(const PillingFeatures& features, const std::string& n
 std::vector<double> PillingFeatureVector(const PillingFeatures& features, const std::vector<std::string>& names);
 
 struct PillingOverlay {
-  double reference_height_mm = 0;   // reference plane in leveled heights (leveled zero = spline)
+  double reference_height_mm = 0;   // reference plane in leveled heights (leveled zero = spline),
+                                    // over the de-textured surface when the yarn relief is removed
   double reference_offset_mm = 0;   // the plane above the leveled mean
   double fabric_level_mm = 0;       // leveled mean outside the clusters
   double leveled_mean_mm = 0;
@@ -64,7 +67,9 @@ struct PillingResult {
   cv::Mat leveled_mm;                  // CV_32F, NaN outside the analysed region
   cv::Mat cluster_mask;                // CV_8U, 255 = cluster above the reference plane
   double analysed_area_cm2 = 0;
-  double texture_relief_mm = 0;        // median - P_low of the leveled heights
+  double texture_relief_mm = 0;        // yarn relief crest height (spectral) or median - P_low
+  int texture_peaks = 0;               // spectral peaks of the periodic yarn relief (0: none found)
+  double texture_period_mm = 0;        // period of the strongest one
   std::string reference_source;        // how the reference plane was chosen
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> timings_ms;

@@ -32,6 +32,9 @@ struct SyntheticSurface {
   double drape_wavelength_mm = 120;
   double noise_mm = 0.0;
   std::vector<SyntheticPill> pills;
+  // false: a pill hides the yarn under it (surface = max(relief, pill)); true: the yarn relief
+  // continues over the pill (surface = relief + pill), as the simulator models fibre clusters.
+  bool relief_over_pills = false;
   unsigned seed = 1;
 
   double Relief(double x, double y) const {
@@ -64,7 +67,8 @@ struct SyntheticSurface {
     for (int r = 0; r < rows; ++r) {
       for (int c = 0; c < cols; ++c) {
         const double x = c * spacing_mm, y = r * spacing_mm;
-        double h = Drape(x, y) + std::max(Relief(x, y), PillHeight(x, y));
+        const double pill = PillHeight(x, y);
+        double h = Drape(x, y) + (relief_over_pills ? Relief(x, y) + std::max(pill, 0.0) : std::max(Relief(x, y), pill));
         if (noise_mm > 0) h += noise(rng);
         map.height_mm.at<float>(r, c) = static_cast<float>(h);
       }

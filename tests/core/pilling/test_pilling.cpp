@@ -179,8 +179,9 @@ TEST(MeasurePilling, FindsEveryPillWithHeightAndArea) {
     EXPECT_GE(c->outline_px.size(), 4u);
   }
   // Reference plane just above the yarn relief.
-  EXPECT_GT(r.overlay.reference_offset_mm, s.relief_mm * 0.9);
-  EXPECT_LT(r.overlay.reference_offset_mm, s.relief_mm * 1.5);
+  const double plane_above_fabric = r.overlay.reference_height_mm - r.overlay.fabric_level_mm;
+  EXPECT_GT(plane_above_fabric, s.relief_mm * 0.9);
+  EXPECT_LT(plane_above_fabric, s.relief_mm * 1.5);
   EXPECT_NEAR(r.texture_relief_mm, s.relief_mm, 0.015);
   // The six features are consistent with the clusters.
   EXPECT_EQ(r.features.Np, static_cast<int>(r.clusters.size()));
@@ -190,6 +191,26 @@ TEST(MeasurePilling, FindsEveryPillWithHeightAndArea) {
   EXPECT_GT(r.features.Sk, 1.0);  // pills skew the height distribution upwards
   EXPECT_GT(r.features.tp, 0.0);
   EXPECT_LT(LevelingErrorRms(r, s, map), 0.02);
+}
+
+TEST(MeasurePilling, HeightsAreFreeOfTheYarnReliefEitherWay) {
+  for (bool over : {false, true}) {
+    SyntheticSurface s;
+    s.relief_mm = 0.1;  // a coarse knit: reading heights off the raw surface would be off by up to 0.1
+    s.relief_period_mm = 1.6;
+    s.relief_over_pills = over;
+    s.pills = GridPills(s, 6, 4, 21);
+    const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+    EXPECT_GT(r.texture_peaks, 0);
+    EXPECT_NEAR(r.texture_period_mm, 1.6 / std::sqrt(2.0), 0.1);  // cos x cos y: diagonal lattice
+    double max_err = 0;
+    for (const auto& p : s.pills) {
+      const FibreCluster* c = Nearest(r, p.center_mm, p.radius_mm);
+      ASSERT_NE(c, nullptr);
+      max_err = std::max(max_err, std::abs(c->height_mm - p.height_mm));
+    }
+    EXPECT_LT(max_err, 0.05) << (over ? "relief over pills" : "pills hide the relief");
+  }
 }
 
 TEST(MeasurePilling, PillFreeDrapedSpecimenHasNoPills) {
