@@ -119,11 +119,13 @@ StereoRig::StereoRig(std::shared_ptr<CameraDevice> a, std::shared_ptr<CameraDevi
     ThrowDevice("both cameras identify as '" + ia.Key() + "' (" + ia.Describe() + " and " +
                 ib.Describe() + "); left and right cannot be told apart");
   }
-  const RigAssignment stored = ReadRigAssignment(assignment_path_);
-  const bool a_left = AssignLeft(stored, ia.Key(), ib.Key());
+  const std::vector<RigAssignment> rigs = ReadRigAssignments(assignment_path_);
+  const bool a_left = AssignLeft(rigs, ia.Key(), ib.Key());
   left_ = a_left ? a : b;
   right_ = a_left ? b : a;
-  if (stored.left_key != left_->Identity().Key() || stored.right_key != right_->Identity().Key()) {
+  const RigAssignment* stored = FindRigAssignment(rigs, ia.Key(), ib.Key());
+  if (!stored || stored->left_key != left_->Identity().Key() ||
+      stored->right_key != right_->Identity().Key()) {
     FQA_LOG_INFO << "stereo rig: left = " << left_->Identity().Describe()
                  << ", right = " << right_->Identity().Describe() << " (swap if wrong)";
     Store();
@@ -132,7 +134,9 @@ StereoRig::StereoRig(std::shared_ptr<CameraDevice> a, std::shared_ptr<CameraDevi
 
 void StereoRig::Store() const {
   const CameraIdentity l = left_->Identity(), r = right_->Identity();
-  WriteRigAssignment(assignment_path_, {l.Key(), r.Key(), l.model, r.model});
+  std::vector<RigAssignment> rigs = ReadRigAssignments(assignment_path_);
+  RememberRigAssignment(&rigs, {l.Key(), r.Key(), l.model, r.model});
+  WriteRigAssignments(assignment_path_, rigs);
 }
 
 void StereoRig::Swap() {

@@ -262,11 +262,17 @@ TEST(StereoRig, SidesFollowSerialsNotPortsArePersistedAndSwapped) {
                   path);
     // A new rig: the smaller serial goes left until the operator says otherwise.
     EXPECT_EQ(rig.left().Identity().serial, "1001");
-    EXPECT_EQ(ReadRigAssignment(path).left_key, "1001");
+    ASSERT_EQ(ReadRigAssignments(path).size(), 1u);
+    EXPECT_EQ(ReadRigAssignments(path)[0].left_key, "1001");
     rig.Swap();
     EXPECT_EQ(rig.left().Identity().serial, "2002");
-    EXPECT_EQ(ReadRigAssignment(path).left_key, "2002");
-    EXPECT_EQ(ReadRigAssignment(path).right_key, "1001");
+    ASSERT_EQ(ReadRigAssignments(path).size(), 1u);
+    EXPECT_EQ(ReadRigAssignments(path)[0].left_key, "2002");
+    EXPECT_EQ(ReadRigAssignments(path)[0].right_key, "1001");
+    // Another rig (a folder replay, the simulator) is remembered beside it, not instead of it.
+    StereoRig other(Sim("sim-b", 1), Sim("sim-a", 2), path);
+    other.Swap();
+    EXPECT_EQ(ReadRigAssignments(path).size(), 2u);
   }
   {
     // Next session, cables swapped between the USB ports: the sides stay with the serials.
@@ -287,6 +293,12 @@ TEST(StereoRig, SidesFollowSerialsNotPortsArePersistedAndSwapped) {
     EXPECT_EQ(rig.right().Identity().serial, "1001");
     EXPECT_EQ(rig.left().Identity().serial, "9009");
   }
+  {
+    // The simulated rig kept its own swapped sides through all that.
+    StereoRig rig(Sim("sim-a", 1), Sim("sim-b", 2), path);
+    EXPECT_EQ(rig.left().Identity().serial, "sim-b");
+    EXPECT_EQ(ReadRigAssignments(path).size(), 2u);  // 9009/1001 replaced 2002/1001
+  }
 }
 
 TEST(StereoRig, TwoCamerasWithTheSameSerialAreRefused) {
@@ -303,7 +315,7 @@ TEST(StereoRig, TwoCamerasWithTheSameSerialAreRefused) {
 TEST(StereoRig, CorruptAssignmentFileIsNamed) {
   TempDir config("rigcfg");
   const std::string path = (config.path() / "rig.json").string();
-  std::ofstream(path) << "{\"left\": 3}";
+  std::ofstream(path) << "{\"rigs\": [{\"left\": 3}]}";
   try {
     StereoRig rig(Sim("a", 1), Sim("b", 2), path);
     FAIL() << "expected an error";
