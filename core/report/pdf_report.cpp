@@ -291,9 +291,10 @@ void WriteSpecimenReport(const std::string& path, const std::vector<ResultRow>& 
       double sum = 0;
       for (double v : values) sum += v;
       const double mean = sum / values.size();
-      test_rows.push_back({standard, std::to_string(values.size()), Fmt(mean, 2), GradeText(RoundToHalfGrade(mean))});
+      test_rows.push_back({standard, std::to_string(values.size()), Fmt(mean, 2),
+                           Fmt(ReportedTestGrade(standard, values), 1)});
     }
-    L.Table({"Test grade", "Specimens", "Average", "Reported (nearest 0.5)"}, test_rows, {0.3, 0.2, 0.2, 0.3}, 9);
+    L.Table({"Test grade", "Specimens", "Average", "Reported"}, test_rows, {0.3, 0.2, 0.2, 0.3}, 9);
   }
 
   for (const ResultRow& row : specimens) {
@@ -400,8 +401,7 @@ void WriteSummaryReport(const std::string& path, const std::vector<ResultRow>& r
     (void)unused;
     const auto ms = mean(lot_smooth[lot]), mp = mean(lot_pill[lot]);
     lots.push_back({lot.empty() ? "(no lot)" : lot, std::to_string(std::max(lot_smooth[lot].size(), lot_pill[lot].size())),
-                    ms ? Fmt(*ms, 2) + " -> " + GradeText(RoundToHalfGrade(*ms)) : "-",
-                    mp ? Fmt(*mp, 2) + " -> " + GradeText(RoundToHalfGrade(*mp)) : "-"});
+                    ms ? Fmt(*ms, 2) : "-", mp ? Fmt(*mp, 2) : "-"});
   }
   L.Table({"Lot", "Specimens", "Mean SA grade", "Mean pilling grade"}, lots, {0.3, 0.2, 0.25, 0.25});
   L.Heading("Grade distribution");

@@ -1,5 +1,7 @@
 #include "core/report/result_fields.h"
 
+#include "core/grade/grade_scale.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -53,6 +55,14 @@ GradeView GradeOf(const ResultRow& row, const std::string& standard) {
   return view;
 }
 
-double RoundToHalfGrade(double average) { return std::floor(average * 2.0 + 0.5) / 2.0; }
+double ReportedTestGrade(const std::string& standard, const std::vector<double>& specimen_grades) {
+  if (specimen_grades.empty()) return std::nan("");
+  if (standard == kSmoothnessStandard) {
+    double sum = 0;
+    for (double g : specimen_grades) sum += g;
+    return std::round(10.0 * sum / static_cast<double>(specimen_grades.size())) / 10.0;
+  }
+  return AverageTriplicate(GradeScale::kAstmPilling, specimen_grades).reported;
+}
 
 }  // namespace fabricqa

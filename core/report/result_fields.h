@@ -3,9 +3,11 @@
 // reports, so the PDF and the CSV show the same numbers.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/json.h"
 #include "core/store/records.h"
+#include "core/wrinkle/smoothness_model.h"
 
 namespace fabricqa {
 
@@ -24,13 +26,11 @@ struct GradeView {
 };
 GradeView GradeOf(const ResultRow& row, const std::string& standard);
 
-// Standards' display names.
-inline constexpr const char* kSmoothnessStandard = "AATCC TM124";
 inline constexpr const char* kPillingStandard = "ASTM D3512";
 
-// Rounds an average of replicate ratings to the reporting resolution of the standards
-// (nearest half grade; .25 and .75 round up, towards the better grade, as the rating scales
-// are read "no worse than").
-double RoundToHalfGrade(double average);
+// A test's grade from its specimens' grades, as the standard reports it: AATCC TM124 the mean to
+// the nearest tenth (GradeTriplicate), the pilling scales the mean to the nearest half grade
+// (AverageTriplicate).
+double ReportedTestGrade(const std::string& standard, const std::vector<double>& specimen_grades);
 
 }  // namespace fabricqa

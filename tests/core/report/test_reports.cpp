@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <regex>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -107,8 +108,9 @@ TEST(Reports, SpecimenPdfHasTheRequiredFieldsAndNonBlankPages) {
         "FabricQA", "smoothness_tm124_v1", "Tested by", "Test grade", "Wrinkle amplitude", "0.640 mm"}) {
     EXPECT_NE(text.find(required), std::string::npos) << "missing '" << required << "' in\n" << text;
   }
-  // Triplicate: grades 3.0 (override), 3.0, 2.5 -> average 2.83 -> reported 3.
+  // Triplicate: TM124 grades 3.0 (override), 3.0, 2.5 -> average 2.83 -> reported to the tenth.
   EXPECT_NE(text.find("2.83"), std::string::npos) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("AATCC TM124 +3 +2\\.83 +2\\.8\\s"))) << text;
   const std::string pages = (Dir() / "page").string();
   RunCommand("pdftoppm -r 30 -png '" + pdf + "' '" + pages + "'");
   int checked = 0;
@@ -178,16 +180,15 @@ TEST(Reports, SummaryListsEverySpecimenAndLotMeans) {
   const std::string pdf = (Dir() / "summary.pdf").string();
   WriteSummaryReport(pdf, rows, "lot LOT-7", ReportOptions{});
   const std::string text = RunCommand("pdftotext -layout '" + pdf + "' -");
-  for (const char* required : {"Summary Report", "SP-1", "SP-2", "SP-3", "LOT-7", "2.83 -> 3", "Grade distribution"}) {
+  for (const char* required : {"Summary Report", "SP-1", "SP-2", "SP-3", "LOT-7", "2.83", "Grade distribution"}) {
     EXPECT_NE(text.find(required), std::string::npos) << required << "\n" << text;
   }
 }
 
-TEST(Reports, HalfGradeRounding) {
-  EXPECT_DOUBLE_EQ(RoundToHalfGrade(2.83), 3.0);
-  EXPECT_DOUBLE_EQ(RoundToHalfGrade(3.2), 3.0);
-  EXPECT_DOUBLE_EQ(RoundToHalfGrade(3.25), 3.5);
-  EXPECT_DOUBLE_EQ(RoundToHalfGrade(4.74), 4.5);
+TEST(Reports, TestGradesAreRoundedAsEachStandardReports) {
+  EXPECT_DOUBLE_EQ(ReportedTestGrade("AATCC TM124", {3.0, 3.0, 2.5}), 2.8);
+  EXPECT_DOUBLE_EQ(ReportedTestGrade("ASTM D3512", {3.0, 3.0, 2.5}), 3.0);
+  EXPECT_DOUBLE_EQ(ReportedTestGrade("ASTM D3512", {4.0, 3.5, 3.5}), 3.5);
 }
 
 }  // namespace fabricqa
