@@ -130,6 +130,15 @@ AnalysisGrid MakeAnalysisGrid(const HeightMap& map, const WrinkleOptions& option
   const double factor = options.analysis_spacing_mm / map.spacing_mm;
   cv::Mat filled0 = h.clone();
   filled0.setTo(0, valid_full == 0);
+  if (options.texture_filter_mm > 0 && factor > 1.05) {
+    const double sigma = options.texture_filter_mm / map.spacing_mm;
+    cv::Mat weight, num, den;
+    valid_full.convertTo(weight, CV_32F, 1.0 / 255.0);
+    cv::GaussianBlur(filled0, num, {0, 0}, sigma, sigma, cv::BORDER_REPLICATE);
+    cv::GaussianBlur(weight, den, {0, 0}, sigma, sigma, cv::BORDER_REPLICATE);
+    cv::divide(num, cv::max(den, 1e-6), filled0);
+    filled0.setTo(0, valid_full == 0);
+  }
   if (factor > 1.05) {
     const int cols = std::max(1, static_cast<int>(std::lround(h.cols / factor)));
     const int rows = std::max(1, static_cast<int>(std::lround(h.rows / factor)));

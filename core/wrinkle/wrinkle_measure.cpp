@@ -68,14 +68,25 @@ struct ProfileFeatures {
 // Sharpness eta is the mean of the 20-sample vector normalized to [0, 1]; a valley's profile is
 // turned upside down first so that eta means the same for both (low = sharp).
 ProfileFeatures MeasureProfile(const cv::Mat& source, cv::Point2d centre, cv::Point2d across,
-                               double length_px, int samples, bool valley, std::vector<double>& dense,
-                               std::vector<double>& vec) {
+                               double length_px, double averaging_px, int samples, bool valley,
+                               std::vector<double>& dense, std::vector<double>& vec) {
   ProfileFeatures f;
+  const cv::Point2d along(across.y, -across.x);
+  const int n_along = averaging_px >= 1 ? std::min(15, static_cast<int>(std::ceil(averaging_px / 0.5)) | 1) : 1;
+  auto read = [&](double t) {
+    double sum = 0;
+    for (int k = 0; k < n_along; ++k) {
+      const double s = n_along > 1 ? averaging_px * (static_cast<double>(k) / (n_along - 1) - 0.5) : 0.0;
+      const double v = Bilinear(source, centre.x + t * across.x + s * along.x, centre.y + t * across.y + s * along.y);
+      if (!std::isfinite(v)) return kNaN;
+      sum += v;
+    }
+    return sum / n_along;
+  };
   const int n_dense = std::max(samples, static_cast<int>(std::ceil(length_px)) + 1);
   dense.resize(n_dense);
   for (int i = 0; i < n_dense; ++i) {
-    const double t = -0.5 * length_px + length_px * i / (n_dense - 1);
-    dense[i] = Bilinear(source, centre.x + t * across.x, centre.y + t * across.y);
+    dense[i] = read(-0.5 * length_px + length_px * i / (n_dense - 1));
     if (!std::isfinite(dense[i])) return f;
   }
   const auto [lo, hi] = std::minmax_element(dense.begin(), dense.end());
@@ -83,8 +94,7 @@ ProfileFeatures MeasureProfile(const cv::Mat& source, cv::Point2d centre, cv::Po
   vec.resize(samples);
   double vmin = 1e30, vmax = -1e30;
   for (int i = 0; i < samples; ++i) {
-    const double t = -0.5 * length_px + length_px * i / (samples - 1);
-    vec[i] = Bilinear(source, centre.x + t * across.x, centre.y + t * across.y);
+    vec[i] = read(-0.5 * length_px + length_px * i / (samples - 1));
     if (valley) vec[i] = -vec[i];
     vmin = std::min(vmin, vec[i]);
     vmax = std::max(vmax, vec[i]);
@@ -160,6 +170,7 @@ WrinkleResult MeasureWrinkles(const HeightMap& map, const WrinkleOptions& option
   report(0.55, "transverse profiles");
   const cv::Mat source = ProfileSource(map, grid, options);
   const double length_px = options.profile_length_mm / map.spacing_mm;
+  const double averaging_px = options.profile_averaging_mm / map.spacing_mm;
   result.wrinkles.resize(traced.size());
   std::vector<std::vector<double>> amplitudes(traced.size()), sharpnesses(traced.size());
   cv::parallel_for_(cv::Range(0, static_cast<int>(traced.size())), [&](const cv::Range& range) {
@@ -171,6 +182,8 @@ WrinkleResult MeasureWrinkles(const HeightMap& map, const WrinkleOptions& option
       out.type = t.type;
       const int n = static_cast<int>(t.analysis_pts.size());
       out.points_px.reserve(n);
+      out.point_amplitude_mm.assign(n, kNaN);
+      out.point_sharpness.assign(n, kNaN);
       for (const auto& p : t.analysis_pts) out.points_px.push_back(grid.ToMapPx(p.x, p.y));
       for (int i = 0; i < n; ++i) {
         const cv::Point2d& p = out.points_px[i];
@@ -180,8 +193,11 @@ WrinkleResult MeasureWrinkles(const HeightMap& map, const WrinkleOptions& option
         const double norm = cv::norm(tangent);
         if (norm < 1e-9) continue;
         const cv::Point2d across(-tangent.y / norm, tangent.x / norm);
-        const ProfileFeatures f = MeasureProfile(source, p, across, length_px, options.profile_samples,
-                                                 t.type == WrinkleType::kValley, dense, vec);
+        const ProfileFeatures f = MeasureProfile(source, p, across, length_px, averaging_px,
+                                                 options.profile_samples, t.type == WrinkleType::kValley,
+                                                 dense, vec);
+        out.point_amplitude_mm[i] = f.amplitude_mm;
+        out.point_sharpness[i] = f.sharpness;
         if (!std::isfinite(f.amplitude_mm)) continue;
         amplitudes[w].push_back(f.amplitude_mm);
         sharpnesses[w].push_back(f.sharpness);

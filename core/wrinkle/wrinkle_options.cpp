@@ -6,6 +6,8 @@ namespace fabricqa {
 
 void WrinkleOptions::Check() const {
   CheckOption(analysis_spacing_mm > 0 && analysis_spacing_mm <= 5, "analysis_spacing_mm", "in (0, 5] mm");
+  CheckOption(texture_filter_mm >= 0 && texture_filter_mm <= 5, "texture_filter_mm", "in [0, 5] mm");
+  CheckOption(profile_averaging_mm >= 0 && profile_averaging_mm <= 50, "profile_averaging_mm", "in [0, 50] mm");
   CheckOption(diffusion_iterations >= 0 && diffusion_iterations <= 100, "diffusion_iterations", "in 0..100");
   CheckOption(diffusion_k_mm > 0, "diffusion_k_mm", "positive (mm)");
   CheckOption(hysteresis_low_fraction > 0 && hysteresis_low_fraction < 1, "hysteresis_low_fraction",
@@ -26,6 +28,8 @@ void WrinkleOptions::Check() const {
 void WrinkleOptions::Describe(OptionSet& set) {
   set.Add("analysis_spacing_mm", &analysis_spacing_mm,
           "grid spacing of ridge/valley detection; finer maps are area-averaged to it (mm)", 0.01, 5.0);
+  set.Add("texture_filter_mm", &texture_filter_mm,
+          "Gaussian sigma against yarn relief before area-averaging to the analysis grid (mm)", 0.0, 5.0);
   set.Add("diffusion_iterations", &diffusion_iterations, "anisotropic diffusion iterations", 0, 100);
   set.Add("diffusion_k_mm", &diffusion_k_mm,
           "diffusion edge threshold k (mm; METHOD's 5 grey levels at 0.1 mm per level)", 0.001, 100.0);
@@ -39,6 +43,8 @@ void WrinkleOptions::Describe(OptionSet& set) {
           "ridge/valley components smaller than this are pruned (mm^2; 16 px at 0.5 mm)", 0.0, 1e4);
   set.Add("profile_length_mm", &profile_length_mm,
           "transverse profile length; must cover a wrinkle's width (mm)", 0.1, 100.0);
+  set.Add("profile_averaging_mm", &profile_averaging_mm,
+          "profiles are averaged over this length along the wrinkle (mm)", 0.0, 50.0);
   set.Add("profile_samples", &profile_samples, "samples of the resampled profile (sharpness)", 3, 1000);
   set.Add("min_prominence_mm", &min_prominence_mm,
           "a ridge/valley must stand out of the surface on both sides by this much (mm)", 0.0, 100.0);

@@ -23,6 +23,9 @@ struct WrinkleOptions {
   // Grid on which ridges and valleys are detected; finer height maps are area-averaged to it
   // (which also removes yarn texture), coarser ones are used as they are.
   double analysis_spacing_mm = kReferenceAnalysisSpacingMm;
+  // Gaussian (sigma) applied before area-averaging to the analysis grid: yarn relief (periods
+  // of 0.6..1.6 mm) would otherwise alias into the grid and pass for noise or texture ridges.
+  double texture_filter_mm = 0.5;
   int diffusion_iterations = 10;
   double diffusion_k_mm = 5.0 * kMmPerGreyLevel;
   double hysteresis_low_fraction = 0.15;
@@ -32,8 +35,12 @@ struct WrinkleOptions {
   double mean_gradient_floor = 0.2;
   double min_component_area_mm2 =
       kReferencePruneAreaPx * kReferenceAnalysisSpacingMm * kReferenceAnalysisSpacingMm;
-  // Transverse profile; must cover a wrinkle's width (TM124 replica wrinkles are 3..12 mm wide).
-  double profile_length_mm = 12.0;
+  // Transverse profile; must cover a wrinkle's width (TM124 replica wrinkles are 3..14 mm wide
+  // at the base).
+  double profile_length_mm = 14.0;
+  // Each profile is the mean of parallel profiles spread over this length along the wrinkle:
+  // that averages the yarn relief out without blunting the crest across the wrinkle.
+  double profile_averaging_mm = 4.0;
   int profile_samples = 20;
   // A ridge (valley) pixel must stand above (below) the surface on BOTH sides, at distances up to
   // half the profile length, by at least this much and by noise_factor times the local noise.

@@ -22,6 +22,8 @@ struct Wrinkle {
   std::vector<cv::Point2d> points_px;  // (col, row) in the height map's pixel grid
   std::vector<cv::Point2d> points_mm;  // (u, v) plane coordinates, mm
   std::vector<double> heights_mm;      // measured height at each point (for 3D overlays), NaN unknown
+  std::vector<double> point_amplitude_mm;  // profile amplitude at each point, NaN if not measured
+  std::vector<double> point_sharpness;     // profile eta at each point, NaN if not measured
   double length_mm = 0;
   double orientation_deg = 0;          // principal direction, 0..180 deg from +u towards +v
   double mean_amplitude_mm = 0;        // over the wrinkle's measured profiles

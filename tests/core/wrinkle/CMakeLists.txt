@@ -1,1 +1,1 @@
-fabricqa_add_test(test_wrinkle SOURCES test_wrinkle_measure.cpp DEPS fabricqa::wrinkle)
+fabricqa_add_test(test_wrinkle SOURCES test_wrinkle_measure.cpp test_smoothness_model.cpp DEPS fabricqa::wrinkle)
