@@ -82,9 +82,10 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
       break;
     }
     case 5:  // solid dark: little light, but yarns and fibres still show
-      base = {0.045f, 0.042f, 0.05f};
-      crown_contrast = 0.2f;
-      fibre_contrast = 0.35f;
+      base = {0.055f, 0.05f, 0.06f};
+      crown_contrast = 0.35f;
+      fibre_contrast = 0.45f;
+      base *= 1.0f + 0.15f * DetailWeight(1.5, footprint) * ValueNoise(u / 1.5, v / 1.5, albedo_seed_ + 41);
       break;
     default:  // plain weave: white cotton
       base = {0.78f, 0.76f, 0.72f};
