@@ -2,7 +2,10 @@
 // beside OpenCV StereoSGBM, measured in the same run. Prints Markdown tables for
 // docs/benchmarks.md.
 //
-//   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-baselines-large]
+//   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-middlebury]
+//                         [--skip-baselines-large] [--reps N]
+#include <sys/resource.h>
+
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -59,6 +62,14 @@ std::string Fixed(double v, int digits) {
   return s.str();
 }
 
+// CPU time of the whole process (all threads), ms: on a shared machine wall time also measures
+// the neighbours.
+double CpuMs() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
 long PeakRssMb() {
   std::ifstream status("/proc/self/status");
   std::string line;
@@ -112,7 +123,7 @@ void PrintMiddlebury(const std::string& data_dir) {
   }
 }
 
-void PrintLarge(double scale, bool baselines) {
+void PrintLarge(double scale, bool baselines, int reps) {
   SyntheticPlaneSpec spec;
   spec.size = cv::Size(static_cast<int>(3888 * scale), static_cast<int>(2592 * scale));
   // The reference rig after rectification: a large offset, a small range (~60 px) over the
@@ -128,15 +139,16 @@ void PrintLarge(double scale, bool baselines) {
   std::cout << "### Full-size synthetic slanted plane (" << spec.size.width << " x "
             << spec.size.height << ", disparity " << spec.d0 << " + " << spec.dx << " x + "
             << spec.dy << " y, search " << min_d << ".." << max_d << ")\n\n"
-            << "| matcher | time ms | RMS error px | bad>0.5 % | valid % | peak RSS MB |\n"
-            << "|---|---|---|---|---|---|\n";
+            << "| matcher | wall ms | CPU ms | RMS error px | bad>0.5 % | valid % | peak RSS MB |\n"
+            << "|---|---|---|---|---|---|---|\n";
   // Compare where both views see the plane (leave out the left border the right view misses).
   cv::Mat mask(spec.size, CV_8U, cv::Scalar(255));
   mask.colRange(0, std::min(spec.size.width, max_d + 8)).setTo(0);
   const std::vector<double> thresholds = {0.5};
-  auto row = [&](const std::string& name, const cv::Mat& d, double ms, double valid) {
+  auto row = [&](const std::string& name, const cv::Mat& d, double ms, double cpu, double valid) {
     const DisparityErrors e = EvaluateDisparity(d, pair.disparity, mask, thresholds);
-    std::cout << "| " << name << " | " << Fixed(ms, 0) << " | " << Fixed(e.rms, 4) << " | "
+    std::cout << "| " << name << " | " << Fixed(ms, 0) << " | " << Fixed(cpu, 0) << " | "
+              << Fixed(e.rms, 4) << " | "
               << Fixed(e.bad_percent[0], 2) << " | " << Fixed(valid * 100.0, 1) << " | "
               << PeakRssMb() << " |\n" << std::flush;
   };
@@ -149,23 +161,27 @@ void PrintLarge(double scale, bool baselines) {
   for (const auto& m : methods) {
     MatchOptions o;
     o.method = m;
-    for (int rep = 0; rep < (m == "proposed" ? 3 : 1); ++rep) {
+    for (int rep = 0; rep < (m == "proposed" ? reps : 1); ++rep) {
+      const double cpu0 = CpuMs();
       Stopwatch watch;
       MatchResult r = Match(pair.left, pair.right, min_d, max_d, o);
       const double ms = watch.ElapsedMs();
+      const double cpu = CpuMs() - cpu0;
       if (rep == 0 && m == "proposed") {
         std::cerr << "stages (ms):";
         for (const auto& [stage, t] : r.timings_ms) std::cerr << " " << stage << "=" << Fixed(t, 0);
         std::cerr << "\n";
       }
       row("ours " + m + (m == "proposed" ? " (run " + std::to_string(rep + 1) + ")" : ""),
-          r.disparity, ms, r.valid_fraction);
+          r.disparity, ms, cpu, r.valid_fraction);
     }
   }
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < reps; ++rep) {
     double ms = 0;
+    const double cpu0 = CpuMs();
     cv::Mat d = SgbmDense(pair.left, pair.right, min_d, num_d, &ms);
-    row("OpenCV SGBM_3WAY (run " + std::to_string(rep + 1) + ")", d, ms, 1.0);
+    const double cpu = CpuMs() - cpu0;
+    row("OpenCV SGBM_3WAY (run " + std::to_string(rep + 1) + ")", d, ms, cpu, 1.0);
   }
   std::cout << "\n";
 }
@@ -176,21 +192,23 @@ int main(int argc, char** argv) {
   std::string data = std::string(FABRICQA_SHARED_DIR) + "/data/stereo";
   double large_scale = 1.0;
   bool large = true, middlebury = true, baselines = true;
+  int reps = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) data = argv[++i];
     else if (a == "--large-scale" && i + 1 < argc) large_scale = std::stod(argv[++i]);
     else if (a == "--skip-large") large = false;
+    else if (a == "--reps" && i + 1 < argc) reps = std::stoi(argv[++i]);
     else if (a == "--skip-middlebury") middlebury = false;
     else if (a == "--skip-baselines-large") baselines = false;
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
-                   "[--skip-middlebury] [--skip-baselines-large]\n";
+                   "[--skip-middlebury] [--skip-baselines-large] [--reps N]\n";
       return 2;
     }
   }
   std::cout << "OpenCV " << CV_VERSION << ", " << cv::getNumThreads() << " threads\n\n";
   if (middlebury) PrintMiddlebury(data);
-  if (large) PrintLarge(large_scale, baselines);
+  if (large) PrintLarge(large_scale, baselines, reps);
   return 0;
 }

@@ -32,7 +32,7 @@ struct MatchOptions {
   // Pyramid.
   int pyramid_levels = 5;         // upper bound; small images use fewer (coarsest >= min_coarse_px)
   int min_coarse_px = 48;         // smallest side of the coarsest level
-  int band_px = 2;                // finer levels search +/- band_px around the upsampled estimate
+  int band_px = 4;                // finer levels search +/- band_px around the upsampled estimate
   // Beyond the thesis: the data term is re-fitted at fractional disparities around the refined
   // estimate (right image resampled at d and d +/- refit_step_px), then refined again.
   int refits_per_level = 1;

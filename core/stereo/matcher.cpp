@@ -126,6 +126,7 @@ struct BandResult {
   PeakModel model;
   cv::Mat init;       // phase-1 disparity: the peak at good matches, the upsampled estimate else
   cv::Mat rho_centre; // NCC at the upsampled estimate (shift 0)
+  cv::Mat best_shift; // CV_32S, winning shift of the band
 };
 
 // Phase 1 at a finer level: NCC in a band of +/- band_px around the upsampled estimate, with
@@ -144,6 +145,7 @@ BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& 
     track.Add(s, rho);
     if (s == 0) out.rho_centre = rho.clone();
   }
+  out.best_shift = track.best_shift;
   out.good.create(left.size(), CV_8U);
   out.init.create(left.size(), CV_32F);
   out.model.mu.create(left.size(), CV_32F);
@@ -196,18 +198,23 @@ BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& 
 // at the current estimate and at +/- step, and the Gaussian model fitted to those three values.
 // Iterated around an ever better estimate this converges on the true correlation maximum,
 // where a fit through integer shifts keeps a bias that depends on the window content.
+// centre_rho: the NCC at `disparity` when already known (else empty). only: CV_32S map, refit
+// only where it is 0 (empty = everywhere).
 void RefitModel(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
                 const cv::Mat& disparity, const cv::Mat& vertical, const cv::Mat& good,
-                float step, const MatchOptions& opt, PeakModel& model, cv::Mat& init) {
+                const cv::Mat& centre_rho, const cv::Mat& only, float step,
+                const MatchOptions& opt, PeakModel& model, cv::Mat& init) {
   const int w = left.cols, h = left.rows;
   cv::Mat rho[3], product, box, shifted, warped;
+  if (!centre_rho.empty()) rho[1] = centre_rho;
   for (int k = 0; k < 3; ++k) {
+    if (k == 1 && !centre_rho.empty()) continue;
     shifted = disparity + static_cast<double>((k - 1) * step);
     WarpRight(right, shifted, vertical, warped);
     const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
     NccAtShift(left, ls, warped, ws, 0, 0, opt.window_px, rho[k], product, box);
   }
-  init = disparity.clone();
+  if (init.empty()) init = disparity.clone();
   const float rho_t = static_cast<float>(opt.rho_t);
   ParallelRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -220,7 +227,9 @@ void RefitModel(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
       float* ik = model.inv_k.ptr<float>(y);
       float* r0 = model.rho0.ptr<float>(y);
       float* out = init.ptr<float>(y);
+      const int* sel = only.empty() ? nullptr : only.ptr<int>(y);
       for (int x = 0; x < w; ++x) {
+        if (sel && sel[x] != 0) continue;  // keeps the band's model and estimate
         if (!g[x] || std::max(rc[x], std::max(rm[x], rp[x])) <= rho_t) {
           r0[x] = 0.0f;
           continue;
@@ -399,6 +408,11 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       UpdateVertical(pl[l], ls, warped, band, limit, opt.window_px, vertical);
     }
     warped.release();
+    // Where the band's winner is the upsampled estimate itself, the peak lies within a pixel of
+    // it: fit the model to NCC sampled at d_up and d_up +/- refit_step_px instead of the
+    // integer shifts.
+    RefitModel(pl[l], ls, pr[l], d_up, vertical, band.good, band.rho_centre, band.best_shift,
+               static_cast<float>(opt.refit_step_px), opt, band.model, band.init);
     d_up.release();
     clock.Lap("level" + std::to_string(l) + "_phase1");
     control = band.init;
@@ -410,8 +424,8 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     for (int pass = 0; pass < opt.refits_per_level; ++pass) {
       cv::Mat current, init;
       BsplineEvaluate(control, current);
-      RefitModel(pl[l], ls, pr[l], current, vertical, good, static_cast<float>(opt.refit_step_px),
-                 opt, model, init);
+      RefitModel(pl[l], ls, pr[l], current, vertical, good, cv::Mat(), cv::Mat(),
+                 static_cast<float>(opt.refit_step_px), opt, model, init);
       control = init;
       BsplinePrefilter(control);
       RefineControlVertices(control, model, refine, cancel);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -18,125 +20,191 @@ constexpr float kUnmatchedRho = 0.70710678f;
 
 inline float Neighbour(float v) { return v >= 0.0f ? v : kUnmatchedRho; }
 
+// exp(x) for x <= 0 to ~2e-7 relative: 2^(x log2 e) split into integer and fraction, a degree-6
+// polynomial for the fraction. Unlike std::exp the loop around it vectorizes, and the descent
+// evaluates it for every pixel of every iteration.
+inline float ExpNonPositive(float x) {
+  x = std::max(x, -80.0f);
+  const float t = x * 1.4426950408889634f;
+  const float fi = std::floor(t);
+  const float f = t - fi;
+  const float p =
+      1.0f + f * (0.69314718f + f * (0.24022651f + f * (0.05550411f + f * (0.00961813f +
+                                                                             f * (0.00133336f + f * 0.00015404f)))));
+  const std::int32_t bits = (static_cast<std::int32_t>(fi) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof(scale));
+  return p * scale;
+}
+
+// Per-pixel terms of one image row: the model's rho (-1 outside M), the data gradient G and
+// the spline's derivatives Dx, Dy.
+struct RowTerms {
+  std::vector<float> rho, g, dx, dy;
+  void Resize(int w) {
+    rho.assign(w, -1.0f);
+    g.assign(w, 0.0f);
+    dx.assign(w, 0.0f);
+    dy.assign(w, 0.0f);
+  }
+};
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// AVX2 + FMA where the CPU has them (chosen at load time), plain SSE2 elsewhere.
+#define FQA_HOT_LOOP __attribute__((target_clones("arch=haswell", "default")))
+#else
+#define FQA_HOT_LOOP
+#endif
+
+// Image row terms from the three vertex rows a, b, c (each w + 2 long).
+FQA_HOT_LOOP void RowTermsKernel(const float* a, const float* b, const float* c, const float* mu,
+                                 const float* ik, const float* r0, int w, float* vs, float* vd,
+                                 float* rho, float* g, float* dx, float* dy) {
+  for (int x = 0; x < w + 2; ++x) {
+    vs[x] = (a[x] + 4.0f * b[x] + c[x]) * (1.0f / 6.0f);
+    vd[x] = (c[x] - a[x]) * 0.5f;
+  }
+  for (int x = 0; x < w; ++x) {
+    const float d = (vs[x] + 4.0f * vs[x + 1] + vs[x + 2]) * (1.0f / 6.0f);
+    dx[x] = (vs[x + 2] - vs[x]) * 0.5f;
+    dy[x] = (vd[x] + 4.0f * vd[x + 1] + vd[x + 2]) * (1.0f / 6.0f);
+    const float e = d - mu[x];
+    const float r = r0[x] * ExpNonPositive(-e * e * ik[x]);
+    const bool in_m = r0[x] > 0.0f;
+    rho[x] = in_m ? r : -1.0f;
+    // G = -(rho0 - rho) drho/dd with drho/dd = -2 e inv_k rho.
+    g[x] = in_m ? 2.0f * (r0[x] - r) * e * ik[x] * r : 0.0f;
+  }
+}
+
+// New vertex row from the smoothed/differenced neighbour rows gs, xs, yd: w + 4 long, entry
+// i + 1 for ringed column i, zeros outside the image.
+FQA_HOT_LOOP void VertexUpdateKernel(const float* gs, const float* xs, const float* yd,
+                                     const float* wo, float* wn, float* mo, int w, float beta,
+                                     float alpha) {
+  for (int u = 0; u < w + 2; ++u) {
+    const float grad = (gs[u] + 4.0f * gs[u + 1] + gs[u + 2]) * (1.0f / 6.0f) +
+                       (xs[u] - xs[u + 2]) * 0.5f +
+                       (yd[u] + 4.0f * yd[u + 1] + yd[u + 2]) * (1.0f / 6.0f);
+    const float step = -beta * grad + alpha * mo[u];
+    mo[u] = step;
+    wn[u] = wo[u] + step;
+  }
+}
+
 }  // namespace
 
 // The descent runs on control vertices with a one-vertex ring around the image (every vertex
-// that influences an image pixel is a free variable), and the energy sums over image pixels only.
-// The gradient is then the exact adjoint of D = W conv B; with mirrored borders instead it is
-// not, and the descent can diverge along the image edges.
+// that influences an image pixel is a free variable), and the energy sums over image pixels only,
+// so the gradient is the exact adjoint of D = W conv B (mirrored borders are not, and make the
+// descent diverge along the image edges).
+//
+// One fused pass per iteration: each stripe walks its rows with small ring buffers of per-row
+// terms, reading the old vertices and writing new ones (double-buffered), so an iteration costs
+// about seven full-image memory passes instead of twenty.
 void RefineControlVertices(cv::Mat& control, const PeakModel& model, const RefineParams& p,
                            const CancellationToken* cancel) {
   CV_Assert(control.type() == CV_32F);
   if (p.iterations <= 0) return;
   const int w = control.cols, h = control.rows;
-  cv::Mat wp;  // (h + 2) x (w + 2), vertex (y, x) of the image grid at (y + 1, x + 1)
-  cv::copyMakeBorder(control, wp, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
-  cv::Mat momentum = cv::Mat::zeros(wp.size(), CV_32F);
-  cv::Mat rho(control.size(), CV_32F);
-  // Per-pixel terms with a two-pixel ring of zeros (image pixel (y, x) at (y + 2, x + 2)), so the
-  // correlations for the ring vertices read zeros outside the image.
-  cv::Mat g = cv::Mat::zeros(h + 4, w + 4, CV_32F);
-  cv::Mat px = cv::Mat::zeros(h + 4, w + 4, CV_32F);
-  cv::Mat py = cv::Mat::zeros(h + 4, w + 4, CV_32F);
+  cv::Mat w_old, w_new;  // (h + 2) x (w + 2): image vertex (y, x) at (y + 1, x + 1)
+  cv::copyMakeBorder(control, w_old, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
+  w_new.create(w_old.size(), CV_32F);
+  cv::Mat momentum = cv::Mat::zeros(w_old.size(), CV_32F);
   const float lambda0 = static_cast<float>(p.lambda0);
   const float beta = static_cast<float>(p.beta), alpha = static_cast<float>(p.alpha);
 
   for (int it = 0; it < p.iterations; ++it) {
     if (cancel && cancel->cancelled()) throw JobCancelled();
-    // Pass 1: D, Dx, Dy at the image pixels; the model's rho at D and the data gradient G.
-    ParallelRows(h, [&](int y0, int y1) {
+    ParallelRows(h + 2, [&](int v0, int v1) {
+      RowTerms ring[5];
+      for (auto& r : ring) r.Resize(w);
+      int ring_row[5] = {-100, -100, -100, -100, -100};
       std::vector<float> vs(w + 2), vd(w + 2);
-      for (int y = y0; y < y1; ++y) {
-        const float* a = wp.ptr<float>(y);
-        const float* b = wp.ptr<float>(y + 1);
-        const float* c = wp.ptr<float>(y + 2);
-        for (int x = 0; x < w + 2; ++x) {
-          vs[x] = (a[x] + 4.0f * b[x] + c[x]) * (1.0f / 6.0f);
-          vd[x] = (c[x] - a[x]) * 0.5f;
-        }
-        const float* mu = model.mu.ptr<float>(y);
-        const float* ik = model.inv_k.ptr<float>(y);
-        const float* r0 = model.rho0.ptr<float>(y);
-        float* ro = rho.ptr<float>(y);
-        float* go = g.ptr<float>(y + 2) + 2;
-        float* dxo = px.ptr<float>(y + 2) + 2;
-        float* dyo = py.ptr<float>(y + 2) + 2;
-        for (int x = 0; x < w; ++x) {
-          const float d = (vs[x] + 4.0f * vs[x + 1] + vs[x + 2]) * (1.0f / 6.0f);
-          dxo[x] = (vs[x + 2] - vs[x]) * 0.5f;
-          dyo[x] = (vd[x] + 4.0f * vd[x + 1] + vd[x + 2]) * (1.0f / 6.0f);
-          if (r0[x] > 0.0f) {
-            const float e = d - mu[x];
-            const float r = r0[x] * std::exp(-e * e * ik[x]);
-            const float drho = -2.0f * e * ik[x] * r;
-            ro[x] = r;
-            go[x] = -(r0[x] - r) * drho;
-          } else {
-            ro[x] = -1.0f;  // outside M
-            go[x] = 0.0f;
-          }
-        }
+      // Image row y's terms (y in [0, h)), computed once per stripe and kept in the ring.
+      auto terms = [&](int y) -> const RowTerms* {
+        if (y < 0 || y >= h) return nullptr;
+        RowTerms& t = ring[y % 5];
+        if (ring_row[y % 5] == y) return &t;
+        ring_row[y % 5] = y;
+        RowTermsKernel(w_old.ptr<float>(y), w_old.ptr<float>(y + 1), w_old.ptr<float>(y + 2),
+                       model.mu.ptr<float>(y), model.inv_k.ptr<float>(y), model.rho0.ptr<float>(y),
+                       w, vs.data(), vd.data(), t.rho.data(), t.g.data(), t.dx.data(),
+                       t.dy.data());
+        return &t;
+      };
+      // Lambda-weighted derivatives of image row y, zero outside the image.
+      std::vector<float> pxr[3], pyr[3], gr[3];
+      int p_row[3] = {-100, -100, -100};
+      for (int k = 0; k < 3; ++k) {
+        pxr[k].assign(w + 2, 0.0f);
+        pyr[k].assign(w + 2, 0.0f);
+        gr[k].assign(w + 2, 0.0f);
       }
-    });
-    // Pass 2: local-coherence weights times the derivatives (in place over Dx, Dy).
-    ParallelRows(h, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        const float* r = rho.ptr<float>(y);
-        const float* ru = y > 0 ? rho.ptr<float>(y - 1) : nullptr;
-        const float* rd = y + 1 < h ? rho.ptr<float>(y + 1) : nullptr;
-        float* dx = px.ptr<float>(y + 2) + 2;
-        float* dy = py.ptr<float>(y + 2) + 2;
+      auto weighted = [&](int y) -> int {  // returns the ring slot
+        const int slot = ((y % 3) + 3) % 3;
+        if (p_row[slot] == y) return slot;
+        p_row[slot] = y;
+        float* px = pxr[slot].data() + 1;
+        float* py = pyr[slot].data() + 1;
+        float* g = gr[slot].data() + 1;
+        const RowTerms* t = terms(y);
+        if (!t) {
+          std::fill(pxr[slot].begin(), pxr[slot].end(), 0.0f);
+          std::fill(pyr[slot].begin(), pyr[slot].end(), 0.0f);
+          std::fill(gr[slot].begin(), gr[slot].end(), 0.0f);
+          return slot;
+        }
+        const RowTerms* up = terms(y - 1);
+        const RowTerms* dn = terms(y + 1);
         for (int x = 0; x < w; ++x) {
           float lx = lambda0, ly = lambda0;
-          if (r[x] >= 0.0f) {
-            const float rl = x > 0 ? Neighbour(r[x - 1]) : kUnmatchedRho;
-            const float rr = x + 1 < w ? Neighbour(r[x + 1]) : kUnmatchedRho;
-            const float rup = ru ? Neighbour(ru[x]) : kUnmatchedRho;
-            const float rdn = rd ? Neighbour(rd[x]) : kUnmatchedRho;
-            lx = lambda0 * r[x] * (rl + rr);
-            ly = lambda0 * r[x] * (rup + rdn);
+          const float r = t->rho[x];
+          if (r >= 0.0f) {
+            const float rl = x > 0 ? Neighbour(t->rho[x - 1]) : kUnmatchedRho;
+            const float rr = x + 1 < w ? Neighbour(t->rho[x + 1]) : kUnmatchedRho;
+            const float ru = up ? Neighbour(up->rho[x]) : kUnmatchedRho;
+            const float rd = dn ? Neighbour(dn->rho[x]) : kUnmatchedRho;
+            lx = lambda0 * r * (rl + rr);
+            ly = lambda0 * r * (ru + rd);
           }
-          dx[x] *= lx;
-          dy[x] *= ly;
+          px[x] = lx * t->dx[x];
+          py[x] = ly * t->dy[x];
+          g[x] = t->g[x];
         }
-      }
-    });
-    // Pass 3, for every vertex including the ring: dE/dW = G corr B + Px corr Bx + Py corr By,
-    // then the momentum step.
-    ParallelRows(h + 2, [&](int v0, int v1) {
-      std::vector<float> gs(w + 4), xs(w + 4), yd(w + 4);
+        return slot;
+      };
+      std::vector<float> gs(w + 4, 0.0f), xs(w + 4, 0.0f), yd(w + 4, 0.0f);
       for (int v = v0; v < v1; ++v) {
-        // Vertex row v (padded) is image row v - 1; its pixel neighbours are image rows
-        // v - 2 .. v, i.e. rows v .. v + 2 of the zero-ringed arrays.
-        const float* ga = g.ptr<float>(v);
-        const float* gb = g.ptr<float>(v + 1);
-        const float* gc = g.ptr<float>(v + 2);
-        const float* xa = px.ptr<float>(v);
-        const float* xb = px.ptr<float>(v + 1);
-        const float* xc = px.ptr<float>(v + 2);
-        const float* ya = py.ptr<float>(v);
-        const float* yc = py.ptr<float>(v + 2);
-        for (int x = 0; x < w + 4; ++x) {
-          gs[x] = (ga[x] + 4.0f * gb[x] + gc[x]) * (1.0f / 6.0f);
-          xs[x] = (xa[x] + 4.0f * xb[x] + xc[x]) * (1.0f / 6.0f);
+        // Vertex row v is image row v - 1; its pixel neighbours are image rows v - 2 .. v.
+        // (Compute the lower rows first so the 5-row ring still holds what they need.)
+        const int sa = weighted(v - 2), sb = weighted(v - 1), sc = weighted(v);
+        const float* ga = gr[sa].data();
+        const float* gb = gr[sb].data();
+        const float* gc = gr[sc].data();
+        const float* xa = pxr[sa].data();
+        const float* xb = pxr[sb].data();
+        const float* xc = pxr[sc].data();
+        const float* ya = pyr[sa].data();
+        const float* yc = pyr[sc].data();
+        // Columns of the ringed rows: index i is image column i - 1 (zeros at 0 and w + 1).
+        for (int i = 0; i < w + 2; ++i) {
+          gs[i + 1] = (ga[i] + 4.0f * gb[i] + gc[i]) * (1.0f / 6.0f);
+          xs[i + 1] = (xa[i] + 4.0f * xb[i] + xc[i]) * (1.0f / 6.0f);
           // Correlation with By = (1/12)[1 4 1; 0 0 0; -1 -4 -1]: row above minus row below.
-          yd[x] = (ya[x] - yc[x]) * 0.5f;
+          yd[i + 1] = (ya[i] - yc[i]) * 0.5f;
         }
-        float* wr = wp.ptr<float>(v);
+        const float* wo = w_old.ptr<float>(v);
+        float* wn = w_new.ptr<float>(v);
         float* mo = momentum.ptr<float>(v);
-        for (int u = 0; u < w + 2; ++u) {
-          // Vertex column u (padded): neighbours at columns u .. u + 2 of the ringed arrays.
-          const float grad = (gs[u] + 4.0f * gs[u + 1] + gs[u + 2]) * (1.0f / 6.0f) +
-                             (xs[u] - xs[u + 2]) * 0.5f +
-                             (yd[u] + 4.0f * yd[u + 1] + yd[u + 2]) * (1.0f / 6.0f);
-          const float step = -beta * grad + alpha * mo[u];
-          mo[u] = step;
-          wr[u] += step;
-        }
+        // Vertex column u is image column u - 1; its neighbours are image columns u - 2 .. u,
+        // ringed indices u - 1 .. u + 1.
+        VertexUpdateKernel(gs.data(), xs.data(), yd.data(), wo, wn, mo, w, beta, alpha);
       }
     });
+    std::swap(w_old, w_new);
   }
-  wp(cv::Rect(1, 1, w, h)).copyTo(control);
+  w_old(cv::Rect(1, 1, w, h)).copyTo(control);
 }
 
 }  // namespace fabricqa::stereo

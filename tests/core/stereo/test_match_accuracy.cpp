@@ -42,8 +42,8 @@ TEST(MatchAccuracy, ProposedBeatsTheParabolaBaselineOnASlantedPlane) {
   const Outcome proposed = RunPlane("proposed", 0.0, 11);
   const Outcome parabola = RunPlane("parabola", 0.0, 11);
   const Outcome integer = RunPlane("integer", 0.0, 11);
-  // Measured (seed 11): proposed ~0.05 px, parabola ~0.13 px, integer ~0.31 px.
-  EXPECT_LT(proposed.rms, 0.07);
+  // Measured (640 x 480): proposed ~0.04 px, parabola ~0.13 px, integer ~0.31 px.
+  EXPECT_LT(proposed.rms, 0.055);
   EXPECT_GT(parabola.rms, 0.10);
   EXPECT_GT(integer.rms, 0.25);
   EXPECT_GT(proposed.valid, 0.95);
@@ -51,7 +51,7 @@ TEST(MatchAccuracy, ProposedBeatsTheParabolaBaselineOnASlantedPlane) {
 
 TEST(MatchAccuracy, ToleratesOnePixelOfVerticalDisparity) {
   const Outcome shifted = RunPlane("proposed", 1.0, 12);
-  EXPECT_LT(shifted.rms, 0.08);
+  EXPECT_LT(shifted.rms, 0.06);  // measured ~0.04 px
   EXPECT_GT(shifted.valid, 0.95);
   const double v = cv::mean(shifted.result.vertical_disparity)[0];
   EXPECT_NEAR(v, 1.0, 0.15);
