@@ -40,11 +40,44 @@ cv::Mat AnalysedMask(const cv::Mat& height_mm, double spacing_mm, double margin_
   return valid;
 }
 
-struct ClusterAccumulator {
-  float peak = -std::numeric_limits<float>::infinity();      // de-textured (or only) surface
-  float peak_raw = -std::numeric_limits<float>::infinity();  // leveled surface with the yarn relief
-  cv::Point peak_px;
-};
+// Height of a cluster's top: the sample where `smooth` is highest within the cluster, then a
+// least-squares quadratic z = c0 + c1 x + c2 y + c3 x^2 + c4 xy + c5 y^2 over the
+// (2w+1)^2 finite samples of `surface` around it; c0 is the height there.
+double PeakHeight(const cv::Mat& surface, const cv::Mat& smooth, const cv::Mat& labels, int id, const cv::Rect& bbox,
+                  int w, cv::Point& peak_px) {
+  float best = -std::numeric_limits<float>::infinity();
+  for (int r = bbox.y; r < bbox.y + bbox.height; ++r) {
+    const int* l = labels.ptr<int>(r);
+    const float* s = smooth.ptr<float>(r);
+    for (int c = bbox.x; c < bbox.x + bbox.width; ++c) {
+      if (l[c] == id && s[c] > best) {
+        best = s[c];
+        peak_px = {c, r};
+      }
+    }
+  }
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  int n = 0;
+  for (int dy = -w; dy <= w; ++dy) {
+    const int r = peak_px.y + dy;
+    if (r < 0 || r >= surface.rows) continue;
+    for (int dx = -w; dx <= w; ++dx) {
+      const int c = peak_px.x + dx;
+      if (c < 0 || c >= surface.cols) continue;
+      const float z = surface.at<float>(r, c);
+      if (!std::isfinite(z)) continue;
+      Eigen::Matrix<double, 6, 1> row;
+      row << 1, dx, dy, dx * dx, dx * dy, dy * dy;
+      normal.noalias() += row * row.transpose();
+      rhs.noalias() += row * z;
+      ++n;
+    }
+  }
+  const float at_peak = surface.at<float>(peak_px.y, peak_px.x);
+  if (n < 9) return std::isfinite(at_peak) ? at_peak : best;
+  return normal.ldlt().solve(rhs)[0];
+}
 
 // Whether the yarn relief shows on a cluster: a fibre ball hides the yarn under it (the
 // de-textured surface would then carry the negative relief on the pill), fuzz or a thin pill
@@ -172,8 +205,9 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   cv::Mat labels, cc_stats, centroids;
   const int label_count = cv::connectedComponentsWithStats(above, labels, cc_stats, centroids, 8, CV_32S);
 
-  // Peak heights on a lightly smoothed surface: the maximum of raw samples is biased upwards by
-  // the reconstruction noise.
+  // Peaks are located on a lightly smoothed surface (the maximum of raw samples is biased upwards
+  // by reconstruction noise) and their height is a least-squares quadratic at that sample, which
+  // unlike the smoothed value does not cut the top off a small pill.
   const int k = 2 * options.peak_smoothing_px + 1;
   auto smoothed = [&](const cv::Mat& surface_mm) {
     cv::Mat filled = surface_mm.clone(), out;
@@ -185,21 +219,6 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   const bool detextured = texture.peaks > 0;
   const cv::Mat smooth = smoothed(clusters_surface);
   const cv::Mat smooth_raw = detextured ? smoothed(result.leveled_mm) : cv::Mat();
-  std::vector<ClusterAccumulator> acc(static_cast<std::size_t>(label_count));
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    const float* s = smooth.ptr<float>(r);
-    const float* sr = detextured ? smooth_raw.ptr<float>(r) : nullptr;
-    for (int c = 0; c < labels.cols; ++c) {
-      if (l[c] == 0) continue;
-      ClusterAccumulator& a = acc[static_cast<std::size_t>(l[c])];
-      if (s[c] > a.peak) {
-        a.peak = s[c];
-        a.peak_px = {c, r};
-      }
-      if (detextured) a.peak_raw = std::max(a.peak_raw, sr[c]);
-    }
-  }
   // Fabric level: the leveled mean where no fibre cluster stands.
   double fabric_sum = 0;
   long long fabric_n = 0;
@@ -226,11 +245,12 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
     cluster.center_px = {centroids.at<double>(id, 0), centroids.at<double>(id, 1)};
     cluster.center_mm = map.PlanePoint(cluster.center_px.x, cluster.center_px.y);
     cluster.area_mm2 = area_px * pixel_area_mm2;
-    cluster.peak_px = acc[static_cast<std::size_t>(id)].peak_px;
-    const ClusterAccumulator& a = acc[static_cast<std::size_t>(id)];
     cluster.yarn_relief_on_top =
         detextured && YarnReliefVisible(result.leveled_mm, texture.relief_mm, labels, id, cluster.bbox_px);
-    const double peak = !detextured || cluster.yarn_relief_on_top ? a.peak : a.peak_raw;
+    const bool use_raw = detextured && !cluster.yarn_relief_on_top;
+    const double peak = PeakHeight(use_raw ? result.leveled_mm : clusters_surface, use_raw ? smooth_raw : smooth,
+                                   labels, id, cluster.bbox_px, std::max(1, options.peak_smoothing_px),
+                                   cluster.peak_px);
     cluster.height_mm = peak - fabric_level;
     cluster.height_above_reference_mm = std::max(0.0, peak - reference);
     cluster.kind = cluster.height_mm >= options.pill_min_height_mm && cluster.area_mm2 >= options.pill_min_area_mm2

@@ -37,8 +37,8 @@ struct PillingOptions {
   // Clusters and the pill / fuzz separation (thesis §5.2: by height and size).
   double min_cluster_area_mm2 = 0.05;      // smaller blobs above the plane are noise
   double pill_min_height_mm = 0.25;        // peak above the fabric level
-  double pill_min_area_mm2 = 0.8;          // projected area above the reference plane
-  int peak_smoothing_px = 1;               // box radius for the peak height (stereo noise)
+  double pill_min_area_mm2 = 0.1;          // projected area above the reference plane
+  int peak_smoothing_px = 1;               // box radius locating the peak; quadratic-fit radius
 
   // Heights at which the bearing ratio tp and the material ratio Smr(c) are taken, above the
   // leveled mean.

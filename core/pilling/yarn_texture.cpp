@@ -2,37 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/pilling/surface_statistics.h"
 
 namespace fabricqa {
 
 YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, const YarnTextureOptions& options) {
   YarnTexture out;
-  const HeightPercentiles pct = ComputeHeightPercentiles(leveled_mm, 50.0);
   const int rows = cv::getOptimalDFTSize(leveled_mm.rows), cols = cv::getOptimalDFTSize(leveled_mm.cols);
   cv::Mat filled(rows, cols, CV_32F, cv::Scalar(0));
   for (int r = 0; r < leveled_mm.rows; ++r) {
     const float* p = leveled_mm.ptr<float>(r);
     float* f = filled.ptr<float>(r);
-    for (int c = 0; c < leveled_mm.cols; ++c) f[c] = std::isfinite(p[c]) ? p[c] - static_cast<float>(pct.median_mm) : 0.f;
+    for (int c = 0; c < leveled_mm.cols; ++c) f[c] = std::isfinite(p[c]) ? p[c] : 0.f;  // leveled: mean ~0
   }
   cv::Mat spectrum;
   cv::dft(filled, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  cv::Mat planes[2];
-  cv::split(spectrum, planes);
-  cv::Mat log_mag;
-  cv::magnitude(planes[0], planes[1], log_mag);
-  log_mag += 1e-12f;
-  cv::log(log_mag, log_mag);
-  // Local background of the log spectrum: peaks are a few bins wide, the background varies slowly.
+  // The input is real, so the spectrum is conjugate-symmetric: peaks are searched in the half
+  // c <= cols / 2 and mirrored. Power against the local mean power (a box of 31 x 31 bins) rather
+  // than log magnitudes: no transcendental per bin, and one peak raises its own background by
+  // only 1/961 of its power.
+  const int half_cols = cols / 2 + 1;
+  cv::Mat power(rows, half_cols, CV_32F);
+  for (int r = 0; r < rows; ++r) {
+    const cv::Vec2f* f = spectrum.ptr<cv::Vec2f>(r);
+    float* pw = power.ptr<float>(r);
+    for (int c = 0; c < half_cols; ++c) pw[c] = f[c][0] * f[c][0] + f[c][1] * f[c][1];
+  }
   cv::Mat background;
-  cv::blur(log_mag, background, {31, 31}, {-1, -1}, cv::BORDER_REFLECT);
-  const float threshold = static_cast<float>(std::log(options.peak_ratio));
-  const double min_freq = 1.0 / options.max_period_mm;  // cycles per mm
+  cv::blur(power, background, {31, 31}, {-1, -1}, cv::BORDER_REFLECT);
+  const float ratio2 = static_cast<float>(options.peak_ratio * options.peak_ratio);
+  const double min_freq2 = 1.0 / (options.max_period_mm * options.max_period_mm);  // (cycles / mm)^2
 
   struct Peak {
     int r, c;
@@ -40,27 +43,31 @@ YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, co
     double freq;
   };
   std::vector<Peak> peaks;
+  std::vector<double> fx2(static_cast<std::size_t>(half_cols));
+  for (int c = 0; c < half_cols; ++c) {
+    const double fx = c / (cols * spacing_mm);
+    fx2[static_cast<std::size_t>(c)] = fx * fx;
+  }
   for (int r = 0; r < rows; ++r) {
     const double fy = (r <= rows / 2 ? r : r - rows) / (rows * spacing_mm);
-    const float* m = log_mag.ptr<float>(r);
-    const float* b = background.ptr<float>(r);
-    for (int c = 0; c < cols; ++c) {
-      const double fx = (c <= cols / 2 ? c : c - cols) / (cols * spacing_mm);
-      const double f = std::sqrt(fx * fx + fy * fy);
-      if (f < min_freq) continue;
-      const float excess = m[c] - b[c];
-      if (excess < threshold) continue;
+    const float* pw = power.ptr<float>(r);
+    const float* bg = background.ptr<float>(r);
+    for (int c = 0; c < half_cols; ++c) {
+      if (pw[c] < ratio2 * bg[c]) continue;
+      const double f2 = fx2[static_cast<std::size_t>(c)] + fy * fy;
+      if (f2 < min_freq2) continue;
       bool is_max = true;
       for (int dr = -1; dr <= 1 && is_max; ++dr) {
-        const float* mm = log_mag.ptr<float>((r + dr + rows) % rows);
+        const float* pp = power.ptr<float>((r + dr + rows) % rows);
         for (int dc = -1; dc <= 1; ++dc) {
-          if ((dr || dc) && mm[(c + dc + cols) % cols] > m[c]) {
+          const int cc = c + dc;
+          if ((dr || dc) && cc >= 0 && cc < half_cols && pp[cc] > pw[c]) {
             is_max = false;
             break;
           }
         }
       }
-      if (is_max) peaks.push_back({r, c, excess, f});
+      if (is_max) peaks.push_back({r, c, pw[c] / std::max(bg[c], 1e-30f), std::sqrt(f2)});
     }
   }
   if (peaks.empty()) return out;
@@ -75,7 +82,9 @@ YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, co
     for (int dr = -rad; dr <= rad; ++dr) {
       for (int dc = -rad; dc <= rad; ++dc) {
         if (dr * dr + dc * dc > rad * rad) continue;
-        mask.at<uchar>((p.r + dr + rows) % rows, (p.c + dc + cols) % cols) = 1;
+        const int r = (p.r + dr + rows) % rows, c = (p.c + dc + cols) % cols;
+        mask.at<uchar>(r, c) = 1;
+        mask.at<uchar>((rows - r) % rows, (cols - c) % cols) = 1;  // the conjugate bin
       }
     }
   }
@@ -84,22 +93,32 @@ YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, co
   cv::Mat relief;
   cv::idft(kept, relief, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
   out.relief_mm = relief(cv::Rect(0, 0, leveled_mm.cols, leveled_mm.rows)).clone();
+  // NaN outside the analysed region; RMS and crest height (99.5th percentile) from an even
+  // subsample, which is plenty for a periodic signal.
   double sum2 = 0;
   long long n = 0;
+  std::vector<float> sample;
+  const std::size_t stride = std::max<std::size_t>(1, leveled_mm.total() / 200000);
+  std::size_t index = 0;
   for (int r = 0; r < leveled_mm.rows; ++r) {
     const float* p = leveled_mm.ptr<float>(r);
     float* t = out.relief_mm.ptr<float>(r);
-    for (int c = 0; c < leveled_mm.cols; ++c) {
+    for (int c = 0; c < leveled_mm.cols; ++c, ++index) {
       if (!std::isfinite(p[c])) {
         t[c] = std::numeric_limits<float>::quiet_NaN();
       } else {
         sum2 += static_cast<double>(t[c]) * t[c];
         ++n;
+        if (index % stride == 0) sample.push_back(t[c]);
       }
     }
   }
   out.rms_mm = n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
-  out.upper_extent_mm = -ComputeHeightPercentiles(-out.relief_mm, 0.5).low_tail_mm;
+  if (!sample.empty()) {
+    const auto k = static_cast<std::ptrdiff_t>(0.995 * static_cast<double>(sample.size() - 1));
+    std::nth_element(sample.begin(), sample.begin() + k, sample.end());
+    out.upper_extent_mm = sample[static_cast<std::size_t>(k)];
+  }
   return out;
 }
 

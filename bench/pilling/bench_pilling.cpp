@@ -1,0 +1,270 @@
+// fabricqa-bench-pilling: the acceptance benchmark of issue 7 on simulated specimens with exact
+// truth (core/sim). Prints markdown tables for docs/benchmarks.md:
+//   1. repeated 3-fold CV of the grade classifier (Table 5.2 layout), LDA vs PCA vs kernel PCA;
+//   2. pill detection against the truth pills (count, height, area);
+//   3. a pill-free specimen with 5 mm drape: clusters and the leveling residual;
+//   4. wall time of the analysis of a 2000 x 1400 height map on 2 threads.
+// --features-out CSV writes the feature table the default model is trained from.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/utility.hpp>
+
+#include "core/common/error.h"
+#include "core/common/stopwatch.h"
+#include "core/grade/cross_validation.h"
+#include "core/grade/feature_table.h"
+#include "core/grade/grade_model.h"
+#include "core/pilling/measure_pilling.h"
+#include "core/sim/specimen.h"
+
+namespace {
+
+using namespace fabricqa;
+
+struct Args {
+  int per_texture = 3;          // specimens per grade and texture
+  double spacing_mm = 0.1;
+  std::string features_out;
+  bool quick = false;
+};
+
+Args ParseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) ThrowUsage("option " + s + " needs a value");
+      return argv[++i];
+    };
+    if (s == "--per-texture") a.per_texture = std::atoi(next().c_str());
+    else if (s == "--spacing-mm") a.spacing_mm = std::atof(next().c_str());
+    else if (s == "--features-out") a.features_out = next();
+    else if (s == "--quick") a.quick = true;
+    else if (s == "--help") {
+      std::cout << "fabricqa-bench-pilling [--per-texture N (3)] [--spacing-mm S (0.1)] [--features-out CSV] [--quick]\n"
+                   "Simulated specimens of every ASTM grade (5..1, half grades) over plain_weave, twill and knit;\n"
+                   "prints the acceptance tables of issue 7 as markdown.\n";
+      std::exit(0);
+    } else {
+      ThrowUsage("unknown option " + s + " (see --help)");
+    }
+  }
+  return a;
+}
+
+struct DetectionStats {
+  long long truth_pills = 0, detected_pills = 0, matched = 0;
+  std::vector<double> height_errors, area_errors;  // absolute mm / relative
+  double worst_count_error = 0;                    // per specimen, relative
+};
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::clamp(p / 100.0, 0.0, 1.0) * (v.size() - 1))];
+}
+
+void CompareWithTruth(const sim::Specimen& specimen, const HeightMap& map, const PillingResult& r,
+                      DetectionStats& stats) {
+  // Truth pills >= 0.3 mm that lie inside the analysed region (the edge margin excludes the rim).
+  const double margin = PillingOptions{}.edge_margin_mm;
+  const double half_w = 0.5 * (map.cols() - 1) * map.spacing_mm, half_h = 0.5 * (map.rows() - 1) * map.spacing_mm;
+  int truth = 0, detected = 0;
+  std::vector<bool> used(r.clusters.size(), false);
+  for (const auto& p : specimen.pills()) {
+    if (p.height_mm < 0.3) continue;
+    if (std::abs(p.center_mm.x) > half_w - margin - p.radius_mm || std::abs(p.center_mm.y) > half_h - margin - p.radius_mm) continue;
+    ++truth;
+    int best = -1;
+    double best_d = std::max(0.5, p.radius_mm);
+    for (std::size_t k = 0; k < r.clusters.size(); ++k) {
+      const double d = cv::norm(r.clusters[k].center_mm - p.center_mm);
+      if (!used[k] && d < best_d) {
+        best_d = d;
+        best = static_cast<int>(k);
+      }
+    }
+    if (best < 0) continue;
+    used[static_cast<std::size_t>(best)] = true;
+    ++stats.matched;
+    const FibreCluster& c = r.clusters[static_cast<std::size_t>(best)];
+    stats.height_errors.push_back(c.height_mm - p.height_mm);
+    stats.area_errors.push_back(p.area_mm2 > 0 ? (c.area_mm2 - p.area_mm2) / p.area_mm2 : 0.0);
+  }
+  for (const auto& c : r.clusters) detected += c.kind == ClusterKind::kPill && c.height_mm >= 0.3 ? 1 : 0;
+  stats.truth_pills += truth;
+  stats.detected_pills += detected;
+  if (truth > 0) stats.worst_count_error = std::max(stats.worst_count_error, std::abs(detected - truth) / double(truth));
+  else if (detected > 0) stats.worst_count_error = std::max(stats.worst_count_error, 1.0);
+}
+
+// RMS over the analysed region of leveled - yarn relief (truth), about its mean: the part of
+// the drape, tilt and folds the leveling failed to remove.
+double LevelingResidualRms(const sim::Specimen& specimen, const HeightMap& map, const PillingResult& r) {
+  double sum = 0, sum2 = 0;
+  long long n = 0;
+  for (int row = 0; row < map.rows(); ++row) {
+    const float* lev = r.leveled_mm.ptr<float>(row);
+    for (int col = 0; col < map.cols(); ++col) {
+      if (!std::isfinite(lev[col])) continue;
+      const cv::Point2d p = map.PlanePoint(col, row);
+      const double e = lev[col] - specimen.ReliefHeight(p.x, p.y) - specimen.PillHeight(p.x, p.y) -
+                       specimen.FuzzHeight(p.x, p.y);
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  const double mean = sum / static_cast<double>(n);
+  return std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - mean * mean));
+}
+
+void PrintCv(const CrossValidationReport& r) {
+  std::printf("%s", r.TableText().c_str());
+  std::printf("within one grade %.1f %%, mean |error| %.3f grades\n", 100 * r.within_one_grade, r.mean_abs_error_grades);
+  if (!r.misclassified.empty()) {
+    std::printf("misclassified:");
+    for (const auto& m : r.misclassified) std::printf(" %s;", m.c_str());
+    std::printf("\n");
+  }
+  std::printf("\n");
+}
+
+int Run(int argc, char** argv) {
+  const Args args = ParseArgs(argc, argv);
+  cv::setNumThreads(2);
+  const std::vector<std::string> textures = {"plain_weave", "twill", "knit"};
+  const auto& grades = GetScale(GradeScale::kAstmPilling).grades;
+  FeatureTable table;
+  table.feature_names = PillingFeatureNames();
+  table.source = "simulated specimens (fabricqa-bench-pilling)";
+  DetectionStats detection;
+  std::vector<double> times_ms;
+  Stopwatch total;
+  for (std::size_t t = 0; t < textures.size(); ++t) {
+    for (std::size_t g = 0; g < grades.size(); ++g) {
+      for (int k = 0; k < args.per_texture; ++k) {
+        sim::SpecimenSpec spec;
+        spec.texture = textures[t];
+        spec.pilling_grade = grades[g];
+        spec.seed = 7000 + 1000 * t + 20 * g + static_cast<std::uint64_t>(k);
+        // Real specimens are never flat: some drape and tilt on every one.
+        spec.drape_mm = 1.0 + 4.0 * ((spec.seed * 2654435761u) % 1000) / 1000.0;
+        spec.tilt_deg = 2.0 * ((spec.seed * 40503u) % 1000) / 1000.0;
+        if (args.quick) spec.size_mm = {120, 90};
+        const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+        const HeightMap map = sim::SampleHeightMap(specimen, args.spacing_mm);
+        Stopwatch sw;
+        const PillingResult r = MeasurePilling(map, PillingOptions{});
+        times_ms.push_back(sw.ElapsedMs());
+        CompareWithTruth(specimen, map, r, detection);
+        const std::string id = textures[t] + "_g" + FormatGrade(GradeScale::kAstmPilling, grades[g]) + "_" + std::to_string(k);
+        table.specimen_ids.push_back(id);
+        table.grade_labels.push_back(FormatGrade(GradeScale::kAstmPilling, grades[g]));
+        table.textures.push_back(textures[t]);
+        table.values.push_back(PillingFeatureVector(r.features, table.feature_names));
+        std::fprintf(stderr, "%-22s pills %3d (truth %3zu) fuzz %3d Rq %.4f Np/cm2 %.3f Sa%% %.3f Ha %.3f  %.0f ms\n",
+                     id.c_str(), r.features.pill_count, specimen.pills().size(), r.features.fuzz_count,
+                     r.features.Rq_mm, r.features.Np_per_cm2, r.features.Sa_percent, r.features.Ha_mm, times_ms.back());
+      }
+    }
+  }
+  if (!args.features_out.empty()) WriteFeatureTable(args.features_out, table);
+
+  std::printf("## Pilling\n\n");
+  std::printf("`fabricqa-bench-pilling` (%d specimens: %zu ASTM grades 5..1 in half grades x 3 textures "
+              "(plain_weave, twill, knit) x %d, simulated by core/sim at %.2f mm, drape 1-5 mm, tilt 0-2 deg; "
+              "%.0f s in total).\n\n",
+              static_cast<int>(table.size()), grades.size(), args.per_texture, args.spacing_mm, total.ElapsedMs() / 1000);
+
+  std::printf("### Grade classifier: 3-fold CV repeated 10 times (Table 5.2 layout)\n\n");
+  const FeatureTable model_table = table.Select(DefaultPillingModelFeatures());
+  for (ProjectionMethod m : {ProjectionMethod::kLda, ProjectionMethod::kPca, ProjectionMethod::kKernelPca}) {
+    GradeTrainOptions train;
+    train.projection.method = m;
+    const CrossValidationReport r = EvaluateRepeatedCrossValidation(model_table, train, CrossValidationOptions{});
+    PrintCv(r);
+  }
+
+  std::printf("### Pill detection vs truth (pills >= 0.3 mm inside the analysed region)\n\n");
+  std::vector<double> abs_height;
+  for (double e : detection.height_errors) abs_height.push_back(std::abs(e));
+  std::vector<double> abs_area;
+  for (double e : detection.area_errors) abs_area.push_back(std::abs(e));
+  const double count_error = detection.truth_pills > 0
+                                 ? (detection.detected_pills - detection.truth_pills) / double(detection.truth_pills)
+                                 : 0.0;
+  std::printf("| quantity | value | target |\n|---|---:|---:|\n");
+  std::printf("| truth pills / detected pills (all specimens) | %lld / %lld | |\n", detection.truth_pills, detection.detected_pills);
+  std::printf("| count error, all specimens | %+.2f %% | within 5 %% |\n", 100 * count_error);
+  std::printf("| worst count error of one specimen with pills | %.1f %% | |\n", 100 * detection.worst_count_error);
+  std::printf("| truth pills matched to a cluster | %.2f %% | |\n", 100.0 * detection.matched / std::max(1LL, detection.truth_pills));
+  std::printf("| height error mean / median abs / P95 abs / max abs (mm) | %+.4f / %.4f / %.4f / %.4f | within 0.05 |\n",
+              [&] { double s = 0; for (double e : detection.height_errors) s += e; return s / std::max<std::size_t>(1, detection.height_errors.size()); }(),
+              Percentile(abs_height, 50), Percentile(abs_height, 95), Percentile(abs_height, 100));
+  std::printf("| area error mean / median abs / P95 abs (relative) | %+.2f %% / %.2f %% / %.2f %% | within 10 %% |\n",
+              100 * [&] { double s = 0; for (double e : detection.area_errors) s += e; return s / std::max<std::size_t>(1, detection.area_errors.size()); }(),
+              100 * Percentile(abs_area, 50), 100 * Percentile(abs_area, 95));
+  std::printf("\n");
+
+  std::printf("### Pill-free specimen with 5 mm drape\n\n");
+  std::printf("| texture | clusters (pills / fuzz) | leveling residual RMS (mm) | target |\n|---|---:|---:|---:|\n");
+  for (const auto& texture : textures) {
+    sim::SpecimenSpec spec;
+    spec.texture = texture;
+    spec.pilling_grade = 5;
+    spec.drape_mm = 5.0;
+    spec.tilt_deg = 1.5;
+    spec.seed = 99;
+    const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+    const HeightMap map = sim::SampleHeightMap(specimen, args.spacing_mm);
+    const PillingResult r = MeasurePilling(map, PillingOptions{});
+    std::printf("| %s | %d / %d | %.4f | no pills, < 0.02 |\n", texture.c_str(), r.features.pill_count,
+                r.features.fuzz_count, LevelingResidualRms(specimen, map, r));
+  }
+  std::printf("\n");
+
+  std::printf("### Analysis time, 2000 x 1400 height map, 2 threads\n\n");
+  {
+    sim::SpecimenSpec spec;
+    spec.texture = "knit";
+    spec.pilling_grade = 1;
+    spec.drape_mm = 5;
+    spec.size_mm = {200, 140};
+    const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+    const HeightMap map = sim::SampleHeightMap(specimen, 0.1);
+    std::vector<double> runs;
+    PillingResult r;
+    for (int i = 0; i < 7; ++i) {
+      Stopwatch sw;
+      r = MeasurePilling(map, PillingOptions{});
+      runs.push_back(sw.ElapsedMs());
+    }
+    std::printf("| map | median (ms) | min (ms) | stages (ms, last run) | target |\n|---|---:|---:|---|---:|\n");
+    std::string stages;
+    for (const auto& [name, ms] : r.timings_ms) stages += name + " " + std::to_string(static_cast<int>(std::lround(ms))) + ", ";
+    if (!stages.empty()) stages.resize(stages.size() - 2);
+    std::printf("| %d x %d, grade 1 knit, %d clusters | %.0f | %.0f | %s | < 500 |\n", map.cols(), map.rows(),
+                static_cast<int>(r.clusters.size()), Percentile(runs, 50), Percentile(runs, 0), stages.c_str());
+  }
+  std::printf("\nMeasurement time per benchmark specimen: median %.0f ms (%s).\n", Percentile(times_ms, 50),
+              args.quick ? "120 x 90 mm" : "254 x 170 mm");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const fabricqa::Error& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return e.exit_code();
+  }
+}
