@@ -130,15 +130,6 @@ AnalysisGrid MakeAnalysisGrid(const HeightMap& map, const WrinkleOptions& option
   const double factor = options.analysis_spacing_mm / map.spacing_mm;
   cv::Mat filled0 = h.clone();
   filled0.setTo(0, valid_full == 0);
-  if (options.texture_filter_mm > 0 && factor > 1.05) {
-    const double sigma = options.texture_filter_mm / map.spacing_mm;
-    cv::Mat weight, num, den;
-    valid_full.convertTo(weight, CV_32F, 1.0 / 255.0);
-    cv::GaussianBlur(filled0, num, {0, 0}, sigma, sigma, cv::BORDER_REPLICATE);
-    cv::GaussianBlur(weight, den, {0, 0}, sigma, sigma, cv::BORDER_REPLICATE);
-    cv::divide(num, cv::max(den, 1e-6), filled0);
-    filled0.setTo(0, valid_full == 0);
-  }
   if (factor > 1.05) {
     const int cols = std::max(1, static_cast<int>(std::lround(h.cols / factor)));
     const int rows = std::max(1, static_cast<int>(std::lround(h.rows / factor)));
@@ -146,6 +137,15 @@ AnalysisGrid MakeAnalysisGrid(const HeightMap& map, const WrinkleOptions& option
     valid_full.convertTo(weight, CV_32F, 1.0 / 255.0);
     cv::resize(filled0, hw_small, {cols, rows}, 0, 0, cv::INTER_AREA);  // filled0 is 0 where invalid
     cv::resize(weight, w_small, {cols, rows}, 0, 0, cv::INTER_AREA);
+    // Yarn relief that survived the area average (periods near the grid's Nyquist alias into
+    // it) is removed on the small grid, NaN-aware: far cheaper than filtering the full map.
+    if (options.texture_filter_mm > 0) {
+      const double sigma = options.texture_filter_mm / (map.spacing_mm * factor);
+      cv::GaussianBlur(hw_small, hw_small, {0, 0}, sigma, sigma, cv::BORDER_REPLICATE);
+      cv::Mat w_blur;
+      cv::GaussianBlur(w_small, w_blur, {0, 0}, sigma, sigma, cv::BORDER_REPLICATE);
+      hw_small = hw_small.mul(w_small / cv::max(w_blur, 1e-6));  // so that hw / w is the blurred mean
+    }
     grid.height_mm = cv::Mat(rows, cols, CV_32F, cv::Scalar(0));
     grid.valid = cv::Mat(rows, cols, CV_8U, cv::Scalar(0));
     for (int r = 0; r < rows; ++r) {
@@ -313,8 +313,18 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
         QuantizedStep(ap[c], dx, dy);
         const float centre = ip[c];
         const float n1 = I.at<float>(r + dy, c + dx), n2 = I.at<float>(r - dy, c - dx);
-        const bool is_max = centre >= std::max(n1, n2);
-        const bool is_min = centre <= std::min(n1, n2);
+        bool is_max = centre >= std::max(n1, n2);
+        bool is_min = centre <= std::min(n1, n2);
+        if (!is_max && !is_min) {
+          // The quantized step can be 22 deg off the true across direction; test that one too
+          // (bilinear, one pixel either side) so a crest at an in-between angle is not gapped.
+          float b1, b2;
+          if (Sample(I, grid.valid, c + std::cos(ap[c]), r + std::sin(ap[c]), b1) &&
+              Sample(I, grid.valid, c - std::cos(ap[c]), r - std::sin(ap[c]), b2)) {
+            is_max = centre >= std::max(b1, b2);
+            is_min = centre <= std::min(b1, b2);
+          }
+        }
         if (!is_max && !is_min) continue;
         const float curvature = n1 - 2.f * centre + n2;
         float offset = std::abs(curvature) > 1e-12f ? 0.5f * (n2 - n1) / curvature : 0.f;
@@ -323,7 +333,9 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
         const float f = std::abs(offset);
         const float gxc = (1 - f) * gx.at<float>(r, c) + f * gx.at<float>(r + sy, c + sx);
         const float gyc = (1 - f) * gy.at<float>(r, c) + f * gy.at<float>(r + sy, c + sx);
-        const float g_crest = std::abs(gxc) + std::abs(gyc);
+        // Only the gradient across the wrinkle has to vanish: a ridge running down the flank of a
+        // larger wrinkle keeps that flank's slope along itself and is still a ridge.
+        const float g_crest = std::abs(gxc * std::cos(ap[c]) + gyc * std::sin(ap[c]));
         if (g_crest >= high) continue;
         const double nx = std::cos(ap[c]), ny = std::sin(ap[c]);
         double best = -1e30;
@@ -348,15 +360,24 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
   // low threshold); pruning drops components smaller than the minimum area.
   const double min_area_px = options.min_component_area_mm2 / (a * a);
   out.type = cv::Mat(I.size(), CV_8U, cv::Scalar(kWrinkleMapNone));
+  // Components are formed on the candidates thickened by one pixel: a crest at an angle between
+  // two quantized directions leaves one-pixel gaps, which would otherwise cut a wrinkle into
+  // pieces small enough to be pruned. The area that is pruned is the candidates' own.
+  const cv::Mat bridge = cv::Mat::ones(3, 3, CV_8U);
   for (unsigned char kind : {kWrinkleMapRidge, kWrinkleMapValley}) {
-    cv::Mat mask = candidate == kind, labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    cv::Mat mask = candidate == kind, thick, labels;
+    cv::dilate(mask, thick, bridge);
+    const int n = cv::connectedComponents(thick, labels, 8, CV_32S);
     std::vector<unsigned char> seeded(n, 0);
+    std::vector<int> area(n, 0);
     for (int r = 0; r < I.rows; ++r) {
       const int* lp = labels.ptr<int>(r);
-      const float* mp = crest_gradient.ptr<float>(r);
+      const float* gp = crest_gradient.ptr<float>(r);
+      const unsigned char* mp = mask.ptr<unsigned char>(r);
       for (int c = 0; c < I.cols; ++c) {
-        if (lp[c] > 0 && mp[c] < low) seeded[lp[c]] = 1;
+        if (!mp[c]) continue;
+        area[lp[c]]++;
+        if (gp[c] < low) seeded[lp[c]] = 1;
       }
     }
     for (int r = 0; r < I.rows; ++r) {
@@ -364,7 +385,7 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
       unsigned char* tp = out.type.ptr<unsigned char>(r);
       for (int c = 0; c < I.cols; ++c) {
         const int l = lp[c];
-        if (l > 0 && seeded[l] && stats.at<int>(l, cv::CC_STAT_AREA) >= min_area_px) tp[c] = kind;
+        if (l > 0 && tp[c] == kWrinkleMapNone && seeded[l] && area[l] >= min_area_px) tp[c] = kind;
       }
     }
   }

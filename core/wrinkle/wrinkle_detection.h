@@ -37,7 +37,9 @@ cv::Mat AnisotropicDiffusion(const cv::Mat& height_mm, const cv::Mat& valid, dou
 enum : unsigned char { kWrinkleMapNone = 0, kWrinkleMapRidge = 1, kWrinkleMapValley = 2 };
 
 struct WrinkleMap {
-  cv::Mat type;           // CV_8UC1 kWrinkleMapNone / Ridge / Valley, after hysteresis and pruning
+  // CV_8UC1 kWrinkleMapNone / Ridge / Valley after hysteresis and pruning; lines are drawn three
+  // pixels wide (gap bridging), tracing thins them to their centre line.
+  cv::Mat type;
   cv::Mat smoothed_mm;    // the diffused analysis-grid heights
   cv::Mat across_rad;     // CV_32FC1, direction across the wrinkle (smoothed gradient orientation)
   double mean_gradient = 0;
