@@ -138,13 +138,13 @@ Json StereoCalibrationResult::RejectedViewsJson() const {
   Json j = Json::MakeObject();
   for (const MonoCalibration* m : {&left, &right}) {
     Json list = Json::MakeArray();
-    for (const auto& v : m->views) {
-      if (v.used && std::find(report.pair_names.begin(), report.pair_names.end(), v.name) != report.pair_names.end()) {
-        continue;
-      }
+    for (int i = 0; i < int(m->views.size()); ++i) {
+      const CalibrationView& v = m->views[i];
+      if (std::find(report.pair_indices.begin(), report.pair_indices.end(), i) != report.pair_indices.end()) continue;
       Json o = Json::MakeObject();
       o["view"] = v.name;
-      o["reason"] = v.used ? "the other camera's view of this pair is unusable" : v.rejected_reason;
+      o["reason"] = v.used ? "the other camera's view of this pair is unusable or shares too few points"
+                           : v.rejected_reason;
       list.PushBack(o);
     }
     j[m->camera] = list;
@@ -209,6 +209,24 @@ StereoCalibrationResult CalibrateStereo(const std::vector<TargetDetection>& left
     if (!result.left.views[v].used || !result.right.views[v].used) continue;
     std::map<int, std::size_t> right_index;
     for (std::size_t k = 0; k < right_det[v].ids.size(); ++k) right_index[right_det[v].ids[k]] = k;
+    // The two cameras may have read a symmetric target from opposite ends: compare the direction
+    // of one row in both images and, if they disagree, re-label the right view with the twin ids.
+    {
+      std::map<int, std::size_t> left_index;
+      for (std::size_t k = 0; k < left_det[v].ids.size(); ++k) left_index[left_det[v].ids[k]] = k;
+      const int a = 0, b = spec.type == TargetType::kTwoPlaneCircles ? spec.cols - 1 : spec.PointCount() - 1;
+      if (TwinPointId(spec, a) >= 0 && left_index.count(a) && left_index.count(b) && right_index.count(a) &&
+          right_index.count(b)) {
+        const cv::Point2f dl = result.left.image_points[v][left_index[b]] - result.left.image_points[v][left_index[a]];
+        const cv::Point2f dr =
+            result.right.image_points[v][right_index[b]] - result.right.image_points[v][right_index[a]];
+        if (dl.dot(dr) < 0) {
+          std::map<int, std::size_t> twin;
+          for (const auto& [id, k] : right_index) twin[TwinPointId(spec, id)] = k;
+          right_index.swap(twin);
+        }
+      }
+    }
     std::vector<cv::Point3f> o;
     std::vector<cv::Point2f> l, r;
     for (std::size_t k = 0; k < left_det[v].ids.size(); ++k) {
@@ -223,6 +241,7 @@ StereoCalibrationResult CalibrateStereo(const std::vector<TargetDetection>& left
     img_l.push_back(l);
     img_r.push_back(r);
     q.pair_names.push_back(result.left.views[v].name);
+    q.pair_indices.push_back(int(v));
   }
   if (obj.empty()) {
     ThrowMeasurement("no view pair has the target usable in both cameras (see the per-camera reasons: left " +
@@ -349,35 +368,41 @@ StereoCalibrationResult CalibrateStereoFromFiles(const std::vector<std::string>&
   const int n = int(left_paths.size());
   std::vector<std::string> paths(left_paths);
   paths.insert(paths.end(), right_paths.begin(), right_paths.end());
-  std::vector<TargetDetection> detections(paths.size());
-  std::vector<cv::Size> sizes(paths.size());
+  // All images are read (and their sizes compared) before any detection, so a corrupt file or
+  // a stray size fails in seconds, not after minutes of detection.
+  std::vector<cv::Mat> images(paths.size());
   std::vector<std::string> errors(paths.size());
+  cv::parallel_for_(cv::Range(0, int(paths.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      try {
+        images[i] = ReadImage(paths[i], cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
+      } catch (const Error& e) {
+        errors[i] = e.what();
+      }
+    }
+  });
+  for (const auto& e : errors)
+    if (!e.empty()) ThrowBadInput(e);
+  for (int i = 1; i < int(paths.size()); ++i) {
+    if (images[i].size() != images[0].size()) {
+      ThrowBadInput("images of different sizes: '" + paths[0] + "' is " + std::to_string(images[0].cols) + " x " +
+                    std::to_string(images[0].rows) + " but '" + paths[i] + "' is " + std::to_string(images[i].cols) +
+                    " x " + std::to_string(images[i].rows) + "; all views must come from the same camera settings");
+    }
+  }
+  std::vector<TargetDetection> detections(paths.size());
   std::atomic<int> done{0};
   // Whole images in parallel: detection of one view is mostly sequential OpenCV code.
   cv::parallel_for_(cv::Range(0, int(paths.size())), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {
       if (cancel && cancel->cancelled()) return;
-      try {
-        const cv::Mat image = ReadImage(paths[i], cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
-        sizes[i] = image.size();
-        detections[i] = DetectTarget(image, spec, options.detection);
-      } catch (const Error& e) {
-        errors[i] = e.what();
-      }
+      detections[i] = DetectTarget(images[i], spec, options.detection);
+      images[i].release();
       const int d = ++done;
       if (progress) progress(0.5 * d / paths.size(), "detecting the target");
     }
   });
   if (cancel && cancel->cancelled()) throw Error(ErrorKind::kCancelled, "calibration cancelled");
-  for (const auto& e : errors)
-    if (!e.empty()) ThrowBadInput(e);
-  for (int i = 1; i < int(paths.size()); ++i) {
-    if (sizes[i] != sizes[0]) {
-      ThrowBadInput("images of different sizes: '" + paths[0] + "' is " + std::to_string(sizes[0].width) + " x " +
-                    std::to_string(sizes[0].height) + " but '" + paths[i] + "' is " + std::to_string(sizes[i].width) +
-                    " x " + std::to_string(sizes[i].height) + "; all views must come from the same camera settings");
-    }
-  }
   std::vector<TargetDetection> left(detections.begin(), detections.begin() + n),
       right(detections.begin() + n, detections.end());
   std::vector<std::string> left_names, right_names;

@@ -42,7 +42,8 @@ struct StereoQualityReport {
   int coverage_cols = 0, coverage_rows = 0;
   std::vector<int> coverage_left, coverage_right;  // target points per cell, row-major
   double coverage_fraction_left = 0, coverage_fraction_right = 0;
-  std::vector<std::string> pair_names;             // pairs used by the stereo step
+  std::vector<std::string> pair_names;             // pairs used by the stereo step (left file names)
+  std::vector<int> pair_indices;                   // their input indices
   std::vector<double> per_pair_rms_left_px, per_pair_rms_right_px;
 
   Json ToJson() const;

@@ -266,3 +266,42 @@ std::vector<SyntheticView> RenderCalibrationViews(const SyntheticRig& rig, const
 }
 
 }  // namespace fabricqa
+
+namespace fabricqa {
+
+void TrueRectifiedVerticalError(const StereoCalibration& estimated, const SyntheticRig& rig, const TargetSpec& spec,
+                                const std::vector<SyntheticView>& views, double& rms_px, double& max_px) {
+  cv::Mat R1, R2, P1, P2, Q;
+  cv::stereoRectify(estimated.K1, estimated.D1, estimated.K2, estimated.D2, estimated.image_size, estimated.R,
+                    estimated.T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0);
+  const std::vector<cv::Point3f> obj = TargetObjectPoints(spec);
+  double s2 = 0;
+  int n = 0;
+  max_px = 0;
+  for (const auto& v : views) {
+    cv::Matx33d R;
+    cv::Rodrigues(v.rvec_world, R);
+    std::vector<cv::Point2d> px[2];
+    for (int cam = 0; cam < 2; ++cam) {
+      const cv::Matx33d& Rc = cam == 0 ? rig.R_world_to_left : rig.R_world_to_right;
+      const cv::Vec3d& tc = cam == 0 ? rig.t_world_to_left : rig.t_world_to_right;
+      const SyntheticCamera& camera = cam == 0 ? rig.left : rig.right;
+      cv::Vec3d rvec;
+      cv::Rodrigues(Rc * R, rvec);
+      std::vector<cv::Point3d> o(obj.begin(), obj.end());
+      cv::projectPoints(o, rvec, Rc * v.tvec_world + tc, camera.K, camera.D, px[cam]);
+    }
+    std::vector<cv::Point2d> ul, ur;
+    cv::undistortPoints(px[0], ul, estimated.K1, estimated.D1, R1, P1);
+    cv::undistortPoints(px[1], ur, estimated.K2, estimated.D2, R2, P2);
+    for (std::size_t k = 0; k < ul.size(); ++k) {
+      const double dy = ul[k].y - ur[k].y;
+      s2 += dy * dy;
+      max_px = std::max(max_px, std::abs(dy));
+      ++n;
+    }
+  }
+  rms_px = n ? std::sqrt(s2 / n) : -1;
+}
+
+}  // namespace fabricqa

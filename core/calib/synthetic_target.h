@@ -65,3 +65,10 @@ std::vector<SyntheticView> RenderCalibrationViews(const SyntheticRig& rig, const
                                                   const SyntheticImageOptions& options = {}, std::uint64_t seed = 7);
 
 }  // namespace fabricqa
+
+namespace fabricqa {
+// Vertical error an `estimated` calibration leaves after rectification on EXACT projections of
+// the views' target points (no detection noise): RMS and max of y_left - y_right, px.
+void TrueRectifiedVerticalError(const StereoCalibration& estimated, const SyntheticRig& rig, const TargetSpec& spec,
+                                const std::vector<SyntheticView>& views, double& rms_px, double& max_px);
+}  // namespace fabricqa

@@ -167,6 +167,22 @@ cv::Point2f TwoPlaneLocalPoint(const TargetSpec& spec, int id) {
   return {float((c - 0.5 * (spec.cols - 1)) * spec.spacing), float(spec.fold_offset + r * spec.spacing)};
 }
 
+int TwinPointId(const TargetSpec& spec, int id) {
+  const int n = spec.PointCount();
+  switch (spec.type) {
+    case TargetType::kChessboard:
+    case TargetType::kCircles: return n - 1 - id;
+    case TargetType::kAsymmetricCircles: return spec.rows % 2 == 0 ? n - 1 - id : -1;
+    case TargetType::kTwoPlaneCircles: {
+      const int per_plane = spec.cols * spec.rows;
+      const int plane = id / per_plane, row = (id % per_plane) / spec.cols, col = id % spec.cols;
+      return (1 - plane) * per_plane + row * spec.cols + (spec.cols - 1 - col);
+    }
+    case TargetType::kCharuco: return -1;
+  }
+  return -1;
+}
+
 void DetectionOptions::Check() const {
   CheckOption(max_edge_width_px > 0 && max_edge_width_px <= 1000, "max_edge_width_px", "in (0, 1000] px");
   CheckOption(max_overexposed_fraction >= 0 && max_overexposed_fraction <= 1, "max_overexposed_fraction",

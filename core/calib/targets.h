@@ -61,6 +61,11 @@ cv::Vec3d TargetPointNormal(const TargetSpec& spec, int id);
 int TwoPlanePlaneOf(const TargetSpec& spec, int id);
 cv::Point2f TwoPlaneLocalPoint(const TargetSpec& spec, int id);
 
+// The id the same physical point gets when the target is read from its other end (the 180 deg
+// twin: an equally valid reading for one camera), or -1 when the target has no such twin.
+// Left and right readings of a pair are made to agree with it.
+int TwinPointId(const TargetSpec& spec, int id);
+
 struct ViewQuality {
   bool usable = false;
   std::string reason;                 // empty when usable, else why not (for the user)
@@ -81,7 +86,9 @@ enum class CircleCentreMethod { kEllipseFit, kMoments, kBlob };
 
 struct DetectionOptions {
   double max_edge_width_px = 8;          // blur limit: wider 10-90 % edges reject the view
-  double max_overexposed_fraction = 0.05;
+  // Clipped whites alone do not hurt (the OpenCV sample views have up to 22 % of the target
+  // saturated and calibrate well); beyond half of the target the dark parts are bleeding too.
+  double max_overexposed_fraction = 0.5;
   int saturation_level = 250;            // 8-bit grey value counted as saturated
   // Circle centres: sub-pixel ellipse fit to the grey-level edge (default), grey-weighted
   // moments inside a local threshold, or the blob detector's own estimate.
