@@ -14,6 +14,7 @@ namespace fabricqa::sim {
 namespace {
 
 constexpr int kChunkRows = 64;  // rows per parallel batch, between progress reports
+constexpr int kLut = 65536;      // encoding steps: keep the darkest fabrics' grey levels exact
 
 struct Flash {
   cv::Vec3d position;
@@ -54,6 +55,9 @@ void RenderOptions::Describe(OptionSet& set) {
 
 Renderer::Renderer(const VirtualRig& rig, RenderOptions options) : rig_(rig), options_(options) {
   options_.Check();
+  encode_lut_.resize(kLut + 1);
+  for (int i = 0; i <= kLut; ++i)
+    encode_lut_[i] = static_cast<float>(255.0 * std::pow(static_cast<double>(i) / kLut, 1.0 / rig_.spec().gamma));
   for (int i = 0; i < 2; ++i) {
     const VirtualCamera& cam = rig_.camera(i);
     cv::Mat rays(cam.image_size.height + 1, cam.image_size.width + 1, CV_32FC2);
@@ -99,11 +103,15 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
   if (xyz_left) xyz_left->create(size, CV_32FC3);
   const float nan = std::numeric_limits<float>::quiet_NaN();
 
-  auto ray = [&](const cv::Vec2f* top, const cv::Vec2f* bottom, int c, double a, double b) {
+  // Ray through fraction (a, b) of pixel c, by bilinear interpolation of its corner rays.
+  auto ray_unnormalized = [&](const cv::Vec2f* top, const cv::Vec2f* bottom, int c, double a, double b) {
     const cv::Vec2f t = top[c] * static_cast<float>(1 - a) + top[c + 1] * static_cast<float>(a);
     const cv::Vec2f l = bottom[c] * static_cast<float>(1 - a) + bottom[c + 1] * static_cast<float>(a);
     const cv::Vec2f m = t * static_cast<float>(1 - b) + l * static_cast<float>(b);
-    const cv::Vec3d d = to_world * cv::Vec3d(m[0], m[1], 1.0);
+    return to_world * cv::Vec3d(m[0], m[1], 1.0);
+  };
+  auto ray = [&](const cv::Vec2f* top, const cv::Vec2f* bottom, int c, double a, double b) {
+    const cv::Vec3d d = ray_unnormalized(top, bottom, c, a, b);
     return d / cv::norm(d);
   };
 
@@ -146,7 +154,8 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
               SurfaceHit sub = hit;
               if (n > 1) {
                 // The pixel's footprint on the tangent plane of its centre hit.
-                const cv::Vec3d d = ray(top, bottom, c, (i + 0.5) / n, (j + 0.5) / n);
+                // Any length will do for a ray-plane intersection.
+                const cv::Vec3d d = ray_unnormalized(top, bottom, c, (i + 0.5) / n, (j + 0.5) / n);
                 const double denom = hit.normal.dot(d);
                 if (std::abs(denom) > 1e-6) sub.point = origin + (plane / denom) * d;
               }
@@ -171,12 +180,8 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
 
 cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, int index, uint64_t noise_seed) const {
   CV_Assert(radiance.type() == CV_32FC3);
-  const double gamma = rig_.spec().gamma;
   const float sigma = options_.sensor_noise ? static_cast<float>(rig_.spec().noise_sigma) : 0.0f;
-  // Encoding curve as a table: 65536 steps keep the darkest fabrics' grey levels exact.
-  static constexpr int kLut = 65536;
-  std::vector<float> lut(kLut + 1);
-  for (int i = 0; i <= kLut; ++i) lut[i] = static_cast<float>(255.0 * std::pow(static_cast<double>(i) / kLut, 1.0 / gamma));
+  const std::vector<float>& lut = encode_lut_;
   cv::Mat image(radiance.size(), CV_8UC3);
   const uint64_t seed = SplitMix64(noise_seed * 2 + static_cast<uint64_t>(index));
   cv::parallel_for_(cv::Range(0, radiance.rows), [&](const cv::Range& range) {

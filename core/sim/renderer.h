@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -62,7 +63,8 @@ class Renderer {
   const cv::Mat& CornerRays(int index) const;  // undistorted normalized coords of pixel corners
   VirtualRig rig_;
   RenderOptions options_;
-  cv::Mat corner_rays_[2];  // CV_64FC2, (rows + 1) x (cols + 1)
+  cv::Mat corner_rays_[2];  // CV_32FC2, (rows + 1) x (cols + 1)
+  std::vector<float> encode_lut_;  // linear [0, 1] -> gamma-encoded grey level, 65536 steps
 };
 
 }  // namespace fabricqa::sim

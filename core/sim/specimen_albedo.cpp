@@ -45,10 +45,20 @@ cv::Vec3f TableAlbedo(double x, double y, double footprint, uint64_t seed) {
 cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
   const double period = relief_period_mm_;
   const float yarn_weight = DetailWeight(0.5 * period, footprint);
-  // Yarn crowns catch more light than the interstices: brightness follows the relief.
-  const float crown = static_cast<float>(Relief(u, v) / relief_amplitude_mm_) * yarn_weight;
-  const float fibre = FibreNoise(u, v, footprint, albedo_seed_);
+  // Yarn crowns catch more light than the interstices: brightness follows the relief's main
+  // term (the full relief costs three more sines per sample for no visible difference).
   const double k = 2 * kPi / period;
+  float crown = 0;
+  if (yarn_weight > 0) {
+    switch (texture_) {
+      case 1: crown = static_cast<float>(FastSin(k * (u + v))); break;
+      case 2: crown = static_cast<float>(FastCos(4 * kPi * u / period) * FastCos(2 * kPi * v / (0.75 * period))); break;
+      case 3: crown = static_cast<float>(FastSin(k * (u + 0.5 * v))); break;
+      default: crown = static_cast<float>(FastSin(k * u) * FastSin(k * v)); break;
+    }
+    crown *= yarn_weight;
+  }
+  const float fibre = FibreNoise(u, v, footprint, albedo_seed_);
   cv::Vec3f base;
   float crown_contrast = 0.12f, fibre_contrast = 0.15f;
   switch (texture_) {
