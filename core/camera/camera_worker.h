@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 #include <type_traits>
+#include <variant>
 
 #include "core/common/error.h"
 
@@ -40,14 +41,35 @@ class CameraWorker {
   auto Run(F command) -> std::invoke_result_t<F> {
     using R = std::invoke_result_t<F>;
     if (OnWorker()) return command();
-    std::packaged_task<R()> task(std::move(command));
-    std::future<R> result = task.get_future();
-    Enqueue([t = std::make_shared<std::packaged_task<R()>>(std::move(task))] { (*t)(); });
-    try {
-      return result.get();
-    } catch (const std::future_error&) {
-      throw Error(ErrorKind::kDevice, name_ + ": the camera was closed before the request ran");
+    // Failures cross threads as kind + message, never as exception_ptr: the exception object
+    // would be shared by two threads through libstdc++'s uninstrumented reference count.
+    using Value = std::conditional_t<std::is_void_v<R>, std::monostate, R>;
+    using Outcome = std::variant<Value, Failure>;
+    auto promise = std::make_shared<std::promise<Outcome>>();
+    std::future<Outcome> future = promise->get_future();
+    Enqueue([promise, command = std::move(command)]() mutable {
+      Failure failure;
+      try {
+        if constexpr (std::is_void_v<R>) {
+          command();
+          promise->set_value(Outcome(std::in_place_index<0>));
+        } else {
+          promise->set_value(Outcome(std::in_place_index<0>, command()));
+        }
+        return;
+      } catch (const Error& e) {
+        failure = {e.kind(), e.what()};
+      } catch (const std::exception& e) {
+        failure = {ErrorKind::kInternal, e.what()};
+      }
+      promise->set_value(Outcome(std::in_place_index<1>, std::move(failure)));
+    });
+    Outcome outcome = Wait(future);
+    if (outcome.index() == 1) {
+      const Failure& f = std::get<1>(outcome);
+      throw Error(f.kind, f.message);
     }
+    if constexpr (!std::is_void_v<R>) return std::move(std::get<0>(outcome));
   }
 
   // Makes the idle step run again (e.g. live view was switched on).
@@ -58,6 +80,19 @@ class CameraWorker {
   bool stopping() const;
 
  private:
+  struct Failure {
+    ErrorKind kind = ErrorKind::kInternal;
+    std::string message;
+  };
+  // A command dropped by Stop() never sets its promise: its caller gets "closed" instead.
+  template <typename T>
+  T Wait(std::future<T>& future) {
+    try {
+      return future.get();
+    } catch (const std::future_error&) {
+      throw Error(ErrorKind::kDevice, name_ + ": the camera was closed before the request ran");
+    }
+  }
   void Enqueue(std::function<void()> command);
   void Loop();
 

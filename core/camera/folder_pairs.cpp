@@ -1,12 +1,13 @@
 #include "core/camera/folder_pairs.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
 
-#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/common/atomic_file.h"
@@ -201,9 +202,18 @@ FolderScan ScanFolderPairs(const std::string& folder) {
   for (auto& c : candidates) {
     if (c.reason.empty()) to_validate.push_back(&c);
   }
-  cv::parallel_for_(cv::Range(0, static_cast<int>(to_validate.size())), [&](const cv::Range& range) {
-    for (int i = range.start; i < range.end; ++i) Validate(*to_validate[i]);
-  });
+  // Plain threads rather than cv::parallel_for_: OpenCV's pool is invisible to ThreadSanitizer,
+  // and the camera layer is kept TSan-clean. Each image is decoded by exactly one thread.
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < to_validate.size(); i = next++) Validate(*to_validate[i]);
+  };
+  const unsigned helpers = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()) - 1,
+                                                 to_validate.size() > 1 ? to_validate.size() - 1 : 0);
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < helpers; ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
 
   for (auto& [key, left_list] : lefts) {
     Candidate* left = left_list.size() == 1 ? left_list[0] : nullptr;

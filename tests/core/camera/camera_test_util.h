@@ -119,3 +119,4 @@ class TempDir {
 };
 
 }  // namespace fabricqa::testing
+
