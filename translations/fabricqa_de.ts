@@ -354,10 +354,6 @@
             <translation>Arbeitsplatz zur 3D-Bewertung von Knitterung und Pilling an Textilien.</translation>
         </message>
         <message>
-            <source>Engine: %1</source>
-            <translation>Engine: %1</translation>
-        </message>
-        <message>
             <source>Lab:</source>
             <translation>Labor:</translation>
         </message>
@@ -392,6 +388,10 @@
         <message>
             <source>Open &amp;Data Folder</source>
             <translation>&amp;Datenordner öffnen</translation>
+        </message>
+        <message>
+            <source>Libraries: %1</source>
+            <translation>Bibliotheken: %1</translation>
         </message>
     </context>
 </TS>

@@ -353,10 +353,6 @@
             <translation>织物起皱与起球三维评级工作站。</translation>
         </message>
         <message>
-            <source>Engine: %1</source>
-            <translation>引擎：%1</translation>
-        </message>
-        <message>
             <source>Lab:</source>
             <translation>实验室：</translation>
         </message>
@@ -391,6 +387,10 @@
         <message>
             <source>Open &amp;Data Folder</source>
             <translation>打开数据文件夹(&amp;D)</translation>
+        </message>
+        <message>
+            <source>Libraries: %1</source>
+            <translation>库：%1</translation>
         </message>
     </context>
 </TS>

@@ -34,8 +34,8 @@ WelcomePanel::WelcomePanel(JobTableModel* jobs, QString settings_file, QWidget* 
   }
   for (const auto& [name, version] : GuiLibraryVersions()) {
     if (name == QLatin1String("FabricQA")) continue;
-    if (!engine_versions_.isEmpty()) engine_versions_ += QStringLiteral("  ·  ");
-    engine_versions_ += name + QLatin1Char(' ') + version;
+    if (!library_versions_.isEmpty()) library_versions_ += QStringLiteral("  ·  ");
+    library_versions_ += name + QLatin1Char(' ') + version;
   }
 
   auto* outer = new QVBoxLayout(this);
@@ -115,7 +115,7 @@ void WelcomePanel::changeEvent(QEvent* event) {
 void WelcomePanel::retranslateUi() {
   title_->setText(tr("FabricQA %1").arg(QString::fromLatin1(kVersion)));
   subtitle_->setText(tr("3D fabric wrinkle and pilling grading workstation.") + QStringLiteral("<br><small>") +
-                     tr("Engine: %1").arg(engine_versions_.toHtmlEscaped()) + QStringLiteral("</small>"));
+                     tr("Libraries: %1").arg(library_versions_.toHtmlEscaped()) + QStringLiteral("</small>"));
   labels_[kLab]->setText(tr("Lab:"));
   values_[kLab]->setText(general_.lab_name.isEmpty() ? tr("(not set; see Tools > Settings)")
                                                      : general_.lab_name.toHtmlEscaped());

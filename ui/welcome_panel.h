@@ -39,7 +39,7 @@ class WelcomePanel : public QWidget {
   GeneralSettings general_;
   QString resources_;        // the folder, or why it was not found
   bool resources_ok_ = false;
-  QString engine_versions_;  // "OpenCV 4.6.0 · VTK 9.1.0 · ..."
+  QString library_versions_;  // "Qt 6.4.2 · VTK 9.1.0 · OpenCV 4.6.0 · ..."
 
   QLabel* title_;
   QLabel* subtitle_;

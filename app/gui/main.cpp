@@ -85,6 +85,11 @@ void ScheduleScreenshot(ui::MainWindow& window, const QString& path) {
                        QApplication::exit(saved ? 0 : static_cast<int>(ErrorKind::kBadInput));
                      });
                    });
+  // A self-test that hangs must not hang the documentation build with it.
+  QTimer::singleShot(120000, &window, [] {
+    std::fprintf(stderr, "error: the self-test did not finish within 120 s; no screenshot taken\n");
+    QApplication::exit(static_cast<int>(ErrorKind::kInternal));
+  });
 }
 
 }  // namespace

@@ -142,6 +142,38 @@ class TestJobAdapter : public QObject {
     QVERIFY(!shown->index(row, JobTableModel::kCancel).data(JobTableModel::kCancellableRole).toBool());
   }
 
+  void aStaleSnapshotNeverUndoesAFinishedJob() {
+    // JobQueue::Submit publishes kQueued from the submitting thread after waking a worker, so a
+    // fast job can report kFailed first; the bridge must keep the job failed.
+    JobQueue queue;
+    JobEventBridge bridge(queue);
+    std::vector<JobState> delivered;
+    connect(&bridge, &JobEventBridge::jobChanged, this,
+            [&](const JobSnapshot& s) { delivered.push_back(s.state); });
+    JobSnapshot failed;
+    failed.id = 1000;
+    failed.state = JobState::kFailed;
+    failed.error = "stage threw";
+    JobSnapshot queued = failed;
+    queued.state = JobState::kQueued;
+    queued.error.clear();
+
+    bridge.receive(failed);  // both in one mailbox
+    bridge.receive(queued);
+    QCoreApplication::processEvents();
+    QCOMPARE(delivered, std::vector<JobState>{JobState::kFailed});
+
+    bridge.receive(queued);  // after the final state was delivered
+    QCoreApplication::processEvents();
+    QCOMPARE(delivered, std::vector<JobState>{JobState::kFailed});
+
+    JobSnapshot other = queued;  // other jobs are unaffected
+    other.id = 1001;
+    bridge.receive(other);
+    QCoreApplication::processEvents();
+    QCOMPARE(delivered.size(), std::size_t{2});
+  }
+
   void finishedJobsCanBeCleared() {
     JobQueue queue;
     JobEventBridge bridge(queue);
