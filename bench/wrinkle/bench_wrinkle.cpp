@@ -6,11 +6,12 @@
 //   - the same specimen in white plain weave and in print: same grade,
 //   - analysis time of a 2000 x 1400 height map.
 // Height maps are the simulator's truth surface sampled on the grid (no stereo error), so the
-// numbers are the measurement's own. Usage: bench_wrinkle [--quick]
+// numbers are the measurement's own. Usage: bench_wrinkle [--quick | --timing]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -175,6 +176,7 @@ double Percentile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool timing_only = argc > 1 && std::strcmp(argv[1], "--timing") == 0;
   cv::setNumThreads(2);
   const SmoothnessModel model = ReadSmoothnessModel(DefaultSmoothnessModelPath());
   std::printf("model %s: features", model.name.c_str());
@@ -188,6 +190,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i <= (quick ? 5 : 10); ++i) severities.push_back(i / (quick ? 5.0 : 10.0));
   const double spacing = 0.125;  // 254 x 170 mm -> 2032 x 1360 samples
 
+  if (!timing_only) {
   std::printf("## severity series (%zu textures x %zu severities, seed 11, spacing %.3f mm)\n\n", textures.size(),
               severities.size(), spacing);
   std::printf("| texture | severity | truth wrinkles | found | density mm/cm2 | amplitude mm | sharpness | score | grade | "
@@ -242,6 +245,7 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("plain_weave vs print, same specimen (seed, severity): same replica grade in %d of %d\n\n", same, pairs);
+  }
 
   // Analysis time: 2000 x 1400 samples (254 x 177.8 mm at 0.127 mm), the most wrinkled specimen.
   {
@@ -251,17 +255,20 @@ int main(int argc, char** argv) {
     spec.seed = 5;
     spec.size_mm = {2000 * 0.127, 1400 * 0.127};
     const HeightMap map = sim::SampleHeightMap(sim::GenerateSpecimen(spec), 0.127);
-    std::vector<double> times;
+    std::vector<double> times, cpu;
     WrinkleResult last;
     for (int i = 0; i < (quick ? 3 : 7); ++i) {
       Stopwatch sw;
+      const std::clock_t c0 = std::clock();
       last = MeasureWrinkles(map);
+      cpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
       times.push_back(sw.ElapsedMs());
     }
     std::printf("## analysis time, %d x %d height map, severity 1 (%zu wrinkles found), %d threads\n\n",
                 map.cols(), map.rows(), last.wrinkles.size(), cv::getNumThreads());
-    std::printf("median %.0f ms, min %.0f ms over %zu runs; stages of the last run:", Percentile(times, 0.5),
-                Percentile(times, 0.0), times.size());
+    std::printf("wall: median %.0f ms, min %.0f ms over %zu runs; CPU time (all threads): median %.0f ms; "
+                "stages of the last run (wall):", Percentile(times, 0.5), Percentile(times, 0.0), times.size(),
+                Percentile(cpu, 0.5));
     for (const auto& [name, ms] : last.timings_ms) std::printf(" %s %.0f", name.c_str(), ms);
     double load[3] = {0, 0, 0};
     std::ifstream la("/proc/loadavg");

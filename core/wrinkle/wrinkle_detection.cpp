@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -120,21 +121,34 @@ inline bool Sample(const cv::Mat& img, const cv::Mat& valid, double x, double y,
 
 AnalysisGrid MakeAnalysisGrid(const HeightMap& map, const WrinkleOptions& options) {
   const cv::Mat& h = map.height_mm;
-  cv::Mat valid_full = (h == h);  // NaN compares unequal to itself
-  valid_full.setTo(0, cv::abs(h) == std::numeric_limits<float>::infinity());
-  if (cv::countNonZero(valid_full) == 0) {
+  // One pass over the full map: heights with unknowns set to 0, and the 0/1 weight of each sample.
+  cv::Mat filled0(h.size(), CV_32F), weight(h.size(), CV_32F);
+  std::vector<int> valid_rows(h.rows, 0);
+  cv::parallel_for_(cv::Range(0, h.rows), [&](const cv::Range& range) {
+    for (int r = range.start; r < range.end; ++r) {
+      const float* hp = h.ptr<float>(r);
+      float* fp = filled0.ptr<float>(r);
+      float* wp = weight.ptr<float>(r);
+      int count = 0;
+      for (int c = 0; c < h.cols; ++c) {
+        const bool ok = std::isfinite(hp[c]);
+        fp[c] = ok ? hp[c] : 0.f;
+        wp[c] = ok ? 1.f : 0.f;
+        count += ok;
+      }
+      valid_rows[r] = count;
+    }
+  });
+  if (std::accumulate(valid_rows.begin(), valid_rows.end(), 0) == 0) {
     ThrowMeasurement("the height map has no valid sample (every height is NaN): the surface was not "
                      "reconstructed; check the stereo pair and calibration");
   }
   AnalysisGrid grid;
   const double factor = options.analysis_spacing_mm / map.spacing_mm;
-  cv::Mat filled0 = h.clone();
-  filled0.setTo(0, valid_full == 0);
   if (factor > 1.05) {
     const int cols = std::max(1, static_cast<int>(std::lround(h.cols / factor)));
     const int rows = std::max(1, static_cast<int>(std::lround(h.rows / factor)));
-    cv::Mat weight, w_small, hw_small;
-    valid_full.convertTo(weight, CV_32F, 1.0 / 255.0);
+    cv::Mat w_small, hw_small;
     cv::resize(filled0, hw_small, {cols, rows}, 0, 0, cv::INTER_AREA);  // filled0 is 0 where invalid
     cv::resize(weight, w_small, {cols, rows}, 0, 0, cv::INTER_AREA);
     // Yarn relief that survived the area average (periods near the grid's Nyquist alias into
@@ -161,7 +175,7 @@ AnalysisGrid MakeAnalysisGrid(const HeightMap& map, const WrinkleOptions& option
     grid.scale_y = static_cast<double>(h.rows) / rows;
   } else {
     grid.height_mm = filled0;
-    grid.valid = valid_full;
+    weight.convertTo(grid.valid, CV_8U, 255.0);
   }
   grid.spacing_mm = map.spacing_mm * 0.5 * (grid.scale_x + grid.scale_y);
   if (cv::countNonZero(grid.valid) == 0) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include <opencv2/imgproc.hpp>
 
@@ -31,30 +32,36 @@ inline double Bilinear(const cv::Mat& img, double x, double y) {
 
 // The map the profiles are read from: full resolution, tilt removed, lightly smoothed (NaN-aware),
 // NaN where the height is unknown.
-cv::Mat ProfileSource(const HeightMap& map, const AnalysisGrid& grid, const WrinkleOptions& options) {
+cv::Mat ProfileSource(const HeightMap& map, const AnalysisGrid& grid, const WrinkleOptions& options,
+                      std::size_t& valid_count) {
   const cv::Mat& h = map.height_mm;
-  cv::Mat valid = (h == h);
-  cv::Mat level(h.size(), CV_32F);
+  cv::Mat level(h.size(), CV_32F), weight(h.size(), CV_32F);
+  std::vector<std::size_t> counts(h.rows, 0);
   cv::parallel_for_(cv::Range(0, h.rows), [&](const cv::Range& range) {
     for (int r = range.start; r < range.end; ++r) {
       const float* hp = h.ptr<float>(r);
       float* lp = level.ptr<float>(r);
+      float* wp = weight.ptr<float>(r);
       for (int c = 0; c < h.cols; ++c) {
-        lp[c] = std::isfinite(hp[c])
-                    ? hp[c] - static_cast<float>(grid.plane[0] + grid.plane[1] * c + grid.plane[2] * r)
-                    : 0.f;
+        const bool ok = std::isfinite(hp[c]);
+        lp[c] = ok ? hp[c] - static_cast<float>(grid.plane[0] + grid.plane[1] * c + grid.plane[2] * r) : 0.f;
+        wp[c] = ok ? 1.f : 0.f;
+        counts[r] += ok;
       }
     }
   });
+  valid_count = std::accumulate(counts.begin(), counts.end(), std::size_t{0});
+  const bool complete = valid_count == h.total();
   const double sigma_px = options.profile_smoothing_mm / map.spacing_mm;
   if (sigma_px >= 0.3) {
-    cv::Mat weight, num, den;
-    valid.convertTo(weight, CV_32F, 1.0 / 255.0);
-    cv::GaussianBlur(level, num, {0, 0}, sigma_px, sigma_px, cv::BORDER_REPLICATE);
-    cv::GaussianBlur(weight, den, {0, 0}, sigma_px, sigma_px, cv::BORDER_REPLICATE);
-    cv::divide(num, cv::max(den, 1e-6), level);
+    cv::GaussianBlur(level, level, {0, 0}, sigma_px, sigma_px, cv::BORDER_REPLICATE);
+    if (!complete) {
+      cv::Mat den;
+      cv::GaussianBlur(weight, den, {0, 0}, sigma_px, sigma_px, cv::BORDER_REPLICATE);
+      cv::divide(level, cv::max(den, 1e-6), level);
+    }
   }
-  level.setTo(std::numeric_limits<float>::quiet_NaN(), valid == 0);
+  if (!complete) level.setTo(std::numeric_limits<float>::quiet_NaN(), weight == 0);
   return level;
 }
 
@@ -138,8 +145,6 @@ WrinkleResult MeasureWrinkles(const HeightMap& map, const WrinkleOptions& option
   report(0.0, "analysis grid");
   const AnalysisGrid grid = MakeAnalysisGrid(map, options);
   result.analysis_spacing_mm = grid.spacing_mm;
-  result.specimen_area_cm2 = cv::countNonZero(map.height_mm == map.height_mm) * map.spacing_mm *
-                             map.spacing_mm / 100.0;
   result.timings_ms.emplace_back("analysis_grid", stage.ElapsedMs());
   stage.Restart();
 
@@ -168,7 +173,9 @@ WrinkleResult MeasureWrinkles(const HeightMap& map, const WrinkleOptions& option
   stage.Restart();
 
   report(0.55, "transverse profiles");
-  const cv::Mat source = ProfileSource(map, grid, options);
+  std::size_t valid_count = 0;
+  const cv::Mat source = ProfileSource(map, grid, options, valid_count);
+  result.specimen_area_cm2 = static_cast<double>(valid_count) * map.spacing_mm * map.spacing_mm / 100.0;
   const double length_px = options.profile_length_mm / map.spacing_mm;
   const double averaging_px = options.profile_averaging_mm / map.spacing_mm;
   result.wrinkles.resize(traced.size());
