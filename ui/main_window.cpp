@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QLabel>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -26,6 +27,20 @@
 #include "ui/welcome_panel.h"
 
 namespace fabricqa::ui {
+namespace {
+
+// Toolbar buttons show the menu text without its mnemonic. Qt drops a bare '&' itself, but
+// CJK menus mark mnemonics as a "(&X)" suffix, which would leave a stray "(X)" on the button.
+QString ToolbarText(QString text) {
+  static const QRegularExpression cjk_mnemonic(QStringLiteral("\\(&.\\)"));
+  text.remove(cjk_mnemonic);
+  text.remove(QLatin1Char('&'));
+  text.remove(QStringLiteral("..."));
+  text.remove(QChar(0x2026));  // ellipsis
+  return text.trimmed();
+}
+
+}  // namespace
 
 MainWindow::MainWindow(JobQueue& queue, QSettings& settings, LanguageManager& languages,
                        QWidget* parent)
@@ -239,6 +254,9 @@ void MainWindow::retranslateUi() {
   help_menu_->setTitle(tr("&Help"));
   about_action_->setText(tr("&About FabricQA"));
   about_qt_action_->setText(tr("About &Qt"));
+  for (QAction* action : {self_test_action_, open_folder_action_, settings_action_}) {
+    action->setIconText(ToolbarText(action->text()));
+  }
   updateStatus();
 }
 
