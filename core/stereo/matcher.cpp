@@ -450,6 +450,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   }
   result.confidence.create(disparity.size(), CV_32F);
   constexpr float kInf = std::numeric_limits<float>::infinity();
+  const float range_lo = static_cast<float>(min_d) - 1.0f, range_hi = static_cast<float>(max_d) + 1.0f;
   std::vector<long long> row_valid(h, 0);
   std::vector<float> row_min(h, kInf), row_max(h, -kInf);
   ParallelRows(h, [&](int y0, int y1) {
@@ -463,8 +464,10 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       const float* r0 = model.rho0.ptr<float>(y);
       for (int x = 0; x < w; ++x) {
         const float xr = static_cast<float>(x) - d[x];
+        // Outside the searched range (give or take the sub-pixel margin) the estimate is an
+        // extrapolation of the smoothing, not a measurement.
         const bool valid = std::isfinite(d[x]) && s[x] > 0.0f && xr >= 0.0f &&
-                           xr <= static_cast<float>(w - 1);
+                           xr <= static_cast<float>(w - 1) && d[x] >= range_lo && d[x] <= range_hi;
         if (!valid) {
           d[x] = kInf;
           c[x] = 0.0f;
