@@ -28,3 +28,4 @@ fabricqa_add_library(ui
   DEPS fabricqa::common fabricqa::jobs Qt6::Core Qt6::Gui Qt6::Widgets
   # Only for vtkVersion in the About box; the 3D viewer brings the rendering modules later.
   PRIVATE_DEPS VTK::CommonCore opencv_imgcodecs)
+add_subdirectory(viewer)

@@ -87,7 +87,9 @@ SurfaceScene::SurfaceScene(ViewerOptions options)
     (*slot)->SetLookupTable(lookup_table_);
     (*slot)->SetScalarModeToUsePointData();
     (*slot)->SetColorModeToMapScalars();
-    (*slot)->InterpolateScalarsBeforeMappingOn();
+    // Per-vertex colours: texture interpolation wraps values above the range (pill tops) to
+    // the bottom colour on VTK 9.1.
+    (*slot)->InterpolateScalarsBeforeMappingOff();
     (*slot)->UseLookupTableScalarRangeOn();
   }
   still_actor_ = vtkSmartPointer<vtkActor>::New();
@@ -525,6 +527,17 @@ void SurfaceScene::exportMesh(const std::string& path, MeshFormat format) const 
     ThrowUsage("3D viewer export: no surface is loaded");
   }
   vtkSmartPointer<vtkPolyData> mesh = BuildSurfaceMesh(map_, 1, format == MeshFormat::kObj);
+  // VTK's writers write files: write into a private directory, then publish the bytes
+  // atomically under the requested name.
+  QTemporaryDir scratch;
+  if (!scratch.isValid()) {
+    ThrowBadInput("3D viewer export: no temporary directory for '" + path + "' (" +
+                  scratch.errorString().toStdString() + ")");
+  }
+  // With the extension: VTK's PLY writer appends ".ply" to names without one.
+  const char* extension = format == MeshFormat::kPly ? "mesh.ply" : format == MeshFormat::kStl ? "mesh.stl" : "mesh.obj";
+  const std::string temporary = scratch.filePath(extension).toStdString();
+  int ok = 0;
   if (format == MeshFormat::kPly) {
     auto writer = vtkSmartPointer<vtkPLYWriter>::New();
     writer->SetInputData(mesh);
@@ -533,23 +546,9 @@ void SurfaceScene::exportMesh(const std::string& path, MeshFormat format) const 
     writer->SetArrayName("height_mm");
     writer->SetLookupTable(lookup_table_);
     writer->SetColorModeToDefault();
-    writer->WriteToOutputStringOn();
-    if (writer->Write() != 1) {
-      ThrowBadInput("3D viewer export: VTK could not encode the PLY for '" + path + "'");
-    }
-    WriteFileAtomically(path, writer->GetOutputString());
-    return;
-  }
-  // STL and OBJ writers only write files: write into a private directory, then publish the
-  // bytes atomically under the requested name.
-  QTemporaryDir scratch;
-  if (!scratch.isValid()) {
-    ThrowBadInput("3D viewer export: no temporary directory for '" + path + "' (" +
-                  scratch.errorString().toStdString() + ")");
-  }
-  const std::string temporary = scratch.filePath("mesh").toStdString();
-  int ok = 0;
-  if (format == MeshFormat::kStl) {
+    writer->SetFileName(temporary.c_str());
+    ok = writer->Write();
+  } else if (format == MeshFormat::kStl) {
     auto writer = vtkSmartPointer<vtkSTLWriter>::New();
     writer->SetInputData(mesh);
     writer->SetFileTypeToBinary();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <QImage>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include "core/surface/height_map.h"
@@ -21,7 +22,6 @@ class vtkLookupTable;
 class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkProperty;
-class vtkRenderer;
 class vtkScalarBarActor;
 class vtkTexture;
 

@@ -1,5 +1,7 @@
 #include "ui/viewer/vtk_opengl_widget.h"
 
+#include <cmath>
+
 #include <QEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -67,6 +69,9 @@ VtkOpenGLWidget::VtkOpenGLWidget(QWidget* parent)
   }
 
   interactor_->SetRenderWindow(render_window_);
+  // Interactor styles ask for renders from inside mouse events; turn those into paints.
+  interactor_->EnableRenderOff();
+  interactor_->AddObserver(vtkCommand::RenderEvent, this, &VtkOpenGLWidget::onInteractorRender);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   interactor_->SetInteractorStyle(style);
   interactor_->Initialize();
@@ -109,12 +114,44 @@ QPoint VtkOpenGLWidget::toDisplay(const QPointF& widget_pos) const {
 }
 
 void VtkOpenGLWidget::renderNow() {
-  if (!gl_initialized_ || !isVisible()) {
-    scheduleRender();
-    return;
+  render_pending_ = true;
+  if (isVisible()) {
+    repaint();
+  } else {
+    update();
   }
-  makeCurrent();
-  render_window_->Render();
+}
+
+void VtkOpenGLWidget::onInteractorRender(vtkObject*, unsigned long, void*) { scheduleRender(); }
+
+QImage VtkOpenGLWidget::renderToImage(const QSize& size) {
+  if (!isVisible() || size.isEmpty()) {
+    return {};
+  }
+  // Rendering at another size through VTK's own framebuffer alone gives black frames on
+  // VTK 9.1 + Mesa; the widget's regular resize path works, so borrow it for one frame.
+  const double dpr = devicePixelRatioF();
+  const QSize old_size = this->size(), old_minimum = minimumSize(), old_maximum = maximumSize();
+  const QSize logical(static_cast<int>(std::ceil(size.width() / dpr)),
+                      static_cast<int>(std::ceil(size.height() / dpr)));
+  const bool resized = logical != old_size;
+  if (resized) {
+    setMinimumSize(1, 1);
+    setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+    resize(logical);
+  }
+  render_pending_ = true;
+  QImage image = grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  if (resized) {
+    setMinimumSize(old_minimum);
+    setMaximumSize(old_maximum);
+    resize(old_size);
+    scheduleRender();
+  }
+  if (!image.isNull() && image.size() != size) {
+    image = image.copy(QRect(QPoint(0, 0), size));
+  }
+  return image;
 }
 
 void VtkOpenGLWidget::scheduleRender() {
@@ -126,17 +163,18 @@ void VtkOpenGLWidget::initializeGL() {
   // A context can be replaced when the widget moves to another top-level window (docking):
   // VTK's resources belong to the old one.
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
-          [this] {
-            makeCurrent();
-            releaseGraphics();
-            doneCurrent();
-          },
-          Qt::UniqueConnection);
+          &VtkOpenGLWidget::onContextAboutToBeDestroyed, Qt::UniqueConnection);
   render_window_->SetReadyForRendering(true);
   render_window_->InitializeFromCurrentContext();
   gl_initialized_ = true;
   updateSizeAndDpi();
   render_pending_ = true;
+}
+
+void VtkOpenGLWidget::onContextAboutToBeDestroyed() {
+  makeCurrent();
+  releaseGraphics();
+  doneCurrent();
 }
 
 void VtkOpenGLWidget::releaseGraphics() {
@@ -269,7 +307,6 @@ bool VtkOpenGLWidget::event(QEvent* event) {
     case QEvent::Leave:
       interactor_->InvokeEvent(vtkCommand::LeaveEvent);
       break;
-    case QEvent::DevicePixelRatioChange:
     case QEvent::ScreenChangeInternal:
       updateSizeAndDpi();
       scheduleRender();

@@ -3,14 +3,13 @@
 // Qt 5 on Debian (DEVELOPERS.md), so this is our adapter: VTK renders into its own framebuffer
 // inside the widget's context and paintGL blits the result into the widget's default
 // framebuffer; Qt input events are translated for a vtkRenderWindowInteractor.
+#include <QImage>
 #include <QOpenGLWidget>
 #include <QSurfaceFormat>
 
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
 #include <vtkSmartPointer.h>
-
-class vtkGenericOpenGLRenderWindow;
-class vtkGenericRenderWindowInteractor;
-class vtkObject;
 
 namespace fabricqa::ui {
 
@@ -28,9 +27,13 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   vtkGenericOpenGLRenderWindow* renderWindow() const { return render_window_; }
   vtkGenericRenderWindowInteractor* interactor() const { return interactor_; }
 
-  // Renders now (in this widget's context) and schedules the blit to the screen.
-  // Safe to call before the widget is shown: the render then happens in the first paintGL.
+  // Renders and shows the frame before returning (a synchronous repaint) when the widget is
+  // visible; otherwise as scheduleRender. Every VTK render runs inside paintGL: there the
+  // context is current on the window's surface, which Mesa's GLX needs for VTK's framebuffers.
   void renderNow();
+  // Renders the scene at size (device pixels) into an image without changing the widget.
+  // Null when the widget could not paint (hidden, not exposed).
+  QImage renderToImage(const QSize& size);
   // Renders in paintGL, coalescing several requests into one frame.
   void scheduleRender();
   bool isGlInitialized() const { return gl_initialized_; }
@@ -58,17 +61,22 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   void keyPressEvent(QKeyEvent* event) override;
   void keyReleaseEvent(QKeyEvent* event) override;
 
+ private slots:
+  void onContextAboutToBeDestroyed();
+
  private:
   void onRenderWindowEvent(vtkObject* caller, unsigned long event_id, void* call_data);
   void updateSizeAndDpi();
   void setEventInformation(const QPointF& pos, Qt::KeyboardModifiers modifiers, int repeat = 0);
   void releaseGraphics();
+  void onInteractorRender(vtkObject* caller, unsigned long event_id, void* call_data);
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> render_window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   bool gl_initialized_ = false;
   bool render_pending_ = true;  // the next paintGL must render, not only blit
   bool in_paint_ = false;
+
 };
 
 }  // namespace fabricqa::ui

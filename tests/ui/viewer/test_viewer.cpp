@@ -1,0 +1,392 @@
+// The 3D viewer under a real X server (xvfb-run): VTK needs GLX, so the xcb platform, never
+// offscreen. Render baselines, picking, cross-section, linked cameras, screenshot, export.
+#include <cmath>
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkImageDifference.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPolyData.h>
+#include <vtkPointData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+
+#include "core/common/error.h"
+#include "tests/ui/viewer/viewer_test_scenes.h"
+#include "ui/viewer/profile_chart.h"
+#include "ui/viewer/surface_mesh.h"
+#include "ui/viewer/surface_probe.h"
+#include "ui/viewer/surface_viewer.h"
+#include "ui/viewer/vtk_opengl_widget.h"
+
+using namespace fabricqa;
+using namespace fabricqa::ui;
+
+namespace {
+
+const QSize kViewSize(640, 480);
+const QSize kBaselineSize(400, 300);
+// vtkImageDifference's thresholded error per pixel. Identical renders give 0; a 2 % change in
+// exaggeration gives several units; llvmpipe revisions move single edge pixels only.
+constexpr double kBaselineThreshold = 0.5;
+
+QString BaselineDir() { return QStringLiteral(FABRICQA_SOURCE_DIR "/tests/ui/viewer/baselines"); }
+QString ArtifactDir() {
+  const QString dir = QStringLiteral(FABRICQA_BINARY_DIR "/tests/viewer_artifacts");
+  QDir().mkpath(dir);
+  return dir;
+}
+
+vtkSmartPointer<vtkImageData> ToVtk(const QImage& image) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB888);
+  auto data = vtkSmartPointer<vtkImageData>::New();
+  data->SetDimensions(rgb.width(), rgb.height(), 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(data->GetScalarPointer());
+  for (int y = 0; y < rgb.height(); ++y) {
+    std::copy_n(rgb.constScanLine(rgb.height() - 1 - y), 3 * rgb.width(), out + size_t{3} * rgb.width() * y);
+  }
+  return data;
+}
+
+void WritePng(vtkImageData* image, const QString& path) {
+  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetInputData(image);
+  writer->SetFileName(path.toStdString().c_str());
+  writer->Write();
+}
+
+// Compares with baselines/<name>.png; a missing baseline is written there and fails the test
+// (look at it, then commit it). On a mismatch the actual and difference images stay in the
+// build tree.
+void CompareWithBaseline(const QImage& actual, const QString& name) {
+  const QString baseline = BaselineDir() + "/" + name + ".png";
+  vtkSmartPointer<vtkImageData> image = ToVtk(actual);
+  if (!QFileInfo::exists(baseline)) {
+    QDir().mkpath(BaselineDir());
+    WritePng(image, baseline);
+    WritePng(image, ArtifactDir() + "/" + name + "_actual.png");
+    QFAIL(qPrintable("no baseline " + baseline + ": wrote the current image there; review and commit it"));
+  }
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  reader->SetFileName(baseline.toStdString().c_str());
+  reader->Update();
+  int expected_dims[3], actual_dims[3];
+  reader->GetOutput()->GetDimensions(expected_dims);
+  image->GetDimensions(actual_dims);
+  auto difference = vtkSmartPointer<vtkImageDifference>::New();
+  difference->SetInputData(image);
+  difference->SetImageConnection(reader->GetOutputPort());
+  difference->AllowShiftOn();
+  difference->Update();
+  const double error = difference->GetThresholdedError();
+  const bool same_size = expected_dims[0] == actual_dims[0] && expected_dims[1] == actual_dims[1];
+  if (!same_size || !(error <= kBaselineThreshold)) {
+    WritePng(image, ArtifactDir() + "/" + name + "_actual.png");
+    if (same_size) {
+      WritePng(difference->GetOutput(), ArtifactDir() + "/" + name + "_diff.png");
+    }
+    QFAIL(qPrintable(QStringLiteral("%1 differs from its baseline: thresholded error %2 > %3 "
+                                    "(images in %4)")
+                         .arg(name).arg(error).arg(kBaselineThreshold).arg(ArtifactDir())));
+  }
+  qInfo("%s: thresholded error %.4f", qPrintable(name), error);
+}
+
+void Drag(QWidget* widget, Qt::MouseButton button, QPointF from, QPointF to, int steps = 10) {
+  QTest::mousePress(widget, button, Qt::NoModifier, from.toPoint());
+  for (int i = 1; i <= steps; ++i) {
+    const QPointF p = from + (to - from) * (static_cast<double>(i) / steps);
+    QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, button, Qt::NoModifier);
+    QApplication::sendEvent(widget, &move);
+  }
+  QTest::mouseRelease(widget, button, Qt::NoModifier, to.toPoint());
+}
+
+void Hover(QWidget* widget, QPointF at) {
+  QMouseEvent move(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(widget, &move);
+}
+
+}  // namespace
+
+class TestViewer : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<SurfaceViewer> makeViewer(HeightMap map) {
+    auto viewer = std::make_unique<SurfaceViewer>();
+    viewer->profileChart()->hide();
+    viewer->resize(kViewSize + QSize(0, 80));
+    viewer->show();
+    if (!QTest::qWaitForWindowExposed(viewer.get())) {
+      qWarning("viewer window not exposed");
+    }
+    viewer->view()->setFixedSize(kViewSize);
+    viewer->setHeightMap(std::move(map));
+    QTest::qWait(50);
+    return viewer;
+  }
+
+ private slots:
+  void meshHasTrianglesOnlyWhereCornersAreKnown() {
+    HeightMap map = testing::SineSurface(5, 4, 0.5, 1.0, 4.0);
+    vtkSmartPointer<vtkPolyData> full = BuildSurfaceMesh(map, 1, false);
+    QCOMPARE(full->GetNumberOfPoints(), vtkIdType{20});
+    QCOMPARE(full->GetNumberOfPolys(), vtkIdType{2 * 4 * 3});
+    map.height_mm.at<float>(1, 1) = NAN;  // six triangles touch an interior sample
+    QCOMPARE(BuildSurfaceMesh(map, 1, false)->GetNumberOfPolys(), vtkIdType{24 - 6});
+    // Stride 2 keeps the last row and column: columns 0 2 4, rows 0 2 3.
+    HeightMap big = testing::SineSurface(5, 4, 0.5, 1.0, 4.0);
+    QCOMPARE(BuildSurfaceMesh(big, 2, false)->GetNumberOfPoints(), vtkIdType{9});
+    // A flat map's normals point up (+z), i.e. towards the cameras.
+    HeightMap flat = testing::SineSurface(4, 4, 1.0, 0.0, 1.0);
+    vtkSmartPointer<vtkPolyData> mesh = BuildSurfaceMesh(flat, 1, false);
+    double normal[3];
+    mesh->GetPointData()->GetNormals()->GetTuple(5, normal);
+    QVERIFY(std::abs(normal[2] - 1.0) < 1e-6);
+    // Triangle budget -> stride.
+    HeightMap reference;
+    reference.height_mm = cv::Mat(1700, 2500, CV_32FC1, cv::Scalar(0));
+    const int stride = StrideForTriangleBudget(reference, 200'000);
+    QVERIFY(stride >= 6 && stride <= 7);
+  }
+
+  void probeSamplesTheFullResolutionMap() {
+    const HeightMap map = testing::SineSurface(400, 200, 0.1, 1.0, 10.0);
+    QVERIFY(std::abs(SampleHeightAtPlane(map, {2.5, 5.0}) - 1.0) < 1e-6);
+    const auto hit = IntersectRay(map, ComputeHeightRange(map), {7.5, 3.0, 50.0}, {0.0, 0.0, -1.0});
+    QVERIFY(hit.has_value());
+    QVERIFY(std::abs(hit->height_mm + 1.0) < 1e-4);
+    const HeightProfile profile = SampleProfile(map, {0.0, 10.0}, {39.9, 10.0});
+    QVERIFY(std::abs(profile.amplitude_mm - 2.0) < 0.01);
+  }
+
+  void rotatingChangesTheCameraAndUsesTheCoarseMesh() {
+    auto viewer = makeViewer(testing::FabricSurface(1200, 800, 0.1));
+    QVERIFY(viewer->scene().interactiveStride() >= viewer->scene().stillStride());
+    vtkCamera* camera = viewer->scene().renderer()->GetActiveCamera();
+    const cv::Vec3d before(camera->GetPosition());
+    QWidget* view = viewer->view();
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, QPoint(320, 240));
+    for (int i = 1; i <= 8; ++i) {
+      const QPointF p(320 + 15 * i, 240 + 4 * i);
+      QMouseEvent move(QEvent::MouseMove, p, view->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(view, &move);
+    }
+    QVERIFY(viewer->scene().interactive());
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, QPoint(440, 272));
+    const cv::Vec3d after(camera->GetPosition());
+    QVERIFY2(cv::norm(after - before) > 1.0, "a left drag must rotate the camera");
+    QTRY_VERIFY_WITH_TIMEOUT(!viewer->scene().interactive(), 2000);
+  }
+
+  void pickReturnsTheKnownHeight() {
+    // Crest of the sine at u = 5 mm: h = 1 mm.
+    auto viewer = makeViewer(testing::SineSurface(600, 400, 0.1, 1.0, 20.0));
+    for (CameraPreset preset : {CameraPreset::kTop, CameraPreset::kOblique}) {
+      viewer->applyPreset(preset);
+      QTest::qWait(20);
+      const cv::Vec3d target(5.0, 20.0, 1.0);
+      const QPointF at = viewer->viewPosition(target);
+      Hover(viewer->view(), at);
+      const auto& hit = viewer->lastHover();
+      QVERIFY2(hit.has_value(), "the cursor is on the surface");
+      const double du = hit->uv_mm.x - target[0], dv = hit->uv_mm.y - target[1];
+      QVERIFY2(std::hypot(du, dv) < 0.3, qPrintable(QString("picked %1, %2").arg(hit->uv_mm.x).arg(hit->uv_mm.y)));
+      QVERIFY2(std::abs(hit->height_mm - 1.0) < 0.01, qPrintable(QString("h %1").arg(hit->height_mm)));
+      const double expected = std::sin(2 * testing::kPi * hit->uv_mm.x / 20.0);
+      QVERIFY(std::abs(hit->height_mm - expected) < 1e-3);
+    }
+  }
+
+  void crossSectionOfASineMatchesTheSine() {
+    const double amplitude = 1.0, wavelength = 20.0;
+    auto viewer = makeViewer(testing::SineSurface(600, 400, 0.1, amplitude, wavelength));
+    viewer->applyPreset(CameraPreset::kTop);
+    viewer->setCrossSectionMode(true);
+    QSignalSpy changed(viewer.get(), &SurfaceViewer::profileChanged);
+    const QPointF from = viewer->viewPosition({3.0, 20.0, 0.0});
+    const QPointF to = viewer->viewPosition({57.0, 20.0, 0.0});
+    Drag(viewer->view(), Qt::LeftButton, from, to);
+    QCOMPARE(changed.count(), 1);
+    const HeightProfile& profile = viewer->crossSection();
+    QVERIFY(profile.known_samples > 400);
+    const cv::Point2d direction = profile.end_uv_mm - profile.start_uv_mm;
+    const double length = cv::norm(direction);
+    double worst = 0.0;
+    for (size_t i = 0; i < profile.distance_mm.size(); ++i) {
+      const double u = profile.start_uv_mm.x + direction.x * profile.distance_mm[i] / length;
+      worst = std::max(worst, std::abs(profile.height_mm[i] - amplitude * std::sin(2 * testing::kPi * u / wavelength)));
+    }
+    QVERIFY2(worst < 0.02 * amplitude, qPrintable(QString("worst deviation %1 mm").arg(worst)));
+    QVERIFY2(std::abs(profile.amplitude_mm - 2 * amplitude) < 0.02 * 2 * amplitude,
+             qPrintable(QString("amplitude %1 mm").arg(profile.amplitude_mm)));
+    QCOMPARE(viewer->profileChart()->profile().known_samples, profile.known_samples);
+    // Rotation is off while the tool is on.
+    vtkCamera* camera = viewer->scene().renderer()->GetActiveCamera();
+    const cv::Vec3d before(camera->GetPosition());
+    Drag(viewer->view(), Qt::LeftButton, from, to);
+    QVERIFY(cv::norm(cv::Vec3d(camera->GetPosition()) - before) < 1e-9);
+  }
+
+  void linkedCamerasFollowEachOther() {
+    auto left = makeViewer(testing::FabricSurface(300, 200, 0.2));
+    auto right = makeViewer(testing::SineSurface(300, 200, 0.2, 0.5, 10.0));
+    left->linkCamera(right.get());
+    vtkCamera* a = left->scene().renderer()->GetActiveCamera();
+    vtkCamera* b = right->scene().renderer()->GetActiveCamera();
+    a->Azimuth(30.0);
+    QVERIFY(cv::norm(cv::Vec3d(a->GetPosition()) - cv::Vec3d(b->GetPosition())) < 1e-9);
+    b->Elevation(10.0);
+    QVERIFY(cv::norm(cv::Vec3d(a->GetPosition()) - cv::Vec3d(b->GetPosition())) < 1e-9);
+    left->unlinkCamera(right.get());
+    a->Azimuth(10.0);
+    QVERIFY(cv::norm(cv::Vec3d(a->GetPosition()) - cv::Vec3d(b->GetPosition())) > 1e-3);
+  }
+
+  void screenshotHasTheRequestedSize() {
+    auto viewer = makeViewer(testing::FabricSurface(300, 200, 0.2));
+    QTemporaryDir dir;
+    const QString path = dir.filePath("shot.png");
+    viewer->saveScreenshot(path, QSize(900, 500));
+    const QImage image(path);
+    QCOMPARE(image.size(), QSize(900, 500));
+    // At the widget's size the off-screen image is what the widget shows.
+    const QImage on_screen = viewer->view()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    const QImage off_screen = viewer->renderImage(viewer->view()->deviceSize());
+    QCOMPARE(off_screen.size(), on_screen.size());
+    int same = 0, total = 0;
+    for (int y = 0; y < on_screen.height(); y += 4) {
+      for (int x = 0; x < on_screen.width(); x += 4, ++total) {
+        const QColor a = on_screen.pixelColor(x, y), b = off_screen.pixelColor(x, y);
+        same += std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) < 12;
+      }
+    }
+    QVERIFY2(same > 0.97 * total, qPrintable(QString("%1 of %2 pixels agree").arg(same).arg(total)));
+    // The surface (viridis: blue well below red+green for the yellows, green dominant for the
+    // teals) covers a good part of the requested image.
+    int coloured = 0;
+    for (int y = 0; y < image.height(); y += 5)
+      for (int x = 0; x < image.width(); x += 5) {
+        const QColor c = image.pixelColor(x, y);
+        coloured += std::abs(c.green() - c.red()) > 40 || std::abs(c.blue() - c.green()) > 40;
+      }
+    QVERIFY2(coloured > 0.1 * (image.width() / 5) * (image.height() / 5), qPrintable(QString::number(coloured)));
+    QCOMPARE(viewer->view()->renderWindow()->GetSize()[0], viewer->view()->deviceSize().width());
+  }
+
+  void exportWritesEveryTriangle() {
+    auto viewer = makeViewer(testing::FabricSurface(120, 80, 0.5));
+    const vtkIdType triangles = BuildSurfaceMesh(viewer->scene().heightMap(), 1, false)->GetNumberOfPolys();
+    QTemporaryDir dir;
+    try {
+      viewer->exportSurface(dir.filePath("s.ply"));
+      viewer->exportSurface(dir.filePath("s.stl"));
+      viewer->exportSurface(dir.filePath("s.obj"));
+    } catch (const std::exception& error) {
+      QFAIL(error.what());
+    }
+    for (const char* name : {"s.ply", "s.stl", "s.obj"}) {
+      QVERIFY2(QFileInfo(dir.filePath(name)).size() > 1000, name);
+    }
+    auto ply = vtkSmartPointer<vtkPLYReader>::New();
+    ply->SetFileName(dir.filePath("s.ply").toStdString().c_str());
+    ply->Update();
+    QCOMPARE(ply->GetOutput()->GetNumberOfPolys(), triangles);
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(dir.filePath("s.stl").toStdString().c_str());
+    stl->Update();
+    QCOMPARE(stl->GetOutput()->GetNumberOfPolys(), triangles);
+    auto obj = vtkSmartPointer<vtkOBJReader>::New();
+    obj->SetFileName(dir.filePath("s.obj").toStdString().c_str());
+    obj->Update();
+    QCOMPARE(obj->GetOutput()->GetNumberOfPolys(), triangles);
+    QVERIFY_THROWS_EXCEPTION(fabricqa::Error, viewer->exportSurface(dir.filePath("s.xyz")));
+  }
+
+  // Baselines: no text (colour bar and axes off), fixed size, fixed camera presets.
+  void baselineObliqueHeightColours() {
+    auto viewer = makeViewer(testing::FabricSurface(600, 400, 0.2));
+    viewer->setColorBarVisible(false);
+    viewer->setAxesVisible(false);
+    viewer->setExaggeration(8.0);
+    viewer->applyPreset(CameraPreset::kOblique);
+    CompareWithBaseline(viewer->renderImage(kBaselineSize), "oblique_height");
+  }
+
+  void baselineTopWithOverlays() {
+    const HeightMap map = testing::FabricSurface(600, 400, 0.2);
+    auto viewer = makeViewer(map);
+    viewer->setOverlays(testing::FabricOverlays(map));
+    viewer->setOverlayVisible(OverlayKind::kReferencePlane, false);
+    viewer->setOverlayVisible(OverlayKind::kLeveling, false);
+    viewer->setColorBarVisible(false);
+    viewer->setAxesVisible(false);
+    viewer->setExaggeration(8.0);
+    viewer->setOrthographic(true);
+    viewer->applyPreset(CameraPreset::kTop);
+    CompareWithBaseline(viewer->renderImage(kBaselineSize), "top_overlays");
+  }
+
+  void baselineSideWithReferencePlane() {
+    const HeightMap map = testing::FabricSurface(600, 400, 0.2);
+    auto viewer = makeViewer(map);
+    SurfaceOverlays overlays = testing::FabricOverlays(map);
+    viewer->setOverlays(overlays);
+    viewer->setOverlayVisible(OverlayKind::kRidges, false);
+    viewer->setOverlayVisible(OverlayKind::kValleys, false);
+    viewer->setColorBarVisible(false);
+    viewer->setAxesVisible(false);
+    viewer->setExaggeration(10.0);
+    viewer->applyPreset(CameraPreset::kSide);
+    viewer->scene().renderer()->GetActiveCamera()->Elevation(12.0);
+    CompareWithBaseline(viewer->renderImage(kBaselineSize), "side_reference_plane");
+  }
+
+  void hoveringAPillHighlightsIt() {
+    const HeightMap map = testing::FabricSurface(600, 400, 0.2);
+    auto viewer = makeViewer(map);
+    const SurfaceOverlays overlays = testing::FabricOverlays(map);
+    viewer->setOverlays(overlays);
+    viewer->applyPreset(CameraPreset::kTop);
+    const PillOverlay& pill = overlays.pills[1];
+    const cv::Point2d uv = map.PlanePoint(pill.centre_px.x, pill.centre_px.y);
+    Hover(viewer->view(), viewer->viewPosition({uv.x, uv.y, SampleHeightAtPlane(map, uv)}));
+    QCOMPARE(viewer->scene().hoveredPill(), 1);
+    Hover(viewer->view(), viewer->viewPosition({map.PlanePoint(10, 390).x, map.PlanePoint(10, 390).y, 0.0}));
+    QCOMPARE(viewer->scene().hoveredPill(), -1);
+  }
+};
+
+int main(int argc, char** argv) {
+  // VTK renders through GLX (Debian builds it without EGL / OSMesa): xcb on a real or virtual
+  // X server, never the offscreen platform.
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") || qgetenv("QT_QPA_PLATFORM") == "offscreen") {
+    qputenv("QT_QPA_PLATFORM", "xcb");
+  }
+  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
+    std::fprintf(stderr, "test_viewer needs an X display: run it under xvfb-run -a\n");
+    return 1;
+  }
+  QTemporaryDir user_dirs;
+  qputenv("XDG_CONFIG_HOME", (user_dirs.path() + "/config").toUtf8());
+  qputenv("XDG_CACHE_HOME", (user_dirs.path() + "/cache").toUtf8());
+  QSurfaceFormat::setDefaultFormat(VtkOpenGLWidget::defaultSurfaceFormat());
+  QApplication app(argc, argv);
+  TestViewer test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_viewer.moc"

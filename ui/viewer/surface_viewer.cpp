@@ -1,0 +1,578 @@
+#include "ui/viewer/surface_viewer.h"
+
+#include <cmath>
+
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QRegularExpression>
+#include <QSlider>
+#include <QSplitter>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyle.h>
+#include <vtkRenderer.h>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "ui/viewer/overlay_geometry.h"
+#include "ui/viewer/profile_chart.h"
+#include "ui/viewer/vtk_opengl_widget.h"
+
+namespace fabricqa::ui {
+
+namespace {
+
+// Slider position 0..100 <-> exaggeration 1..100 on a log scale: flat fabrics need x20..x50.
+double ExaggerationForSlider(int position) { return std::pow(10.0, position / 50.0); }
+int SliderForExaggeration(double factor) {
+  return std::clamp(static_cast<int>(std::lround(50.0 * std::log10(std::max(factor, 1.0)))), 0, 100);
+}
+
+}  // namespace
+
+SurfaceViewer::SurfaceViewer(QWidget* parent, ViewerOptions options)
+    : QWidget(parent), scene_(std::make_unique<SurfaceScene>(options)) {
+  view_ = new VtkOpenGLWidget(this);
+  view_->renderWindow()->AddRenderer(scene_->renderer());
+  view_->installEventFilter(this);
+  chart_ = new ProfileChart(this);
+  chart_->hide();
+  status_ = new QLabel(this);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  still_timer_ = new QTimer(this);
+  still_timer_->setSingleShot(true);
+  // Wheel zooms end an interaction per notch: wait a moment before the full mesh returns.
+  still_timer_->setInterval(200);
+  connect(still_timer_, &QTimer::timeout, this, [this] {
+    scene_->setInteractive(false);
+    view_->renderNow();
+    for (const QPointer<SurfaceViewer>& other : linked_) {
+      if (other && other->scene_->interactive()) {
+        other->scene_->setInteractive(false);
+        other->render();
+      }
+    }
+  });
+
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  splitter->addWidget(view_);
+  splitter->addWidget(chart_);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
+  buildToolBar();
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  layout->addWidget(tool_bar_);
+  layout->addWidget(splitter, 1);
+  layout->addWidget(status_);
+
+  vtkInteractorStyle* style =
+      vtkInteractorStyle::SafeDownCast(view_->interactor()->GetInteractorStyle());
+  style->AddObserver(vtkCommand::StartInteractionEvent, this, &SurfaceViewer::onInteractionEvent);
+  style->AddObserver(vtkCommand::EndInteractionEvent, this, &SurfaceViewer::onInteractionEvent);
+  scene_->renderer()->GetActiveCamera()->AddObserver(vtkCommand::ModifiedEvent, this,
+                                                     &SurfaceViewer::onCameraModified);
+  syncControls();
+}
+
+SurfaceViewer::~SurfaceViewer() {
+  for (const QPointer<SurfaceViewer>& other : linked_) {
+    if (other) {
+      other->linked_.removeAll(QPointer<SurfaceViewer>(this));
+    }
+  }
+  scene_->renderer()->GetActiveCamera()->RemoveObservers(vtkCommand::ModifiedEvent);
+}
+
+void SurfaceViewer::buildToolBar() {
+  tool_bar_ = new QToolBar(tr("3D view"), this);
+  tool_bar_->setIconSize(QSize(16, 16));
+  tool_bar_->addAction(tr("Top"), this, [this] { applyPreset(CameraPreset::kTop); });
+  tool_bar_->addAction(tr("Oblique"), this, [this] { applyPreset(CameraPreset::kOblique); });
+  tool_bar_->addAction(tr("Side"), this, [this] { applyPreset(CameraPreset::kSide); });
+  tool_bar_->addAction(tr("Reset"), this, [this] { resetView(); });
+  orthographic_action_ = tool_bar_->addAction(tr("Orthographic"));
+  orthographic_action_->setCheckable(true);
+  connect(orthographic_action_, &QAction::toggled, this, [this](bool on) { setOrthographic(on); });
+  tool_bar_->addSeparator();
+
+  tool_bar_->addWidget(new QLabel(tr("Height x"), tool_bar_));
+  exaggeration_slider_ = new QSlider(Qt::Horizontal, tool_bar_);
+  exaggeration_slider_->setRange(0, 100);
+  exaggeration_slider_->setFixedWidth(110);
+  exaggeration_slider_->setToolTip(tr("Vertical exaggeration (1x to 100x)"));
+  tool_bar_->addWidget(exaggeration_slider_);
+  exaggeration_label_ = new QLabel(tool_bar_);
+  exaggeration_label_->setMinimumWidth(40);
+  tool_bar_->addWidget(exaggeration_label_);
+  connect(exaggeration_slider_, &QSlider::valueChanged, this, [this](int position) {
+    if (!updating_controls_) {
+      setExaggeration(ExaggerationForSlider(position));
+    }
+  });
+  tool_bar_->addSeparator();
+
+  coloring_ = new QComboBox(tool_bar_);
+  coloring_->addItem(tr("Colour by height"));
+  coloring_->addItem(tr("Photo texture"));
+  tool_bar_->addWidget(coloring_);
+  connect(coloring_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    if (!updating_controls_) {
+      setTextured(index == 1);
+    }
+  });
+  range_min_ = new QDoubleSpinBox(tool_bar_);
+  range_max_ = new QDoubleSpinBox(tool_bar_);
+  for (QDoubleSpinBox* box : {range_min_, range_max_}) {
+    box->setRange(-1000.0, 1000.0);
+    box->setDecimals(2);
+    box->setSingleStep(0.05);
+    box->setSuffix(tr(" mm"));
+    box->setToolTip(tr("Colour range"));
+    tool_bar_->addWidget(box);
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this] {
+      if (!updating_controls_) {
+        setColorRange(range_min_->value(), range_max_->value());
+      }
+    });
+  }
+  tool_bar_->addAction(tr("Auto range"), this, [this] { autoColorRange(); });
+  tool_bar_->addSeparator();
+
+  auto* overlays = new QToolButton(tool_bar_);
+  overlays->setText(tr("Show"));
+  overlays->setPopupMode(QToolButton::InstantPopup);
+  auto* menu = new QMenu(overlays);
+  const std::pair<OverlayKind, QString> kinds[] = {
+      {OverlayKind::kRidges, tr("Wrinkle ridges")},   {OverlayKind::kValleys, tr("Wrinkle valleys")},
+      {OverlayKind::kPills, tr("Pills")},             {OverlayKind::kReferencePlane, tr("Reference plane")},
+      {OverlayKind::kLeveling, tr("Leveling surface")}, {OverlayKind::kBoundary, tr("Specimen boundary")}};
+  for (const auto& [kind, label] : kinds) {
+    QAction* action = menu->addAction(label);
+    action->setCheckable(true);
+    action->setChecked(scene_->overlayVisible(kind));
+    connect(action, &QAction::toggled, this,
+            [this, kind = kind](bool on) { setOverlayVisible(kind, on); });
+  }
+  menu->addSeparator();
+  QAction* bar = menu->addAction(tr("Colour bar"));
+  bar->setCheckable(true);
+  bar->setChecked(true);
+  connect(bar, &QAction::toggled, this, [this](bool on) { setColorBarVisible(on); });
+  QAction* axes = menu->addAction(tr("Axes (mm)"));
+  axes->setCheckable(true);
+  axes->setChecked(true);
+  connect(axes, &QAction::toggled, this, [this](bool on) { setAxesVisible(on); });
+  overlays->setMenu(menu);
+  tool_bar_->addWidget(overlays);
+
+  section_action_ = tool_bar_->addAction(tr("Cross-section"));
+  section_action_->setCheckable(true);
+  section_action_->setToolTip(tr("Drag a line on the surface to plot its height profile"));
+  connect(section_action_, &QAction::toggled, this, [this](bool on) { setCrossSectionMode(on); });
+  tool_bar_->addSeparator();
+  tool_bar_->addAction(tr("Screenshot..."), this, [this] { askScreenshot(); });
+  tool_bar_->addAction(tr("Export surface..."), this, [this] { askExport(); });
+}
+
+void SurfaceViewer::syncControls() {
+  updating_controls_ = true;
+  exaggeration_slider_->setValue(SliderForExaggeration(scene_->exaggeration()));
+  exaggeration_label_->setText(QStringLiteral("%1x").arg(scene_->exaggeration(), 0, 'f', 1));
+  coloring_->setCurrentIndex(scene_->textured() ? 1 : 0);
+  coloring_->setEnabled(scene_->hasTexture());
+  range_min_->setValue(scene_->colorRange()[0]);
+  range_max_->setValue(scene_->colorRange()[1]);
+  range_min_->setEnabled(!scene_->textured());
+  range_max_->setEnabled(!scene_->textured());
+  orthographic_action_->setChecked(scene_->orthographic());
+  section_action_->setChecked(cross_section_mode_);
+  updating_controls_ = false;
+}
+
+void SurfaceViewer::render() {
+  scene_->renderer()->ResetCameraClippingRange();
+  view_->scheduleRender();
+}
+
+void SurfaceViewer::setHeightMap(HeightMap map) {
+  scene_->setHeightMap(std::move(map));
+  profile_ = {};
+  chart_->clearProfile();
+  scene_->clearCrossSection();
+  if (scene_->exaggeration() == 1.0) {
+    // Fabric relief is a few mm over 250 mm: start where it is visible (about 1/10 of the width).
+    const double width = scene_->heightMap().cols() * scene_->heightMap().spacing_mm;
+    const double relief = std::max(scene_->heightRange().max_mm - scene_->heightRange().min_mm, 1e-3);
+    scene_->setExaggeration(std::clamp(0.08 * width / relief, 1.0, 100.0));
+    scene_->applyPreset(CameraPreset::kOblique);
+  }
+  status_->setText(tr("%1 x %2 samples at %3 mm; shown every %4 (still), %5 (moving)")
+                       .arg(scene_->heightMap().cols())
+                       .arg(scene_->heightMap().rows())
+                       .arg(scene_->heightMap().spacing_mm, 0, 'f', 3)
+                       .arg(scene_->stillStride())
+                       .arg(scene_->interactiveStride()));
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::setOverlays(const SurfaceOverlays& overlays) {
+  scene_->setOverlays(overlays);
+  render();
+}
+
+void SurfaceViewer::setTexture(const QImage& photo) {
+  scene_->setTexture(photo);
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::setTextured(bool textured) {
+  scene_->setTextured(textured);
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::setExaggeration(double factor) {
+  scene_->setExaggeration(factor);
+  if (!profile_.empty()) {
+    scene_->setCrossSection(profile_.start_uv_mm, profile_.end_uv_mm);
+  }
+  syncControls();
+  render();
+}
+
+double SurfaceViewer::exaggeration() const { return scene_->exaggeration(); }
+
+void SurfaceViewer::setColorRange(double min_mm, double max_mm) {
+  scene_->setColorRange(min_mm, max_mm);
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::autoColorRange() {
+  scene_->autoColorRange();
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::setOverlayVisible(OverlayKind kind, bool visible) {
+  scene_->setOverlayVisible(kind, visible);
+  render();
+}
+
+void SurfaceViewer::setColorBarVisible(bool visible) {
+  scene_->setColorBarVisible(visible);
+  render();
+}
+
+void SurfaceViewer::setAxesVisible(bool visible) {
+  scene_->setAxesVisible(visible);
+  render();
+}
+
+void SurfaceViewer::applyPreset(CameraPreset preset) {
+  scene_->applyPreset(preset);
+  render();
+}
+
+void SurfaceViewer::resetView() {
+  scene_->setOrthographic(false);
+  scene_->applyPreset(CameraPreset::kOblique);
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::setOrthographic(bool orthographic) {
+  scene_->setOrthographic(orthographic);
+  syncControls();
+  render();
+}
+
+void SurfaceViewer::beginInteraction() {
+  still_timer_->stop();
+  if (!scene_->interactive()) {
+    scene_->setInteractive(true);
+  }
+  for (const QPointer<SurfaceViewer>& other : linked_) {
+    if (other) {
+      other->still_timer_->stop();
+      other->scene_->setInteractive(true);
+    }
+  }
+}
+
+void SurfaceViewer::endInteraction() { still_timer_->start(); }
+
+void SurfaceViewer::onInteractionEvent(vtkObject*, unsigned long event_id, void*) {
+  if (event_id == vtkCommand::StartInteractionEvent) {
+    beginInteraction();
+  } else {
+    endInteraction();
+  }
+}
+
+void SurfaceViewer::setCrossSectionMode(bool on) {
+  cross_section_mode_ = on;
+  section_dragging_ = false;
+  view_->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+  if (on) {
+    chart_->show();
+  }
+  syncControls();
+}
+
+const HeightProfile& SurfaceViewer::showCrossSection(const cv::Point2d& start_uv_mm,
+                                                     const cv::Point2d& end_uv_mm) {
+  profile_ = SampleProfile(scene_->heightMap(), start_uv_mm, end_uv_mm);
+  scene_->setCrossSection(start_uv_mm, end_uv_mm);
+  chart_->setProfile(profile_);
+  chart_->show();
+  render();
+  emit profileChanged();
+  return profile_;
+}
+
+std::optional<SurfacePoint> SurfaceViewer::pickAt(const QPointF& view_pos) const {
+  const QPoint display = view_->toDisplay(view_pos);
+  return scene_->pick(display.x(), display.y());
+}
+
+QPointF SurfaceViewer::viewPosition(const cv::Vec3d& uvh) const {
+  const cv::Point2d display = scene_->toDisplay(uvh);
+  const double dpr = view_->devicePixelRatioF();
+  const QSize device = view_->deviceSize();
+  return QPointF(display.x / dpr, (device.height() - 1 - display.y) / dpr);
+}
+
+void SurfaceViewer::updateHover(const QPointF& view_pos) {
+  hover_ = pickAt(view_pos);
+  if (!hover_) {
+    status_->setText(tr("Point the surface to read x, y and height"));
+    emit surfaceLeft();
+  } else {
+    status_->setText(tr("x %1 mm   y %2 mm   height %3 mm")
+                         .arg(hover_->uv_mm.x, 0, 'f', 2)
+                         .arg(hover_->uv_mm.y, 0, 'f', 2)
+                         .arg(hover_->height_mm, 0, 'f', 3));
+    emit surfaceHovered(hover_->uv_mm.x, hover_->uv_mm.y, hover_->height_mm);
+  }
+  const int pill = (hover_ && scene_->overlayVisible(OverlayKind::kPills))
+                       ? PillAt(scene_->overlays().pills, hover_->pixel)
+                       : -1;
+  if (pill != scene_->hoveredPill()) {
+    scene_->setHoveredPill(pill);
+    render();
+  }
+}
+
+bool SurfaceViewer::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != view_) {
+    return QWidget::eventFilter(watched, event);
+  }
+  switch (event->type()) {
+    case QEvent::MouseMove: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (section_dragging_) {
+        if (const auto hit = pickAt(mouse->position())) {
+          section_end_ = hit->uv_mm;
+          scene_->setCrossSection(section_start_, section_end_);
+          view_->renderNow();
+        }
+        return true;
+      }
+      if (mouse->buttons() == Qt::NoButton) {
+        updateHover(mouse->position());
+      }
+      break;
+    }
+    case QEvent::MouseButtonPress: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (cross_section_mode_ && mouse->button() == Qt::LeftButton) {
+        if (const auto hit = pickAt(mouse->position())) {
+          section_start_ = section_end_ = hit->uv_mm;
+          section_dragging_ = true;
+          scene_->setInteractive(true);
+        }
+        return true;
+      }
+      break;
+    }
+    case QEvent::MouseButtonRelease: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (section_dragging_ && mouse->button() == Qt::LeftButton) {
+        if (const auto hit = pickAt(mouse->position())) {
+          section_end_ = hit->uv_mm;
+        }
+        section_dragging_ = false;
+        finishCrossSection();
+        return true;
+      }
+      break;
+    }
+    case QEvent::Leave:
+      if (hover_) {
+        hover_.reset();
+        emit surfaceLeft();
+      }
+      break;
+    default:
+      break;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+void SurfaceViewer::finishCrossSection() {
+  scene_->setInteractive(false);
+  if (cv::norm(section_end_ - section_start_) < scene_->heightMap().spacing_mm) {
+    scene_->clearCrossSection();
+    render();
+    return;
+  }
+  showCrossSection(section_start_, section_end_);
+}
+
+QImage SurfaceViewer::renderImage(const QSize& size) {
+  if (!view_->isGlInitialized() || !view_->isVisible()) {
+    ThrowUsage("3D viewer: show the viewer before taking a screenshot (it needs its OpenGL context)");
+  }
+  const QSize target(std::clamp(size.width(), 16, 16384), std::clamp(size.height(), 16, 16384));
+  scene_->renderer()->ResetCameraClippingRange();
+  QImage image = view_->renderToImage(target);
+  if (image.isNull()) {
+    throw Error(ErrorKind::kInternal, "3D viewer: the screenshot was not rendered (is the window exposed?)");
+  }
+  return image;
+}
+
+void SurfaceViewer::saveScreenshot(const QString& png_path, const QSize& size) {
+  const QImage image = renderImage(size).convertToFormat(QImage::Format_RGB888);
+  cv::Mat rgb(image.height(), image.width(), CV_8UC3, const_cast<uchar*>(image.constBits()),
+              static_cast<size_t>(image.bytesPerLine()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  WriteImageAtomically(png_path.toStdString(), bgr);
+}
+
+void SurfaceViewer::exportSurface(const QString& path) {
+  const std::string file = path.toStdString();
+  scene_->exportMesh(file, SurfaceScene::FormatForPath(file));
+}
+
+void SurfaceViewer::askScreenshot() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QString(),
+                                                    tr("PNG image (*.png)"));
+  if (path.isEmpty()) {
+    return;
+  }
+  const QSize current = view_->deviceSize();
+  const QStringList sizes = {QStringLiteral("%1 x %2").arg(current.width()).arg(current.height()),
+                             "1920 x 1080", "2560 x 1440", "3840 x 2160", "2480 x 3508"};
+  bool ok = false;
+  const QString choice = QInputDialog::getItem(this, tr("Screenshot size"),
+                                               tr("Width x height in pixels:"), sizes, 1, true, &ok);
+  const QRegularExpressionMatch match =
+      QRegularExpression(QStringLiteral("^\\s*(\\d+)\\s*[xX*]\\s*(\\d+)\\s*$")).match(choice);
+  if (!ok || !match.hasMatch()) {
+    return;
+  }
+  try {
+    saveScreenshot(path, QSize(match.captured(1).toInt(), match.captured(2).toInt()));
+  } catch (const std::exception& error) {
+    QMessageBox::warning(this, tr("Screenshot"), QString::fromStdString(error.what()));
+  }
+}
+
+void SurfaceViewer::askExport() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export surface"), QString(),
+      tr("PLY mesh (*.ply);;STL mesh (*.stl);;Wavefront OBJ (*.obj)"));
+  if (path.isEmpty()) {
+    return;
+  }
+  try {
+    exportSurface(path);
+  } catch (const std::exception& error) {
+    QMessageBox::warning(this, tr("Export surface"), QString::fromStdString(error.what()));
+  }
+}
+
+void SurfaceViewer::linkCamera(SurfaceViewer* other) {
+  if (other == nullptr || other == this || linked_.contains(QPointer<SurfaceViewer>(other))) {
+    return;
+  }
+  linked_.append(other);
+  other->linked_.append(this);
+  connect(other, &QObject::destroyed, this, [this, other] {
+    linked_.removeAll(QPointer<SurfaceViewer>(nullptr));
+    linked_.removeAll(QPointer<SurfaceViewer>(other));
+  });
+  other->copyCameraFrom(*this);
+}
+
+void SurfaceViewer::unlinkCamera(SurfaceViewer* other) {
+  linked_.removeAll(QPointer<SurfaceViewer>(other));
+  if (other != nullptr) {
+    other->linked_.removeAll(QPointer<SurfaceViewer>(this));
+  }
+}
+
+void SurfaceViewer::onCameraModified(vtkObject*, unsigned long, void*) {
+  if (syncing_camera_) {
+    return;
+  }
+  syncing_camera_ = true;
+  for (const QPointer<SurfaceViewer>& other : linked_) {
+    if (other) {
+      other->copyCameraFrom(*this);
+    }
+  }
+  syncing_camera_ = false;
+  emit cameraChanged();
+}
+
+void SurfaceViewer::copyCameraFrom(const SurfaceViewer& source) {
+  vtkCamera* from = source.scene_->renderer()->GetActiveCamera();
+  vtkCamera* to = scene_->renderer()->GetActiveCamera();
+  auto same = [](const double* a, const double* b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  };
+  // Only the pose and projection: each view keeps its clipping range. Comparing first stops
+  // the two observers from pinging each other forever.
+  if (same(from->GetPosition(), to->GetPosition()) &&
+      same(from->GetFocalPoint(), to->GetFocalPoint()) &&
+      same(from->GetViewUp(), to->GetViewUp()) && from->GetViewAngle() == to->GetViewAngle() &&
+      from->GetParallelProjection() == to->GetParallelProjection() &&
+      from->GetParallelScale() == to->GetParallelScale()) {
+    return;
+  }
+  syncing_camera_ = true;
+  to->SetPosition(from->GetPosition());
+  to->SetFocalPoint(from->GetFocalPoint());
+  to->SetViewUp(from->GetViewUp());
+  to->SetViewAngle(from->GetViewAngle());
+  to->SetParallelProjection(from->GetParallelProjection());
+  to->SetParallelScale(from->GetParallelScale());
+  syncing_camera_ = false;
+  syncControls();
+  render();
+}
+
+}  // namespace fabricqa::ui
