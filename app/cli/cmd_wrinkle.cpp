@@ -92,8 +92,8 @@ int RunWrinkleModel(CliArgs& args) {
     const SmoothnessModel model = ReadSmoothnessModel(path);
     Json summary = SmoothnessFitJson(model);
     summary["file"] = path;
-    summary["active"] = std::filesystem::path(path) == std::filesystem::path(ActiveSmoothnessModelPath());
     if (activate) summary["kept_previous"] = ActivateSmoothnessModel(model);
+    summary["active"] = activate || std::filesystem::path(path) == std::filesystem::path(ActiveSmoothnessModelPath());
     PrintSummary(summary);
     return 0;
   }
