@@ -136,7 +136,7 @@ void PrintLarge(double scale, bool baselines, int reps) {
   const int min_d = static_cast<int>(std::floor(spec.d0)) - 8;
   const int num_d = 80;  // SGBM needs a multiple of 16; ours gets the same range
   const int max_d = min_d + num_d - 1;
-  std::cout << "### Full-size synthetic slanted plane (" << spec.size.width << " x "
+  std::cout << "### Synthetic slanted plane (" << spec.size.width << " x "
             << spec.size.height << ", disparity " << spec.d0 << " + " << spec.dx << " x + "
             << spec.dy << " y, search " << min_d << ".." << max_d << ")\n\n"
             << "| matcher | wall ms | CPU ms | RMS error px | bad>0.5 % | valid % | peak RSS MB |\n"
