@@ -55,6 +55,14 @@ JobId JobQueue::Submit(JobSpec spec) {
     snapshot.queued_at = std::chrono::system_clock::now();
     entry->snapshot = snapshot;
     jobs_[snapshot.id] = entry;
+  }
+  // Listeners hear "queued" before any worker can pick the job up, so no listener ever sees a
+  // job's events out of order.
+  Publish(snapshot);
+  {
+    std::lock_guard lock(mutex_);
+    // Cancelled (or shut down) while the queued event was published: it never runs.
+    if (IsFinished(entry->snapshot.state)) return snapshot.id;
     auto& waiting = entry->spec.priority == JobPriority::kCamera ? camera_waiting_ : analysis_waiting_;
     // Interactive work goes ahead of queued batch analysis, FIFO within a priority.
     auto pos = std::find_if(waiting.begin(), waiting.end(), [&](const auto& other) {
@@ -63,7 +71,6 @@ JobId JobQueue::Submit(JobSpec spec) {
     waiting.insert(pos, entry);
   }
   work_available_.notify_all();
-  Publish(snapshot);
   return snapshot.id;
 }
 

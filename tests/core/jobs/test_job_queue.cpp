@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <map>
+#include <mutex>
 #include <thread>
 
 #include "core/jobs/job_queue.h"
@@ -233,6 +235,32 @@ TEST(JobQueue, OptionsAreChecked) {
   bad.analysis_workers = 0;
   EXPECT_THROW(JobQueue queue(bad), Error);
   EXPECT_GE(JobQueueOptions::DefaultAnalysisWorkers(), 1);
+}
+
+}  // namespace fabricqa
+
+namespace fabricqa {
+
+TEST(JobQueue, ListenersSeeEveryJobsEventsInOrder) {
+  JobQueue queue;
+  std::mutex m;
+  std::map<JobId, std::vector<JobState>> seen;
+  queue.AddListener([&](const JobSnapshot& s) {
+    std::lock_guard lock(m);
+    seen[s.id].push_back(s.state);
+  });
+  for (int i = 0; i < 300; ++i) {
+    queue.Submit({"instant failure", JobPriority::kAnalysis,
+                  {JobStage{"fail", 1.0, [](JobContext&) { throw std::runtime_error("at once"); }}}});
+  }
+  queue.WaitAll();
+  std::lock_guard lock(m);
+  ASSERT_EQ(seen.size(), 300u);
+  for (const auto& [id, states] : seen) {
+    ASSERT_FALSE(states.empty());
+    EXPECT_EQ(states.front(), JobState::kQueued) << "job " << id;
+    EXPECT_EQ(states.back(), JobState::kFailed) << "job " << id;
+  }
 }
 
 }  // namespace fabricqa
