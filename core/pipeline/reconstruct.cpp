@@ -69,14 +69,9 @@ RectifiedGeometry GeometryOf(const Rectification& r, const StereoCalibration& c)
 
 }  // namespace
 
-Reconstruction Reconstruct(const cv::Mat& left_in, const cv::Mat& right_in, const StereoCalibration& calibration_in,
-                           const ReconstructOptions& options, const StageProgress& progress,
-                           const CancellationToken* cancel) {
+void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const StereoCalibration& calibration_in,
+                        const ReconstructOptions& options, Reconstruction& rec, cv::Mat& right_rectified) {
   options.Check();
-  const auto report = [&](double f, const std::string& stage) {
-    if (cancel && cancel->cancelled()) throw JobCancelled();
-    if (progress) progress(f, stage);
-  };
   const cv::Mat left = ToEightBit(left_in, "left"), right = ToEightBit(right_in, "right");
   if (left.size() != right.size()) {
     ThrowBadInput("the left image is " + std::to_string(left.cols) + " x " + std::to_string(left.rows) +
@@ -84,16 +79,9 @@ Reconstruction Reconstruct(const cv::Mat& left_in, const cv::Mat& right_in, cons
                   "; both must come from the calibrated rig at the same size");
   }
   const StereoCalibration calibration = calibration_in.ForImageSize(left.size());
-
-  Reconstruction rec;
   Stopwatch watch;
-  report(0.0, "rectify");
   rec.rectification = ComputeRectification(calibration, left.size(), options.rectify_alpha);
-  cv::Mat right_rectified;
   rec.rectification.RectifyPair(left, right, rec.left_rectified, right_rectified);
-  rec.timings_ms.emplace_back("rectify", watch.ElapsedMs());
-
-  watch.Restart();
   const auto [dmin, dmax] = DisparityRangeForDepths(rec.rectification.Q, options.min_depth_mm, options.max_depth_mm);
   rec.min_disparity = dmin;
   rec.max_disparity = dmax;
@@ -102,31 +90,54 @@ Reconstruction Reconstruct(const cv::Mat& left_in, const cv::Mat& right_in, cons
                   " and " + std::to_string(int(options.max_depth_mm)) +
                   " mm has a negative disparity: the left and right images (or cameras) are swapped");
   }
-  const stereo::MatchResult match = stereo::Match(
-      rec.left_rectified, right_rectified, dmin, dmax, options.match,
-      [&](double f, const std::string& stage) { report(0.05 + 0.75 * f, "match: " + stage); }, cancel);
+  rec.timings_ms.emplace_back("rectify", watch.ElapsedMs());
+}
+
+void ReconstructMatch(const cv::Mat& right_rectified, const ReconstructOptions& options, Reconstruction& rec,
+                      const StageProgress& progress, const CancellationToken* cancel) {
+  Stopwatch watch;
+  const stereo::MatchResult match =
+      stereo::Match(rec.left_rectified, right_rectified, rec.min_disparity, rec.max_disparity, options.match,
+                    progress ? stereo::MatchProgress(progress) : stereo::MatchProgress(), cancel);
   rec.disparity = match.disparity;
   rec.confidence = match.confidence;
   rec.valid_fraction = match.valid_fraction;
   for (const auto& [stage, ms] : match.timings_ms) rec.timings_ms.emplace_back("match." + stage, ms);
   rec.timings_ms.emplace_back("match", watch.ElapsedMs());
+}
 
-  watch.Restart();
-  report(0.8, "surface");
+void ReconstructSurface(const StereoCalibration& calibration_in, const ReconstructOptions& options,
+                        Reconstruction& rec) {
+  Stopwatch watch;
+  const StereoCalibration calibration = calibration_in.ForImageSize(rec.rectification.image_size);
   const RectifiedGeometry geometry = GeometryOf(rec.rectification, calibration);
   const cv::Mat points_rectified = TriangulateRectified(rec.disparity, geometry);
   rec.xyz_left = XyzAtOriginalLeftGrid(rec.disparity, geometry, OriginalToRectifiedMap(geometry));
   rec.plane = FitBasePlane(points_rectified, options.plane);
-  double depth = 0;
-  {
-    const cv::Vec3d foot = -rec.plane.offset * rec.plane.normal;
-    depth = cv::norm(foot);
-  }
-  const double spacing = options.height.spacing_mm > 0
-                             ? options.height.spacing_mm
-                             : DefaultSpacingMm(rec.rectification.focal_px(), depth);
+  // The plane's distance from the left camera sets the pixel footprint on the specimen.
+  const double depth = std::abs(rec.plane.offset);
+  const double spacing = options.height.spacing_mm > 0 ? options.height.spacing_mm
+                                                       : DefaultSpacingMm(rec.rectification.focal_px(), depth);
   rec.height = ResampleHeightMap(points_rectified, rec.plane, spacing, options.height);
   rec.timings_ms.emplace_back("surface", watch.ElapsedMs());
+}
+
+Reconstruction Reconstruct(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                           const ReconstructOptions& options, const StageProgress& progress,
+                           const CancellationToken* cancel) {
+  const auto report = [&](double f, const std::string& stage) {
+    if (cancel && cancel->cancelled()) throw JobCancelled();
+    if (progress) progress(f, stage);
+  };
+  Reconstruction rec;
+  cv::Mat right_rectified;
+  report(0.0, "rectify");
+  ReconstructRectify(left, right, calibration, options, rec, right_rectified);
+  report(0.05, "match");
+  ReconstructMatch(right_rectified, options, rec,
+                   [&](double f, const std::string& stage) { report(0.05 + 0.75 * f, "match: " + stage); }, cancel);
+  report(0.8, "surface");
+  ReconstructSurface(calibration, options, rec);
   report(1.0, "surface");
   return rec;
 }

@@ -51,6 +51,14 @@ struct Reconstruction {
   std::vector<std::pair<std::string, double>> timings_ms;
 };
 
+// The three stages of Reconstruct, for callers that run them as separate job stages.
+// Rectify: the pair onto the parallel-axis geometry (and the disparity range of the depth range).
+void ReconstructRectify(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                        const ReconstructOptions& options, Reconstruction& rec, cv::Mat& right_rectified);
+void ReconstructMatch(const cv::Mat& right_rectified, const ReconstructOptions& options, Reconstruction& rec,
+                      const StageProgress& progress, const CancellationToken* cancel);
+void ReconstructSurface(const StereoCalibration& calibration, const ReconstructOptions& options, Reconstruction& rec);
+
 // left / right: 8-bit grey or BGR images as captured, of the calibration's size (or an exact
 // integer down-scale). Throws Error(kBadInput) for size mismatches, Error(kMeasurement) when the
 // surface cannot be reconstructed (no texture, specimen out of view), JobCancelled.

@@ -1,0 +1,196 @@
+#include "core/pipeline/grade_job.h"
+
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/clock.h"
+#include "core/common/error.h"
+#include "core/common/image_io.h"
+#include "core/common/sha256.h"
+#include "core/common/stopwatch.h"
+#include "core/common/version.h"
+#include "core/pilling/measure_pilling.h"
+#include "core/report/csv_report.h"
+#include "core/store/results_store.h"
+#include "core/wrinkle/wrinkle_measure.h"
+
+namespace fabricqa {
+namespace fs = std::filesystem;
+
+GradeJob::GradeJob(GradeJobInput input, GradeOptions options, std::shared_ptr<const GradeModels> models)
+    : input_(std::move(input)), options_(std::move(options)), models_(std::move(models)) {
+  options_.Check();
+  if (!models_) throw Error(ErrorKind::kInternal, "GradeJob needs its grade models");
+  if ((!input_.pdf_path.empty() || !input_.csv_path.empty()) && input_.db_path.empty()) {
+    ThrowUsage("a report needs the results database (--db): it is made from the stored result");
+  }
+}
+
+std::vector<JobStage> GradeJob::Stages() {
+  // Weights: roughly the share of the time each stage takes on a full-resolution pair.
+  std::vector<JobStage> stages;
+  stages.push_back({"rectify", 1, [this](JobContext&) { Rectify(); }});
+  stages.push_back({"match", 6, [this](JobContext& ctx) {
+                      Match([&](double f, const std::string& s) { ctx.Progress(f, s); }, ctx.token().get());
+                    }});
+  stages.push_back({"surface", 1.5, [this](JobContext&) { Surface(); }});
+  stages.push_back({"wrinkles", 1, [this](JobContext& ctx) {
+                      Wrinkles([&](double f, const std::string& s) { ctx.Progress(f, s); }, ctx.token().get());
+                    }});
+  stages.push_back({"pills", 1, [this](JobContext& ctx) {
+                      Pills([&](double f, const std::string& s) { ctx.Progress(f, s); }, ctx.token().get());
+                    }});
+  stages.push_back({"grade", 0.5, [this](JobContext&) { Grade(); }});
+  if (!input_.db_path.empty()) stages.push_back({"store", 0.3, [this](JobContext&) { Store(); }});
+  if (!input_.pdf_path.empty() || !input_.csv_path.empty()) {
+    stages.push_back({"report", 0.5, [this](JobContext&) { Report(); }});
+  }
+  return stages;
+}
+
+void GradeJob::RunAll(const StageProgress& progress, const CancellationToken* cancel) {
+  const auto stages = Stages();
+  double total = 0, done = 0;
+  for (const auto& s : stages) total += s.weight;
+  auto token = std::make_shared<CancellationToken>();
+  std::any unused_result;
+  for (const auto& s : stages) {
+    const double weight = s.weight;
+    JobContext ctx(token,
+                   [&](double f, const std::string& message) {
+                     if (cancel && cancel->cancelled()) token->Cancel();
+                     if (progress) progress((done + f * weight) / total, s.label + (message.empty() ? "" : ": " + message));
+                   },
+                   &unused_result);
+    if (cancel && cancel->cancelled()) throw JobCancelled();
+    if (progress) progress(done / total, s.label);
+    s.run(ctx);
+    done += weight;
+  }
+  if (progress) progress(1.0, "done");
+}
+
+void GradeJob::Rectify() {
+  left_ = ReadImage(input_.left_path, cv::IMREAD_COLOR);
+  const cv::Mat right = ReadImage(input_.right_path, cv::IMREAD_COLOR);
+  ReconstructRectify(left_, right, input_.calibration, options_.reconstruct, output_.reconstruction, right_rectified_);
+}
+
+void GradeJob::Match(const StageProgress& progress, const CancellationToken* cancel) {
+  ReconstructMatch(right_rectified_, options_.reconstruct, output_.reconstruction, progress, cancel);
+  right_rectified_.release();
+}
+
+void GradeJob::Surface() {
+  ReconstructSurface(input_.calibration, options_.reconstruct, output_.reconstruction);
+  WriteReconstruction(input_.out_dir, output_.reconstruction, options_.reconstruct.mesh_step);
+}
+
+void GradeJob::Wrinkles(const StageProgress& progress, const CancellationToken* cancel) {
+  Stopwatch watch;
+  output_.measurement.wrinkles = MeasureWrinkles(output_.reconstruction.height, options_.wrinkle, progress, cancel);
+  output_.measurement.timings_ms.emplace_back("wrinkles", watch.ElapsedMs());
+}
+
+void GradeJob::Pills(const StageProgress& progress, const CancellationToken* cancel) {
+  Stopwatch watch;
+  output_.measurement.pilling = MeasurePilling(output_.reconstruction.height, options_.pilling, progress, cancel);
+  output_.measurement.timings_ms.emplace_back("pills", watch.ElapsedMs());
+}
+
+void GradeJob::Grade() {
+  Stopwatch watch;
+  SpecimenMeasurement& m = output_.measurement;
+  GradeAndAssemble(output_.reconstruction.height, input_.calibration, left_.size(), *models_, options_, m);
+  WriteReportImages(input_.out_dir, left_, output_.reconstruction.height, m);
+  m.result["valid_fraction"] = output_.reconstruction.valid_fraction;
+  for (const auto& [stage, ms] : output_.reconstruction.timings_ms) m.result["timings_ms"][stage] = ms;
+  m.result["timings_ms"]["grade"] = watch.ElapsedMs();
+  m.result["inputs"]["left"] = input_.left_path;
+  m.result["inputs"]["right"] = input_.right_path;
+  m.result["inputs"]["calibration"] = input_.calibration_path;
+  WriteMeasurement(input_.out_dir, m);
+
+  Json& s = output_.summary;
+  s = ReconstructionSummary(output_.reconstruction);
+  s["wrinkle"] = m.result.At("wrinkle");
+  s["pilling"] = m.result.At("pilling");
+  s["pill_count"] = static_cast<int>(m.result.At("pills").size());
+  s["specimen_area_cm2"] = m.result.At("specimen_area_cm2");
+  s["timings_ms"] = m.result.At("timings_ms");
+  s["out"] = input_.out_dir;
+  s["result"] = (fs::path(input_.out_dir) / "result.json").string();
+}
+
+void GradeJob::Store() {
+  Stopwatch watch;
+  auto store = ResultsStore::Open(input_.db_path);
+  SpecimenRecord specimen = input_.specimen;
+  if (specimen.code.empty()) ThrowUsage("storing a result needs a specimen ID");
+  const std::int64_t specimen_id = store->AddSpecimen(specimen);
+  const StereoCalibration& c = input_.calibration;
+  if (!c.meta.id.empty()) {
+    CalibrationRecord record;
+    record.id = c.meta.id;
+    record.created_utc = c.meta.created_utc;
+    record.file_path = input_.calibration_path;
+    if (!input_.calibration_path.empty() && fs::exists(input_.calibration_path)) {
+      record.yaml = ReadFileBytes(input_.calibration_path);
+    }
+    record.rms_px = c.rms;
+    record.baseline_mm = c.baseline_mm();
+    record.left_serial = c.meta.left_serial;
+    record.right_serial = c.meta.right_serial;
+    store->AddCalibration(record);
+  }
+  CaptureRecord capture;
+  capture.specimen_id = specimen_id;
+  capture.captured_utc = input_.captured_utc;
+  capture.left_path = fs::absolute(input_.left_path).string();
+  capture.right_path = fs::absolute(input_.right_path).string();
+  capture.left_sha256 = Sha256OfFile(input_.left_path);
+  capture.right_sha256 = Sha256OfFile(input_.right_path);
+  capture.calibration_id = c.meta.id;
+  capture.sidecar_json = input_.sidecar_json;
+  capture.complete = input_.pair_complete;
+  MeasurementRecord measurement;
+  measurement.capture_id = store->AddCapture(capture);
+  measurement.software_version = std::string(kVersion) + " (" + kGitRevision + ")";
+  measurement.valid_fraction = output_.reconstruction.valid_fraction;
+  measurement.result_json = output_.measurement.result.Dump();
+  for (const auto& [name, value] : FlatFeatures(output_.measurement.result)) measurement.features[name] = value;
+  const SpecimenMeasurement& m = output_.measurement;
+  measurement.grades.push_back({0, kSmoothnessStandard, m.smoothness.grade, m.smoothness.score, models_->smoothness.name});
+  measurement.grades.push_back({0, options_.pilling_standard, m.pilling_grade.grade,
+                                m.pilling_grade.confidence > 0 ? std::optional<double>(m.pilling_grade.confidence)
+                                                               : std::nullopt,
+                                models_->pilling_id});
+  output_.measurement_id = store->AddMeasurement(measurement);
+  output_.summary["db"] = input_.db_path;
+  output_.summary["measurement_id"] = static_cast<long long>(output_.measurement_id);
+  output_.summary["timings_ms"]["store"] = watch.ElapsedMs();
+}
+
+void GradeJob::Report() {
+  auto store = ResultsStore::Open(input_.db_path, SqliteDb::Mode::kReadOnly);
+  ResultQuery query;
+  query.specimen_code = input_.specimen.code;
+  const auto rows = store->Query(query);
+  if (rows.empty()) throw Error(ErrorKind::kInternal, "the stored result of '" + input_.specimen.code + "' was not found");
+  if (!input_.pdf_path.empty()) {
+    std::optional<ReportCalibration> calibration;
+    if (const auto c = store->GetCalibration(rows.front().capture.calibration_id)) {
+      calibration = ReportCalibration{c->id, c->created_utc, c->rms_px};
+    }
+    WriteSpecimenReport(input_.pdf_path, rows, calibration, input_.report);
+    output_.summary["pdf"] = input_.pdf_path;
+  }
+  if (!input_.csv_path.empty()) {
+    WriteResultsCsv(input_.csv_path, rows);
+    output_.summary["csv"] = input_.csv_path;
+  }
+}
+
+}  // namespace fabricqa

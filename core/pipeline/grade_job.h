@@ -1,0 +1,68 @@
+#pragma once
+// Grading one captured pair as a job: rectify, match, surface, wrinkles, pills, grade, store
+// (and report). The pair's files are on disk before the job starts; every stage is a plain
+// function on the job's state, so the GUI's queue and fabricqa-cli run the same code.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/calib/stereo_calibration.h"
+#include "core/jobs/job.h"
+#include "core/pipeline/grade_specimen.h"
+#include "core/pipeline/reconstruct.h"
+#include "core/report/pdf_report.h"
+#include "core/store/records.h"
+
+namespace fabricqa {
+
+struct GradeJobInput {
+  std::string left_path, right_path;  // the captured (or imported) pair, already on disk
+  StereoCalibration calibration;
+  std::string calibration_path;
+  std::string out_dir;                // reconstruction, result.json, images
+  std::string db_path;                // results database; empty = do not store
+  SpecimenRecord specimen;            // stored with the result; code must be unused
+  std::string captured_utc;
+  std::string sidecar_json;
+  bool pair_complete = true;
+  std::string pdf_path, csv_path;     // the single-specimen report (needs db_path)
+  ReportOptions report;
+};
+
+struct GradeJobOutput {
+  Reconstruction reconstruction;
+  SpecimenMeasurement measurement;
+  std::int64_t measurement_id = 0;
+  Json summary;  // what the CLI prints
+};
+
+class GradeJob {
+ public:
+  GradeJob(GradeJobInput input, GradeOptions options, std::shared_ptr<const GradeModels> models);
+
+  // The job's stages in order; they share this object (keep it alive while the job runs).
+  std::vector<JobStage> Stages();
+  // All stages synchronously (fabricqa-cli). Throws what a stage throws.
+  void RunAll(const StageProgress& progress = {}, const CancellationToken* cancel = nullptr);
+
+  const GradeJobInput& input() const { return input_; }
+  const GradeJobOutput& output() const { return output_; }
+
+ private:
+  void Rectify();
+  void Match(const StageProgress& progress, const CancellationToken* cancel);
+  void Surface();
+  void Wrinkles(const StageProgress& progress, const CancellationToken* cancel);
+  void Pills(const StageProgress& progress, const CancellationToken* cancel);
+  void Grade();
+  void Store();
+  void Report();
+
+  GradeJobInput input_;
+  GradeOptions options_;
+  std::shared_ptr<const GradeModels> models_;
+  cv::Mat left_, right_rectified_;
+  GradeJobOutput output_;
+};
+
+}  // namespace fabricqa

@@ -1,0 +1,67 @@
+#pragma once
+// The simulated rig as two camera devices: the default device when no camera is attached. The
+// specimen on the virtual table is set with Place(); each camera renders what it sees of it
+// through the simulator. A static scene is rendered once per camera and resolution (radiance),
+// and every frame only applies the sensor (noise, gamma), which is what lets live view stream
+// at preview rate while a full-resolution capture stays exact.
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "core/calib/stereo_calibration.h"
+#include "core/camera/simulated_camera_device.h"
+#include "core/sim/renderer.h"
+#include "core/sim/specimen.h"
+#include "core/sim/virtual_rig.h"
+
+namespace fabricqa {
+
+struct SimulatedRigOptions {
+  sim::RigSpec rig;                 // the capture resolution is rig.scale
+  sim::RenderOptions render;
+  double preview_scale = 0.25;      // live view renders at this scale of the full sensor
+  double height_grid_mm = 0.05;     // the specimen's height field sampling for rendering
+
+  void Check() const;
+};
+
+class SimulatedRig {
+ public:
+  explicit SimulatedRig(SimulatedRigOptions options = {});
+
+  // Puts a new specimen on the table (the next frames and captures show it).
+  void Place(const sim::SpecimenSpec& specimen);
+  sim::SpecimenSpec placed() const;
+  // The rig's exact calibration at the capture resolution.
+  StereoCalibration Calibration() const;
+  const SimulatedRigOptions& options() const { return options_; }
+
+  // The two devices (serials "sim-left" and "sim-right"); they share this rig.
+  std::shared_ptr<CameraDevice> left_device();
+  std::shared_ptr<CameraDevice> right_device();
+
+  // What the devices call: camera 0 (left) or 1 (right).
+  cv::Mat Frame(int camera, const SimulatedFrameRequest& request);
+
+ private:
+  struct Cache {
+    std::shared_ptr<const sim::SpecimenScene> scene;
+    std::optional<cv::Mat> radiance[2];
+  };
+  cv::Mat Radiance(int camera, const sim::Renderer& renderer, Cache& cache);
+
+  SimulatedRigOptions options_;
+  sim::VirtualRig capture_rig_, preview_rig_;
+  sim::Renderer capture_renderer_, preview_renderer_;
+  mutable std::mutex mutex_;
+  sim::SpecimenSpec spec_;
+  std::uint64_t generation_ = 0;
+  Cache capture_cache_, preview_cache_;
+  std::mutex render_mutex_[2];  // one render per camera at a time
+  std::shared_ptr<CameraDevice> devices_[2];
+};
+
+}  // namespace fabricqa
