@@ -6,10 +6,11 @@
 //   - the same specimen in white plain weave and in print: same grade,
 //   - analysis time of a 2000 x 1400 height map.
 // Height maps are the simulator's truth surface sampled on the grid (no stereo error), so the
-// numbers are the measurement's own. Usage: bench_wrinkle [--quick | --timing]
+// numbers are the measurement's own. Usage: bench_wrinkle [--quick | --timing] [--seed N]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -104,7 +105,8 @@ std::vector<std::vector<cv::Point2d>> VisibleParts(const sim::Specimen& s, std::
 }
 
 SpecimenRun RunSpecimen(const std::string& texture, double severity, uint64_t seed, double spacing_mm,
-                        const SmoothnessModel& model, cv::Size2d size_mm = {254, 170}) {
+                        const SmoothnessModel& model, const WrinkleOptions& options = {},
+                        cv::Size2d size_mm = {254, 170}) {
   sim::SpecimenSpec spec;
   spec.texture = texture;
   spec.wrinkle_severity = severity;
@@ -116,7 +118,7 @@ SpecimenRun RunSpecimen(const std::string& texture, double severity, uint64_t se
   run.texture = texture;
   run.severity = severity;
   Stopwatch sw;
-  run.result = MeasureWrinkles(map);
+  run.result = MeasureWrinkles(map, options);
   run.ms = sw.ElapsedMs();
   run.grade = GradeSmoothness(model, SmoothnessFeaturesOf(run.result));
 
@@ -176,7 +178,12 @@ double Percentile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  // (--seed N after the mode flag picks another set of specimens)
   const bool timing_only = argc > 1 && std::strcmp(argv[1], "--timing") == 0;
+  uint64_t seed = 11;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoull(argv[i + 1], nullptr, 10);
+  }
   cv::setNumThreads(2);
   const SmoothnessModel model = ReadSmoothnessModel(DefaultSmoothnessModelPath());
   std::printf("model %s: features", model.name.c_str());
@@ -191,8 +198,8 @@ int main(int argc, char** argv) {
   const double spacing = 0.125;  // 254 x 170 mm -> 2032 x 1360 samples
 
   if (!timing_only) {
-  std::printf("## severity series (%zu textures x %zu severities, seed 11, spacing %.3f mm)\n\n", textures.size(),
-              severities.size(), spacing);
+  std::printf("## severity series (%zu textures x %zu severities, seed %llu, spacing %.3f mm)\n\n", textures.size(),
+              severities.size(), static_cast<unsigned long long>(seed), spacing);
   std::printf("| texture | severity | truth wrinkles | found | density mm/cm2 | amplitude mm | sharpness | score | grade | "
               "precision | recall | recall (visible) | ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> sev_all, score_all, grade_all, amp_errors;
@@ -200,7 +207,7 @@ int main(int argc, char** argv) {
   double det_len = 0, det_tp = 0, truth_len = 0, truth_tp = 0, vis_len = 0, vis_tp = 0;
   for (const auto& texture : textures) {
     for (double sev : severities) {
-      const SpecimenRun r = RunSpecimen(texture, sev, 11, spacing, model);
+      const SpecimenRun r = RunSpecimen(texture, sev, seed, spacing, model);
       std::printf("| %s | %.1f | %d | %zu | %.2f | %.3f | %.3f | %.2f | %.1f | %.3f | %.3f | %.3f | %.0f |\n",
                   texture.c_str(), sev, r.truth_count, r.result.wrinkles.size(), r.result.density_mm_per_cm2,
                   r.result.amplitude_mm, r.result.sharpness, r.grade.score, r.grade.grade, r.match.precision,
@@ -245,6 +252,26 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("plain_weave vs print, same specimen (seed, severity): same replica grade in %d of %d\n\n", same, pairs);
+
+  // The peer: METHOD.md §4 as the thesis words it, i.e. our pipeline without the prominence
+  // test and the gradient floor (every low-gradient local extremum is a ridge or valley).
+  WrinkleOptions literal;
+  literal.min_prominence_mm = 0;
+  literal.noise_factor = 0;
+  literal.mean_gradient_floor = 0;
+  std::printf("## peer: thesis-literal detection (no prominence test, no gradient floor), plain_weave\n\n");
+  std::printf("| severity | variant | found | density mm/cm2 | amplitude mm | precision | recall (visible) | score |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (double sev : {0.0, 0.3, 0.6, 1.0}) {
+    for (int variant = 0; variant < 2; ++variant) {
+      const SpecimenRun r = RunSpecimen("plain_weave", sev, seed, spacing, model, variant ? literal : WrinkleOptions{});
+      std::printf("| %.1f | %s | %zu | %.2f | %.3f | %.3f | %.3f | %.2f |\n", sev, variant ? "thesis-literal" : "ours",
+                  r.result.wrinkles.size(), r.result.density_mm_per_cm2, r.result.amplitude_mm, r.match.precision,
+                  r.match_visible.recall, r.grade.score);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\n");
   }
 
   // Analysis time: 2000 x 1400 samples (254 x 177.8 mm at 0.127 mm), the most wrinkled specimen.
