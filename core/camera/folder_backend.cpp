@@ -10,6 +10,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/image_io.h"
+#include "core/common/log.h"
 
 namespace fabricqa {
 namespace fs = std::filesystem;
@@ -102,7 +103,8 @@ std::optional<std::chrono::milliseconds> FolderCameraDevice::IdleStep() {
   if (!live_view_on_.load() || !on_frame_) return std::nullopt;
   try {
     on_frame_(PreviewOfCurrentPair());
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    FQA_LOG_ERROR << identity_.Describe() << ": live view stopped: " << e.what();
     live_view_on_.store(false);
     on_frame_ = nullptr;
     return std::nullopt;

@@ -64,6 +64,7 @@ class GphotoCamera : public CameraDevice {
   ConnectionState State() const override { return state_.load(); }
   void Open() override;
   void Close() override;
+  // Known once open (the driver's abilities); false before.
   bool SupportsLiveView() const override { return can_preview_.load(); }
   LiveFrame CaptureLiveFrame() override;
   void StartLiveView(LiveFrameCallback on_frame) override;

@@ -1,9 +1,12 @@
 // The smaller pieces: EXIF capture time, setting names and checks, the simulated device.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/camera/camera_settings.h"
+#include "core/camera/camera_worker.h"
 #include "core/camera/exif_time.h"
 #include "core/camera/gphoto_errors.h"
 #include "core/camera/simulated_camera_device.h"
@@ -144,6 +147,34 @@ TEST(SimulatedCameraDevice, StreamsPreviewsCapturesLosslesslyAndPassesSettings) 
   EXPECT_TRUE(seen.back().full_resolution);
   EXPECT_FALSE(seen.front().full_resolution);
   EXPECT_EQ(seen.front().preview_max_width_px, 50);
+}
+
+TEST(CameraWorker, RunsCommandsInOrderOnOneThreadAndCarriesErrorsBack) {
+  CameraWorker worker("test worker");
+  worker.Start(nullptr);
+  std::vector<int> order;
+  std::thread::id worker_thread;
+  worker.Run([&] { order.push_back(1); worker_thread = std::this_thread::get_id(); });
+  EXPECT_EQ(worker.Run([&] { order.push_back(2); return 40 + 2; }), 42);
+  // A command calling Run again runs inline instead of deadlocking.
+  worker.Run([&] { worker.Run([&] { order.push_back(3); }); });
+  EXPECT_EQ(order, (std::vector<int>{1, 2, 3}));
+  EXPECT_NE(worker_thread, std::this_thread::get_id());
+  try {
+    worker.Run([]() -> int { ThrowUsage("no such setting"); });
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+    EXPECT_STREQ(e.what(), "no such setting");
+  }
+  worker.Stop();
+  try {
+    worker.Run([] {});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kDevice);
+    EXPECT_NE(std::string(e.what()).find("closed"), std::string::npos);
+  }
 }
 
 }  // namespace
