@@ -74,9 +74,15 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
       const cv::Vec3f warp(0.06f, 0.12f, 0.30f), weft(0.70f, 0.70f, 0.66f);
       const double m = 0.5 + 0.5 * FastSin(k * (u + 0.5 * v));
       const float fine = DetailWeight(period, footprint);
-      const float warp_fraction = static_cast<float>(SmoothStep(0.15, 0.65, m)) * fine + 0.75f * (1 - fine);
+      // Mostly indigo; the white weft peeks through irregularly, so the twill lines are not a
+      // clean grating (which would make stereo matching ambiguous along them).
+      const float irregular = 0.25f * ValueNoise(u / 0.8, v / 0.8, albedo_seed_ + 22);
+      const float warp_fraction =
+          static_cast<float>(SmoothStep(0.0, 0.5, m + irregular)) * fine + 0.8f * (1 - fine);
       base = Mix(weft, warp, warp_fraction);
-      base *= 1.0f + 0.15f * ValueNoise(u / 0.6, v / 8.0, albedo_seed_ + 21);
+      base *= 1.0f + 0.2f * ValueNoise(u / 0.6, v / 8.0, albedo_seed_ + 21) +
+              0.1f * DetailWeight(0.3, footprint) * ValueNoise(u / 0.3, v / 3.0, albedo_seed_ + 23);
+      fibre_contrast = 0.25f;
       break;
     }
     case 4: {  // print: multi-colour motifs on an off-white ground
