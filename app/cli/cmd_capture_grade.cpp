@@ -1,0 +1,112 @@
+// `fabricqa-cli capture-grade`: the operator's Capture & Grade without the GUI. On the simulated
+// rig (the default device) it places a simulated specimen, captures the pair, grades it, stores
+// the result and writes the specimen's report.
+#include <algorithm>
+#include <filesystem>
+
+#include "app/cli/cli_command.h"
+#include "app/cli/specimen_flags.h"
+#include "core/calib/stereo_calibration.h"
+#include "core/camera/rig_setup.h"
+#include "core/common/clock.h"
+#include "core/common/log.h"
+#include "core/common/paths.h"
+#include "core/pipeline/capture_and_grade.h"
+#include "core/pipeline/simulated_rig.h"
+#include "core/store/results_store.h"
+
+namespace fabricqa::cli {
+namespace {
+
+std::string Stamp() {
+  std::string s = UtcNowIso8601();
+  s.erase(std::remove_if(s.begin(), s.end(), [](char c) { return c == '-' || c == ':' || c == '.'; }), s.end());
+  return s;
+}
+
+int RunCaptureGrade(CliArgs& args) {
+  namespace fs = std::filesystem;
+  const std::string device = args.Optional("device", "simulated");
+  const std::string stamp = Stamp();
+  const std::string session = args.Optional("out", (fs::path(SessionsDir()) / ("session_" + stamp)).string());
+  const std::string calib_path_arg = args.Optional("calib", "");
+  CaptureAndGradeRequest request;
+  request.session_dir = session;
+  request.grade.db_path = args.Optional("db", ResultsStore::DefaultPath());
+  request.grade.pdf_path = args.Optional("pdf", (fs::path(session) / "report.pdf").string());
+  request.grade.csv_path = args.Optional("csv", (fs::path(session) / "report.csv").string());
+  request.grade.specimen = SpecimenFromFlags(args, "SIM-" + stamp);
+  SimulatedRigOptions sim_options;
+  sim_options.rig.scale = 0.5;
+  OptionSet sim_set("simulated rig");
+  sim_options.rig.Describe(sim_set);
+  sim::SpecimenSpec specimen;
+  specimen.wrinkle_severity = 0.45;
+  specimen.pilling_grade = 3.5;
+  OptionSet specimen_set("simulated specimen");
+  specimen.Describe(specimen_set);
+  const std::string seed = args.Optional("seed", "1");
+  GradeOptions options;
+  OptionSet set("grade");
+  options.Describe(set);
+  request.grade.report.Describe(set);
+  args.Bind(set);
+  args.Bind(sim_set);
+  args.Bind(specimen_set);
+  args.RejectUnknown();
+  try {
+    specimen.seed = std::stoull(seed);
+  } catch (const std::exception&) {
+    ThrowUsage("--seed expects a whole number, got '" + seed + "'");
+  }
+  options.Check();
+
+  std::unique_ptr<SimulatedRig> simulated;
+  std::shared_ptr<CameraDevice> a, b;
+  if (device == "simulated") {
+    simulated = std::make_unique<SimulatedRig>(sim_options);
+    simulated->Place(specimen);
+    a = simulated->left_device();
+    b = simulated->right_device();
+    request.calibration = simulated->Calibration();
+    request.calibration.meta.id = "simulated-rig-" + std::to_string(simulated->Calibration().image_size.width);
+    request.calibration.meta.source = "simulated rig (exact)";
+    request.calibration.meta.created_utc = UtcNowIso8601();
+    fs::create_directories(session);
+    request.calibration_path = (fs::path(session) / "calib.yaml").string();
+    WriteCalibration(request.calibration_path, request.calibration);
+  } else {
+    if (calib_path_arg.empty()) ThrowUsage("a real rig needs its calibration: --calib calib.yaml");
+    std::tie(a, b) = CreateRigDevices(device);
+    request.calibration = ReadCalibration(calib_path_arg);
+    request.calibration_path = calib_path_arg;
+  }
+  StereoRig rig(a, b, (fs::path(session) / "rig.json").string());
+  auto models = std::make_shared<const GradeModels>(GradeModels::Load(options));
+  const CaptureAndGradeResult result = CaptureAndGrade(rig, request, options, models, [](double f, const std::string& s) {
+    FQA_LOG_INFO << "capture & grade " << static_cast<int>(100 * f) << " % " << s;
+  });
+  Json summary = result.job->output().summary;
+  summary["session"] = session;
+  summary["left"] = result.capture.left.path;
+  summary["right"] = result.capture.right.path;
+  summary["trigger_skew_ms"] = result.capture.skew_ms;
+  summary["specimen_id"] = request.grade.specimen.code;
+  if (simulated) summary["simulated"] = true;
+  PrintSummary(summary);
+  return 0;
+}
+
+}  // namespace
+
+FABRICQA_CLI_COMMAND(
+    "capture-grade", "Capture & Grade: capture a pair, grade it, store it, report",
+    std::string("[--device simulated|gphoto2|folder:PATH] [--calib calib.yaml] [--out SESSION_DIR] [--db DB]\n"
+                "       [--pdf P.pdf] [--csv C.csv] [specimen fields] [simulated specimen options] [options]\n\n"
+                "The simulated rig (default) places a simulated specimen (--texture, --wrinkle-severity,\n"
+                "--pilling-grade, --seed) and captures it at --scale (default 0.5); a real rig needs --calib.\n"
+                "The pair's files and sidecar are written to the session folder before anything is computed.\n") +
+        kSpecimenFlagsHelp,
+    RunCaptureGrade);
+
+}  // namespace fabricqa::cli
