@@ -6,6 +6,7 @@ set -euo pipefail
 BUILD_DIR=${1:-BUILD}
 CLI="$BUILD_DIR/bin/fabricqa-cli"
 session="${XDG_DATA_HOME:-$HOME/.local/share}/fabricqa/sessions/demo_$(date -u +%Y%m%dT%H%M%SZ)"
+mkdir -p "$(dirname "$session")"
 echo "headless Capture & Grade on the simulated rig -> $session" >&2
 "$CLI" capture-grade --out "$session" --lot DEMO --description "simulated plain-weave cotton" \
   --wrinkle-severity 0.45 --pilling-grade 3.5 --texture plain_weave > "$session.json"
