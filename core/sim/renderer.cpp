@@ -185,16 +185,18 @@ cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, int index, uint64_t noise
   cv::Mat image(radiance.size(), CV_8UC3);
   const uint64_t seed = SplitMix64(noise_seed * 2 + static_cast<uint64_t>(index));
   cv::parallel_for_(cv::Range(0, radiance.rows), [&](const cv::Range& range) {
+    cv::Mat noise(1, radiance.cols * 3, CV_32F, cv::Scalar(0));
     for (int r = range.start; r < range.end; ++r) {
+      // One generator per row: the noise does not depend on how rows are split over threads.
       cv::RNG rng(SplitMix64(seed ^ static_cast<uint64_t>(r) * 0x9E3779B97F4A7C15ull));
+      if (sigma > 0) rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
+      const float* n = noise.ptr<float>(0);
       const cv::Vec3f* in = radiance.ptr<cv::Vec3f>(r);
       cv::Vec3b* out = image.ptr<cv::Vec3b>(r);
       for (int c = 0; c < radiance.cols; ++c) {
         for (int k = 0; k < 3; ++k) {
           const float x = std::min(1.0f, std::max(0.0f, in[c][k]));
-          float g = lut[static_cast<int>(x * kLut + 0.5f)];
-          if (sigma > 0) g += static_cast<float>(rng.gaussian(sigma));
-          out[c][2 - k] = cv::saturate_cast<uchar>(g);  // R, G, B -> B, G, R
+          out[c][2 - k] = cv::saturate_cast<uchar>(lut[static_cast<int>(x * kLut + 0.5f)] + n[3 * c + k]);  // RGB -> BGR
         }
       }
     }
