@@ -112,9 +112,9 @@ std::string ActiveSmoothnessModelPath();
 std::string ActivateSmoothnessModel(const SmoothnessModel& model);
 
 // TM124 triplicate: each of the three specimens is graded; the ratings are averaged and the
-// average is reported to the nearest tenth of a grade (TM124 §10: average the observations of
-// the three specimens). With our single instrument "observer", the observations are the three
-// replica grades.
+// average is reported to the nearest tenth of a grade. That is our reading of TM124's report
+// clause (the observations on the three specimens are averaged; the thesis is silent). With one
+// instrument "observer", the observations are the three replica grades.
 struct TriplicateSmoothness {
   std::vector<SmoothnessGrade> specimens;
   double mean_grade = 0;      // average of the specimens' replica grades

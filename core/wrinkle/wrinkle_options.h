@@ -35,8 +35,8 @@ struct WrinkleOptions {
   double mean_gradient_floor = 0.2;
   double min_component_area_mm2 =
       kReferencePruneAreaPx * kReferenceAnalysisSpacingMm * kReferenceAnalysisSpacingMm;
-  // Transverse profile; must cover a wrinkle's width (TM124 replica wrinkles are 3..14 mm wide
-  // at the base).
+  // Transverse profile; must cover a wrinkle's full width at its base (14 mm: the widest
+  // wrinkles of the simulator's SA-1-like specimens).
   double profile_length_mm = 14.0;
   // Each profile is the mean of parallel profiles spread over this length along the wrinkle:
   // that averages the yarn relief out without blunting the crest across the wrinkle.
