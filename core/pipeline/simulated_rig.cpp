@@ -51,28 +51,17 @@ StereoCalibration SimulatedRig::Calibration() const {
   return c;
 }
 
-std::shared_ptr<CameraDevice> SimulatedRig::left_device() {
+std::shared_ptr<CameraDevice> SimulatedRig::Device(int camera) {
   std::lock_guard lock(mutex_);
-  if (!devices_[0]) {
+  if (!devices_[camera]) {
+    const std::string side = camera == 0 ? "left" : "right";
     SimulatedCameraOptions o;
-    o.model = "FabricQA simulated rig (left)";
-    o.serial = "sim-left";
-    devices_[0] = std::make_shared<SimulatedCameraDevice>(
-        [this](const SimulatedFrameRequest& r) { return Frame(0, r); }, o);
+    o.model = "FabricQA simulated rig (" + side + ")";
+    o.serial = "sim-" + side;
+    devices_[camera] = std::make_shared<SimulatedCameraDevice>(
+        [this, camera](const SimulatedFrameRequest& r) { return Frame(camera, r); }, o);
   }
-  return devices_[0];
-}
-
-std::shared_ptr<CameraDevice> SimulatedRig::right_device() {
-  std::lock_guard lock(mutex_);
-  if (!devices_[1]) {
-    SimulatedCameraOptions o;
-    o.model = "FabricQA simulated rig (right)";
-    o.serial = "sim-right";
-    devices_[1] = std::make_shared<SimulatedCameraDevice>(
-        [this](const SimulatedFrameRequest& r) { return Frame(1, r); }, o);
-  }
-  return devices_[1];
+  return devices_[camera];
 }
 
 cv::Mat SimulatedRig::Radiance(int camera, const sim::Renderer& renderer, Cache& cache) {

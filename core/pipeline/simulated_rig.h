@@ -40,8 +40,8 @@ class SimulatedRig {
   const SimulatedRigOptions& options() const { return options_; }
 
   // The two devices (serials "sim-left" and "sim-right"); they share this rig.
-  std::shared_ptr<CameraDevice> left_device();
-  std::shared_ptr<CameraDevice> right_device();
+  std::shared_ptr<CameraDevice> left_device() { return Device(0); }
+  std::shared_ptr<CameraDevice> right_device() { return Device(1); }
 
   // What the devices call: camera 0 (left) or 1 (right).
   cv::Mat Frame(int camera, const SimulatedFrameRequest& request);
@@ -51,6 +51,7 @@ class SimulatedRig {
     std::shared_ptr<const sim::SpecimenScene> scene;
     std::optional<cv::Mat> radiance[2];
   };
+  std::shared_ptr<CameraDevice> Device(int camera);
   cv::Mat Radiance(int camera, const sim::Renderer& renderer, Cache& cache);
 
   SimulatedRigOptions options_;
