@@ -145,7 +145,8 @@ const char* kSharedFlags =
     "  --scale astm|fuzz      ASTM D3512 / D4970 / ISO 12945 pilling 5..1 in half grades (default), or\n"
     "                         Cotton Incorporated fuzzing F1..F6\n"
     "  --whole-grades         ASTM scale with whole grades 5, 4, 3, 2, 1 only\n"
-    "  --use-features a,b,..  feature columns to use (default Rq_mm,Sk,tp,Np_per_cm2,Sa_percent,Ha_mm)\n"
+    "  --use-features a,b,..  feature columns to use (default Rq_mm,Sk,tp,pills_per_cm2,Sa_percent,\n"
+    "                         pill_mean_height_mm)\n"
     "  --seed N               seeds the fold splits and libsvm (default 1): same inputs, same model\n"
     "  --folds K --repeats R  repeated stratified K-fold cross-validation (default 3 and 10, the thesis')\n";
 

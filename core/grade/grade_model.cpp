@@ -29,7 +29,8 @@ std::string TableName(const FeatureTable& table) {
 }  // namespace
 
 const std::vector<std::string>& DefaultPillingModelFeatures() {
-  static const std::vector<std::string> names = {"Rq_mm", "Sk", "tp", "Np_per_cm2", "Sa_percent", "Ha_mm"};
+  static const std::vector<std::string> names = {"Rq_mm", "Sk", "tp", "pills_per_cm2", "Sa_percent",
+                                                  "pill_mean_height_mm"};
   return names;
 }
 

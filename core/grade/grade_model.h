@@ -20,8 +20,10 @@ namespace fabricqa {
 inline constexpr const char* kGradeModelFormat = "fabricqa grade model";
 inline constexpr int kGradeModelFormatVersion = 1;
 
-// The features the default pilling models use: the thesis' six, with the count and the area
-// normalized by the analysed area so that a model transfers between specimen sizes.
+// The features the default pilling models use: the thesis' six (Rq, Sk, tp, Np, Sa, Ha) with the
+// count and the area normalized by the analysed area, so that a model transfers between specimen
+// sizes, and the count and mean height taken over pills only: low fuzz clusters poking through the
+// reference plane vary a lot between specimens of one grade (benchmarked: docs/benchmarks.md).
 const std::vector<std::string>& DefaultPillingModelFeatures();
 
 struct GradeTrainOptions {
