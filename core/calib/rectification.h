@@ -1,7 +1,6 @@
 #pragma once
 // Rectification of a calibrated pair to the parallel-axis geometry (cv::stereoRectify with
-// CALIB_ZERO_DISPARITY, so x_right = x_left - d with d > 0 for a rig whose right camera is at +x),
-// the remap tables, and the way back from rectified-left pixels to the original left image — the
+// CALIB_ZERO_DISPARITY requested), the remap tables, and the way back from rectified-left pixels to the original left image — the
 // grid every output (xyz_left.pfm, pill positions) is reported on.
 #include <memory>
 #include <mutex>
@@ -12,6 +11,12 @@
 
 namespace fabricqa {
 
+// Disparity d = x_left - x_right on the rectified images (Middlebury). Measured with OpenCV 4.6:
+// for a converged rig (the reference rig is toed in ~10 deg per camera) stereoRectify keeps each
+// view's content centred and does NOT equalise the principal points despite ZERO_DISPARITY:
+// P2(0,2) - P1(0,2) is ~2100 px at 3888 x 2592, so d = f*b/Z - (P2(0,2) - P1(0,2)) can be
+// negative. Q includes the offset (Q(3,3) = (cx1 - cx2)/Tx), so reproject with Q; choose
+// matcher ranges with DisparityOffsetPx().
 struct Rectification {
   cv::Size image_size;
   double alpha = 0;
@@ -27,6 +32,8 @@ struct Rectification {
 
   double focal_px() const { return P1(0, 0); }
   double baseline_mm() const { return -P2(0, 3) / P2(0, 0); }
+  // Raw disparity of a point at depth Z: f*b/Z - DisparityOffsetPx().
+  double DisparityOffsetPx() const { return P2(0, 2) - P1(0, 2); }
 
   // Rectifies both images (any type cv::remap accepts). Throws Error(kBadInput) if a size differs.
   void RectifyPair(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified, cv::Mat& right_rectified,

@@ -298,7 +298,10 @@ StereoCalibrationResult CalibrateStereo(const std::vector<TargetDetection>& left
       sum2 += dy * dy;
       max_dy = std::max(max_dy, std::abs(dy));
       dy_all.push_back(dy);
-      disparity.push_back(ul[k].x - ur[k].x);
+      // Relative to each rectified principal point: OpenCV offsets them for a converged rig even
+      // with CALIB_ZERO_DISPARITY (P2(0,2) != P1(0,2), Q accounts for it), and only this
+      // geometric part says which camera is on which side.
+      disparity.push_back((ul[k].x - rect.P1(0, 2)) - (ur[k].x - rect.P2(0, 2)));
     }
   }
   q.vertical_error_rms_px = std::sqrt(sum2 / dy_all.size());
@@ -323,8 +326,8 @@ StereoCalibrationResult CalibrateStereo(const std::vector<TargetDetection>& left
   if (q.cameras_swapped) {
     q.swap_message = cv::format(
         "the camera given as left is to the right of the one given as right (T.x = %+.1f mm, median rectified "
-        "disparity %.1f px; expected T.x < 0 and positive disparity): swap the --left and --right images or the "
-        "cameras' cables",
+        "disparity f*b/Z %.1f px; expected T.x < 0 and positive disparity): swap the --left and --right images or "
+        "the cameras' cables",
         c.T[0], q.median_disparity_px);
   }
 

@@ -36,7 +36,9 @@ struct StereoQualityReport {
   double rms_stereo_fixed_intrinsics_px = -1;  // before the joint refinement
   double baseline_mm = 0;
   double vertical_error_rms_px = -1, vertical_error_max_px = -1;  // matched points after rectification
-  double median_disparity_px = 0;   // rectified x_left - x_right of the target points
+  // Rectified (x_left - cx1) - (x_right - cx2) of the target points = f*b/Z: > 0 for a proper rig.
+  // The matcher's raw disparity x_left - x_right is this minus (P2(0,2) - P1(0,2)).
+  double median_disparity_px = 0;
   bool cameras_swapped = false;
   std::string swap_message;
   int coverage_cols = 0, coverage_rows = 0;

@@ -29,8 +29,8 @@ TEST(Rectification, ExactRigRectifiesTargetPointsOntoTheSameRows) {
     cv::undistortPoints(pl, ul, truth.K1, truth.D1, r.R1, r.P1);
     cv::undistortPoints(pr, ur, truth.K2, truth.D2, r.R2, r.P2);
     EXPECT_NEAR(ul[0].y, ur[0].y, 1e-6);
-    const double d = ul[0].x - ur[0].x;
-    EXPECT_GT(d, 0);
+    const double d = ul[0].x - ur[0].x;  // raw, what a matcher sees
+    EXPECT_GT(d + r.DisparityOffsetPx(), 0);  // f*b/Z: the right camera is at +x
     const cv::Vec4d h = r.Q * cv::Vec4d(ul[0].x, ul[0].y, d, 1);
     const cv::Vec3d Xr(h[0] / h[3], h[1] / h[3], h[2] / h[3]);
     EXPECT_NEAR(cv::norm(r.R1.t() * Xr - X), 0, 1e-6);
