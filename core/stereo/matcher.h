@@ -18,8 +18,14 @@ class CancellationToken;
 namespace fabricqa::stereo {
 
 struct MatchResult {
-  cv::Mat disparity;           // CV_32F, left view, x_right = x_left - d; +inf = invalid
-  cv::Mat confidence;          // CV_32F in [0, 1]; 0 where invalid
+  // CV_32F, left view, x_right = x_left - d; +inf = invalid: no good match within
+  // support_radius_px (untextured, saturated, occluded areas), the right view misses the pixel,
+  // or the estimate left the searched range.
+  cv::Mat disparity;
+  // CV_32F in [0, 1]: at good matches the Gaussian NCC model at the final disparity; elsewhere
+  // (interpolated / smoothed pixels) half the share of good matches within support_radius_px;
+  // 0 where invalid.
+  cv::Mat confidence;
   cv::Mat good_match;          // CV_8U, 255 = good match at full resolution (the set M)
   cv::Mat vertical_disparity;  // CV_32F, y_right - y_left as estimated (0 when not searched)
   double valid_fraction = 0.0;
