@@ -33,8 +33,10 @@ struct ViewerOptions {
   // software rasterizer, while a viewport shows ~1000 pixels across; measurements (pick,
   // profile) always use the full-resolution map.
   std::int64_t max_still_triangles = 2'500'000;
-  // The mesh shown while the camera moves.
-  std::int64_t max_interactive_triangles = 200'000;
+  // The mesh shown while the camera moves. Mesa's llvmpipe shades vertices on one thread at
+  // ~0.1 us per triangle: 80 k triangles (a 1.1 mm grid on the reference specimen) leave time
+  // for the fragments of a 1024 x 768 view within 33 ms.
+  std::int64_t max_interactive_triangles = 80'000;
   void Check() const;
 };
 

@@ -60,7 +60,7 @@ SurfaceViewer::SurfaceViewer(QWidget* parent, ViewerOptions options)
   still_timer_->setInterval(200);
   connect(still_timer_, &QTimer::timeout, this, [this] {
     scene_->setInteractive(false);
-    view_->renderNow();
+    view_->scheduleRender();
     for (const QPointer<SurfaceViewer>& other : linked_) {
       if (other && other->scene_->interactive()) {
         other->scene_->setInteractive(false);
@@ -394,7 +394,7 @@ bool SurfaceViewer::eventFilter(QObject* watched, QEvent* event) {
         if (const auto hit = pickAt(mouse->position())) {
           section_end_ = hit->uv_mm;
           scene_->setCrossSection(section_start_, section_end_);
-          view_->renderNow();
+          view_->scheduleRender();
         }
         return true;
       }

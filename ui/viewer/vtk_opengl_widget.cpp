@@ -113,15 +113,6 @@ QPoint VtkOpenGLWidget::toDisplay(const QPointF& widget_pos) const {
   return QPoint(qRound(widget_pos.x() * dpr), device.height() - qRound(widget_pos.y() * dpr) - 1);
 }
 
-void VtkOpenGLWidget::renderNow() {
-  render_pending_ = true;
-  if (isVisible()) {
-    repaint();
-  } else {
-    update();
-  }
-}
-
 void VtkOpenGLWidget::onInteractorRender(vtkObject*, unsigned long, void*) { scheduleRender(); }
 
 QImage VtkOpenGLWidget::renderToImage(const QSize& size) {

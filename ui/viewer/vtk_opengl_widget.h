@@ -27,14 +27,11 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   vtkGenericOpenGLRenderWindow* renderWindow() const { return render_window_; }
   vtkGenericRenderWindowInteractor* interactor() const { return interactor_; }
 
-  // Renders and shows the frame before returning (a synchronous repaint) when the widget is
-  // visible; otherwise as scheduleRender. Every VTK render runs inside paintGL: there the
-  // context is current on the window's surface, which Mesa's GLX needs for VTK's framebuffers.
-  void renderNow();
   // Renders the scene at size (device pixels) into an image without changing the widget.
   // Null when the widget could not paint (hidden, not exposed).
   QImage renderToImage(const QSize& size);
-  // Renders in paintGL, coalescing several requests into one frame.
+  // Renders in paintGL, coalescing several requests into one frame. Every VTK render runs
+  // there: outside paintGL VTK's framebuffers render black on Mesa's GLX (VTK 9.1).
   void scheduleRender();
   bool isGlInitialized() const { return gl_initialized_; }
 

@@ -1,0 +1,157 @@
+// 3D viewer benchmark: load time (mesh build + first frame) and frames per second while the
+// camera turns, for a reference-size height map (2500 x 1700 samples, what a 3888 x 2592
+// stereo pair gives at 0.1 mm) and half of it. Needs an X server with GLX: xvfb-run -a.
+//
+//   fabricqa-bench-viewer [--frames N] [--view WxH]
+#include <time.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include <QApplication>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QSurfaceFormat>
+#include <QtTest>
+#include <opencv2/core.hpp>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "tests/ui/viewer/viewer_test_scenes.h"
+#include "ui/viewer/surface_viewer.h"
+#include "ui/viewer/vtk_opengl_widget.h"
+
+using namespace fabricqa;
+using namespace fabricqa::ui;
+
+namespace {
+
+double WallSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+// llvmpipe's rasterizer threads count here too: on the shared 2-core machine the wall time
+// includes waiting for other people's processes, the CPU time does not.
+double CpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+double ResidentMiB() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * 4096.0 / (1024.0 * 1024.0);
+}
+
+// Renders, shows and waits for the GPU (here: llvmpipe) to finish the frame.
+// grabFramebuffer paints synchronously (QWidget::repaint may be deferred to the window's
+// next update on Qt 6) and reads the frame back, as the window compositor would.
+void Frame(SurfaceViewer& viewer) {
+  viewer.view()->scheduleRender();
+  viewer.view()->grabFramebuffer();
+}
+
+struct Rates {
+  double wall_fps = 0, cpu_ms_per_frame = 0;
+};
+
+Rates Rotate(SurfaceViewer& viewer, int frames) {
+  vtkRenderer* renderer = viewer.scene().renderer();
+  int rendered = 0;
+  auto counter = QObject::connect(viewer.view(), &VtkOpenGLWidget::frameRendered, [&rendered] { ++rendered; });
+  Frame(viewer);  // upload outside the measurement
+  const double wall = WallSeconds(), cpu = CpuSeconds();
+  for (int i = 0; i < frames; ++i) {
+    renderer->GetActiveCamera()->Azimuth(360.0 / frames);
+    renderer->ResetCameraClippingRange();
+    Frame(viewer);
+  }
+  const double elapsed = WallSeconds() - wall, cpu_elapsed = CpuSeconds() - cpu;
+  QObject::disconnect(counter);
+  if (rendered < frames) {
+    std::fprintf(stderr, "only %d of %d frames were rendered\n", rendered, frames);
+  }
+  return {frames / elapsed, 1000.0 * cpu_elapsed / frames};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 90;
+  QSize view_size(1024, 768);
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
+      frames = std::max(10, std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--view") && i + 1 < argc) {
+      int w = 0, h = 0;
+      if (std::sscanf(argv[++i], "%dx%d", &w, &h) == 2 && w > 0 && h > 0) view_size = QSize(w, h);
+    } else {
+      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH]\n");
+      return 2;
+    }
+  }
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "xcb");
+  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
+    std::fprintf(stderr, "fabricqa-bench-viewer needs an X display: run it under xvfb-run -a\n");
+    return 1;
+  }
+  QSurfaceFormat::setDefaultFormat(VtkOpenGLWidget::defaultSurfaceFormat());
+  QApplication app(argc, argv);
+  const char* renderer_name = nullptr;
+
+  std::printf("## 3D viewer\n\n");
+  std::printf("| height map | still mesh (stride) | moving mesh (stride) | load s (wall / cpu) | "
+              "memory MiB | moving fps (cpu ms/frame) | still fps (cpu ms/frame) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const cv::Size size : {cv::Size(2500, 1700), cv::Size(1250, 850)}) {
+    HeightMap map = testing::FabricSurface(size.width, size.height, 0.1 * 2500 / size.width);
+    // Yarn-scale texture so the surface is not smoother than a real one.
+    cv::Mat noise(map.height_mm.size(), CV_32FC1);
+    cv::RNG(8).fill(noise, cv::RNG::NORMAL, 0.0, 0.02);
+    map.height_mm += noise;
+
+    SurfaceViewer viewer;
+    viewer.resize(view_size + QSize(0, 80));
+    viewer.show();
+    if (!QTest::qWaitForWindowExposed(&viewer)) {
+      std::fprintf(stderr, "window not exposed\n");
+      return 1;
+    }
+    viewer.view()->setFixedSize(view_size);
+    QApplication::processEvents();
+    Frame(viewer);
+    if (renderer_name == nullptr) {
+      renderer_name = reinterpret_cast<const char*>(
+          viewer.view()->context()->functions()->glGetString(GL_RENDERER));
+      renderer_name = renderer_name ? strdup(renderer_name) : "unknown";
+    }
+    const double rss_before = ResidentMiB();
+    const double wall = WallSeconds(), cpu = CpuSeconds();
+    viewer.setHeightMap(map);
+    Frame(viewer);
+    const double load_wall = WallSeconds() - wall, load_cpu = CpuSeconds() - cpu;
+    const double memory = ResidentMiB() - rss_before;
+
+    viewer.beginInteraction();
+    const Rates moving = Rotate(viewer, frames);
+    viewer.scene().setInteractive(false);
+    const Rates still = Rotate(viewer, std::max(10, frames / 6));
+    std::printf("| %d x %d | %lld tri (%d) | %lld tri (%d) | %.2f / %.2f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
+                size.width, size.height, static_cast<long long>(viewer.scene().stillTriangles()),
+                viewer.scene().stillStride(),
+                static_cast<long long>(2LL * ((size.width - 2) / viewer.scene().interactiveStride() + 1) *
+                                       ((size.height - 2) / viewer.scene().interactiveStride() + 1)),
+                viewer.scene().interactiveStride(), load_wall, load_cpu, memory, moving.wall_fps,
+                moving.cpu_ms_per_frame, still.wall_fps, still.cpu_ms_per_frame);
+    std::fflush(stdout);
+  }
+  std::printf("\nView %d x %d px, %d frames of %.1f deg azimuth steps, each rendered, shown and "
+              "read back; renderer: %s. Load = mesh build from the height map + first frame. "
+              "Memory = resident-set growth while loading.\n",
+              view_size.width(), view_size.height(), frames, 360.0 / frames, renderer_name);
+  return 0;
+}
