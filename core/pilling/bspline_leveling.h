@@ -19,9 +19,9 @@ namespace fabricqa {
 
 struct LevelingOptions {
   // Control-point spacing. Drape and folds on a specimen have wavelengths of several cm; yarn
-  // texture repeats every 0.5-3 mm and pills are 1-6 mm across. A cubic spline with 15 mm
-  // spacing reproduces a 100 mm-wavelength fold to better than 1 % while a 6 mm pill, already
-  // down-weighted by the robust fit, changes it by less than a micrometre.
+  // texture repeats every 0.5-3 mm and pills are 1-6 mm across. With 15 mm spacing a 5 mm,
+  // 120 mm-wavelength fold is removed to 0.6 um RMS (20 mm: 2 um) while pills, down-weighted by
+  // the robust fit, and the yarn texture are far too small for the spline to follow.
   double control_spacing_mm = 15.0;
   double fit_block_mm = 1.0;       // block-mean size of the samples the fit is made on
   double smoothness = 1e-4;        // second-difference penalty, relative to the data term
