@@ -15,7 +15,7 @@ namespace fabricqa {
 StoredRectification RectifyMatrices(const StereoCalibration& c, double alpha) {
   StoredRectification r;
   cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(c.K1, c.D1, c.K2, c.D2, c.image_size, c.R, c.T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, alpha,
+  cv::stereoRectify(c.K1, c.D1, c.K2, c.D2, c.image_size, c.R, c.T, R1, R2, P1, P2, Q, 0, alpha,
                     c.image_size, &r.roi1, &r.roi2);
   r.R1 = calib_internal::ToMatx<3, 3>(R1);
   r.R2 = calib_internal::ToMatx<3, 3>(R2);

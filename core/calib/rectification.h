@@ -1,7 +1,7 @@
 #pragma once
-// Rectification of a calibrated pair to the parallel-axis geometry (cv::stereoRectify with
-// CALIB_ZERO_DISPARITY requested), the remap tables, and the way back from rectified-left pixels to the original left image — the
-// grid every output (xyz_left.pfm, pill positions) is reported on.
+// Rectification of a calibrated pair to the parallel-axis geometry (cv::stereoRectify), the remap
+// tables, and the way back from rectified-left pixels to the original left image — the grid every
+// output (xyz_left.pfm, pill positions) is reported on.
 #include <memory>
 #include <mutex>
 
@@ -11,12 +11,14 @@
 
 namespace fabricqa {
 
-// Disparity d = x_left - x_right on the rectified images (Middlebury). Measured with OpenCV 4.6:
-// for a converged rig (the reference rig is toed in ~10 deg per camera) stereoRectify keeps each
-// view's content centred and does NOT equalise the principal points despite ZERO_DISPARITY:
-// P2(0,2) - P1(0,2) is ~2100 px at 3888 x 2592, so d = f*b/Z - (P2(0,2) - P1(0,2)) can be
-// negative. Q includes the offset (Q(3,3) = (cx1 - cx2)/Tx), so reproject with Q; choose
-// matcher ranges with DisparityOffsetPx().
+// Disparity d = x_left - x_right on the rectified images (Middlebury). No CALIB_ZERO_DISPARITY: for
+// the converged reference rig (13 deg toe-in) equal principal points put the specimen ~0.19 f to
+// the side in each rectified view, and with alpha = 0 OpenCV 4.6 then zooms in ~1.5x and keeps
+// about a quarter of the specimen (measured on the simulated rig: 22 % of the rectified view
+// matched, 80 % without the flag). With the flag off the rectified principal points differ, so
+// d = f*b/Z - (P2(0,2) - P1(0,2)) can be small or negative; Q includes the offset
+// (Q(3,3) = (cx1 - cx2)/Tx), so reproject with Q and choose matcher ranges with
+// DisparityOffsetPx().
 struct Rectification {
   cv::Size image_size;
   double alpha = 0;
