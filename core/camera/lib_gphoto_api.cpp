@@ -11,7 +11,9 @@ class LibSession : public GphotoSession {
  public:
   LibSession() : context(gp_context_new()) {}
   ~LibSession() override {
-    if (camera) gp_camera_unref(camera);
+    // gp_camera_free, not unref: after a failed gp_camera_init libgphoto2 still counts the
+    // camera as in use, and unref would then never free it. This session owns the only reference.
+    if (camera) gp_camera_free(camera);
     if (context) gp_context_unref(context);
   }
   Camera* camera = nullptr;
