@@ -234,6 +234,10 @@ class TestViewer : public QObject {
     QVERIFY2(std::abs(profile.amplitude_mm - 2 * amplitude) < 0.02 * 2 * amplitude,
              qPrintable(QString("amplitude %1 mm").arg(profile.amplitude_mm)));
     QCOMPARE(viewer->profileChart()->profile().known_samples, profile.known_samples);
+    // For people: the profile plot, kept beside the baseline artifacts.
+    QVERIFY(viewer->profileChart()->isVisible());
+    viewer->profileChart()->resize(480, 320);
+    viewer->profileChart()->grab().save(ArtifactDir() + "/sine_profile.png");
     // Rotation is off while the tool is on.
     vtkCamera* camera = viewer->scene().renderer()->GetActiveCamera();
     const cv::Vec3d before(camera->GetPosition());
@@ -353,6 +357,27 @@ class TestViewer : public QObject {
     viewer->applyPreset(CameraPreset::kSide);
     viewer->scene().renderer()->GetActiveCamera()->Elevation(12.0);
     CompareWithBaseline(viewer->renderImage(kBaselineSize), "side_reference_plane");
+  }
+
+  // The comparison must be able to fail: a visibly flatter surface is over the threshold.
+  void baselineComparisonSeesSmallChanges() {
+    auto viewer = makeViewer(testing::FabricSurface(600, 400, 0.2));
+    viewer->setColorBarVisible(false);
+    viewer->setAxesVisible(false);
+    viewer->setExaggeration(8.0);
+    viewer->applyPreset(CameraPreset::kOblique);
+    const vtkSmartPointer<vtkImageData> reference = ToVtk(viewer->renderImage(kBaselineSize));
+    viewer->setExaggeration(5.0);
+    const vtkSmartPointer<vtkImageData> changed = ToVtk(viewer->renderImage(kBaselineSize));
+    auto difference = vtkSmartPointer<vtkImageDifference>::New();
+    difference->SetInputData(changed);
+    difference->SetImageData(reference);
+    difference->AllowShiftOn();
+    difference->Update();
+    QVERIFY2(difference->GetThresholdedError() > kBaselineThreshold,
+             qPrintable(QString::number(difference->GetThresholdedError())));
+    qInfo("exaggeration 8 -> 5: thresholded error %.3f, error %.3f", difference->GetThresholdedError(),
+          difference->GetError());
   }
 
   void hoveringAPillHighlightsIt() {
