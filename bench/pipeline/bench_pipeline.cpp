@@ -1,0 +1,177 @@
+// End-to-end accuracy and speed on the simulated rig, where the truth is exact:
+// - surface: reconstructed heights against the specimen's height function (RMS over the
+//   specimen seen by both cameras, valid share of those pixels), ours beside OpenCV StereoSGBM
+//   run on the same rectified pair through the same triangulation;
+// - Capture & Grade: wall time from the trigger to the stored grade.
+// Prints markdown tables (docs/benchmarks.md "End to end").
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/stopwatch.h"
+#include "core/pipeline/capture_and_grade.h"
+#include "core/pipeline/reconstruct.h"
+#include "core/pipeline/simulated_rig.h"
+#include "core/sim/renderer.h"
+#include "core/sim/simulation.h"
+#include "core/store/results_store.h"
+#include "core/surface/triangulation.h"
+
+using namespace fabricqa;
+
+namespace {
+
+struct SurfaceScore {
+  double rms_mm = NAN, median_abs_mm = NAN, p95_abs_mm = NAN, valid = 0;
+};
+
+// Heights of the reconstructed points (left camera frame, original grid) against the specimen:
+// each point goes into the world frame, and its height above the table is compared with the
+// height function there. Pixels count when the truth says both cameras see the specimen there,
+// away from the specimen's rim.
+SurfaceScore Score(const cv::Mat& xyz, const cv::Mat& truth_xyz, const sim::Specimen& specimen,
+                   const sim::VirtualRig& rig) {
+  const cv::Matx33d Rt = rig.world_to_left_R().t();
+  const cv::Vec3d t = rig.world_to_left_t();
+  const double rim = specimen.edge_zone_mm() + 3.0;
+  const cv::Size2d size = specimen.spec().size_mm;
+  std::vector<double> errors;
+  long considered = 0, valid = 0;
+  for (int r = 0; r < xyz.rows; ++r) {
+    for (int c = 0; c < xyz.cols; ++c) {
+      const cv::Vec3f tp = truth_xyz.at<cv::Vec3f>(r, c);
+      if (!std::isfinite(tp[2])) continue;
+      const cv::Vec3d tw = Rt * (cv::Vec3d(tp) - t);
+      if (std::abs(tw[0]) > size.width / 2 - rim || std::abs(tw[1]) > size.height / 2 - rim) continue;
+      const cv::Point2d pr = rig.right().Project(tw);
+      if (pr.x < 8 || pr.y < 8 || pr.x > rig.image_size().width - 9 || pr.y > rig.image_size().height - 9) continue;
+      ++considered;
+      const cv::Vec3f p = xyz.at<cv::Vec3f>(r, c);
+      if (!std::isfinite(p[2])) continue;
+      ++valid;
+      const cv::Vec3d w = Rt * (cv::Vec3d(p) - t);
+      errors.push_back(-w[2] - specimen.Height(w[0], w[1]));
+    }
+  }
+  SurfaceScore s;
+  s.valid = considered ? double(valid) / considered : 0;
+  if (errors.empty()) return s;
+  double sq = 0;
+  std::vector<double> abs_errors;
+  for (double e : errors) {
+    sq += e * e;
+    abs_errors.push_back(std::abs(e));
+  }
+  std::sort(abs_errors.begin(), abs_errors.end());
+  s.rms_mm = std::sqrt(sq / errors.size());
+  s.median_abs_mm = abs_errors[abs_errors.size() / 2];
+  s.p95_abs_mm = abs_errors[abs_errors.size() * 95 / 100];
+  return s;
+}
+
+cv::Mat SgbmDisparity(const cv::Mat& left, const cv::Mat& right, int dmin, int dmax, double* ms) {
+  cv::Mat gl, gr;
+  cv::cvtColor(left, gl, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(right, gr, cv::COLOR_BGR2GRAY);
+  const int range = ((dmax - dmin + 15) / 16) * 16;
+  auto sgbm = cv::StereoSGBM::create(dmin, range, 5, 8 * 25, 32 * 25, 1, 63, 10, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
+  Stopwatch w;
+  cv::Mat d16;
+  sgbm->compute(gl, gr, d16);
+  *ms = w.ElapsedMs();
+  cv::Mat d;
+  d16.convertTo(d, CV_32F, 1.0 / 16);
+  // SGBM marks unmatched pixels with (minDisparity - 1) * 16.
+  d.setTo(INFINITY, d16 <= (dmin - 1) * 16);
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double scale = argc > 1 ? std::atof(argv[1]) : 0.5;
+  std::printf("## End to end (simulated rig, scale %.3g)\n\n", scale);
+  std::printf("| specimen | method | valid | height RMS mm | median abs mm | p95 abs mm | match ms |\n|---|---|---|---|---|---|---|\n");
+  struct Case {
+    std::string name, texture;
+    double severity, grade;
+  };
+  const Case cases[] = {{"wrinkled SA~3, plain weave", "plain_weave", 0.5, 5},
+                        {"pilled grade 2, knit", "knit", 0.0, 2},
+                        {"wrinkled + pilled, print", "print", 0.4, 3},
+                        {"smooth, denim", "denim", 0.0, 5}};
+  for (const Case& c : cases) {
+    sim::SimulationSpec spec;
+    spec.scene = "wrinkle";
+    spec.rig.scale = scale;
+    spec.specimen.texture = c.texture;
+    spec.specimen.wrinkle_severity = c.severity;
+    spec.specimen.pilling_grade = c.grade;
+    spec.seed = 5;
+    spec = spec.Seeded();
+    const sim::VirtualRig rig(spec.rig);
+    const auto scene = sim::BuildSpecimenScene(spec, rig);
+    const sim::Renderer renderer(rig, spec.render);
+    const sim::RenderedPair pair = renderer.RenderPair(*scene, 17);
+    ReconstructOptions options;
+    Reconstruction rec;
+    cv::Mat right_rect;
+    ReconstructRectify(pair.left.image, pair.right.image, rig.Calibration(), options, rec, right_rect);
+    Stopwatch w;
+    ReconstructMatch(right_rect, options, rec, {}, nullptr);
+    const double ours_ms = w.ElapsedMs();
+    ReconstructSurface(rig.Calibration(), options, rec);
+    const SurfaceScore ours = Score(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
+    std::printf("| %s | proposed | %.3f | %.4f | %.4f | %.4f | %.0f |\n", c.name.c_str(), ours.valid, ours.rms_mm,
+                ours.median_abs_mm, ours.p95_abs_mm, ours_ms);
+    double sgbm_ms = 0;
+    Reconstruction peer = rec;
+    peer.disparity = SgbmDisparity(rec.left_rectified, right_rect, rec.min_disparity, rec.max_disparity, &sgbm_ms);
+    ReconstructSurface(rig.Calibration(), options, peer);
+    const SurfaceScore theirs = Score(peer.xyz_left, pair.left.xyz, scene->specimen(), rig);
+    std::printf("| %s | OpenCV SGBM 3-way | %.3f | %.4f | %.4f | %.4f | %.0f |\n", c.name.c_str(), theirs.valid,
+                theirs.rms_mm, theirs.median_abs_mm, theirs.p95_abs_mm, sgbm_ms);
+    std::fflush(stdout);
+  }
+
+  // Capture & Grade timing: trigger to stored grade, on the simulated rig with its renders
+  // cached (a real camera delivers the files; rendering is not part of the measured path).
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "fqa_bench_capture_grade";
+  fs::remove_all(dir);
+  SimulatedRigOptions rig_options;
+  rig_options.rig.scale = scale;
+  SimulatedRig simulated(rig_options);
+  sim::SpecimenSpec specimen;
+  specimen.wrinkle_severity = 0.45;
+  specimen.pilling_grade = 3;
+  simulated.Place(specimen);
+  SimulatedFrameRequest warm;
+  warm.full_resolution = true;
+  simulated.Frame(0, warm);
+  simulated.Frame(1, warm);
+  StereoRig rig(simulated.left_device(), simulated.right_device(), (dir / "rig.json").string());
+  GradeOptions grade_options;
+  auto models = std::make_shared<const GradeModels>(GradeModels::Load(grade_options));
+  CaptureAndGradeRequest request;
+  request.session_dir = dir.string();
+  request.calibration = simulated.Calibration();
+  request.calibration.meta.id = "bench";
+  request.grade.db_path = (dir / "results.sqlite").string();
+  request.grade.specimen.code = "BENCH-1";
+  Stopwatch w;
+  const auto result = CaptureAndGrade(rig, request, grade_options, models);
+  const double total = w.ElapsedMs();
+  std::printf("\n| Capture & Grade (scale %.3g) | ms |\n|---|---|\n| trigger to stored grade | %.0f |\n", scale, total);
+  const Json& timings = result.job->output().summary.At("timings_ms");
+  for (const auto& [k, v] : timings.AsObject()) {
+    if (k.find('.') == std::string::npos) std::printf("| %s | %.0f |\n", k.c_str(), v.AsDouble());
+  }
+  return 0;
+}
