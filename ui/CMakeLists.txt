@@ -3,6 +3,9 @@
 set(FABRICQA_UI_SOURCES
   about/about_dialog.cpp
   about/gui_library_versions.cpp
+  capture/capture_panel.cpp
+  capture/capture_session.cpp
+  capture/live_preview.cpp
   i18n/language_manager.cpp
   jobs/job_cancel_delegate.cpp
   jobs/job_event_bridge.cpp
@@ -12,6 +15,9 @@ set(FABRICQA_UI_SOURCES
   jobs/self_test_job.cpp
   log/log_dock.cpp
   log/log_sink_bridge.cpp
+  results/history_panel.cpp
+  results/override_dialog.cpp
+  results/result_panel.cpp
   settings/general_settings.cpp
   settings/job_queue_settings.cpp
   settings/option_settings.cpp
@@ -25,7 +31,7 @@ set(FABRICQA_UI_SOURCES ${FABRICQA_UI_SOURCES} CACHE INTERNAL "sources scanned f
 
 fabricqa_add_library(ui
   SOURCES ${FABRICQA_UI_SOURCES}
-  DEPS fabricqa::common fabricqa::jobs Qt6::Core Qt6::Gui Qt6::Widgets
+  DEPS fabricqa::common fabricqa::jobs fabricqa::pipeline Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts
   # Only for vtkVersion in the About box; the 3D viewer brings the rendering modules later.
-  PRIVATE_DEPS VTK::CommonCore opencv_imgcodecs)
+  PRIVATE_DEPS VTK::CommonCore opencv_imgcodecs opencv_imgproc)
 add_subdirectory(viewer)

@@ -12,17 +12,25 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QUrl>
 
+#include "core/common/error.h"
 #include "core/common/log.h"
+#include "core/store/results_store.h"
 #include "ui/about/about_dialog.h"
+#include "ui/capture/capture_panel.h"
+#include "ui/capture/capture_session.h"
+#include "ui/capture/live_preview.h"
 #include "ui/i18n/language_manager.h"
 #include "ui/jobs/job_event_bridge.h"
 #include "ui/jobs/job_table_model.h"
 #include "ui/jobs/jobs_dock.h"
 #include "ui/jobs/self_test_job.h"
 #include "ui/log/log_dock.h"
+#include "ui/results/history_panel.h"
+#include "ui/results/result_panel.h"
 #include "ui/settings/settings_dialog.h"
 #include "ui/welcome_panel.h"
 
@@ -56,8 +64,14 @@ MainWindow::MainWindow(JobQueue& queue, QSettings& settings, LanguageManager& la
   // Jobs submitted before the window existed (none today, but the queue is shared) still show.
   for (const auto& snapshot : queue_.Jobs()) job_model_->upsert(snapshot);
 
-  welcome_ = new WelcomePanel(job_model_, settings_.fileName(), this);
-  setCentralWidget(welcome_);
+  // The operator's workflow is the central area; the installation facts stay one tab away.
+  tabs_ = new QTabWidget(this);
+  tabs_->setObjectName(QStringLiteral("centralTabs"));
+  tabs_->setDocumentMode(true);
+  welcome_ = new WelcomePanel(job_model_, settings_.fileName(), tabs_);
+  setCentralWidget(tabs_);
+  createWorkflow();
+  tabs_->addTab(welcome_, QString());
   jobs_dock_ = new JobsDock(job_model_, queue_, this);
   addDockWidget(Qt::BottomDockWidgetArea, jobs_dock_);
   log_dock_ = new LogDock(this);
@@ -85,7 +99,52 @@ MainWindow::MainWindow(JobQueue& queue, QSettings& settings, LanguageManager& la
   restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // Live view callbacks end before the rig they run on goes away.
+  if (capture_panel_) capture_panel_->livePreview()->stop();
+}
+
+void MainWindow::createWorkflow() {
+  CaptureSessionOptions options;
+  options.db_path = settings_.value(QStringLiteral("capture/db_path")).toString().toStdString();
+  options.simulated_scale = settings_.value(QStringLiteral("capture/simulated_scale"), 0.5).toDouble();
+  try {
+    capture_session_ = new CaptureSession(queue_, *job_events_, options, this);
+  } catch (const Error& e) {
+    FQA_LOG_ERROR << "the camera rig cannot be set up: " << e.what();
+    return;
+  }
+  capture_panel_ = new CapturePanel(*capture_session_, settings_, tabs_);
+  result_panel_ = new ResultPanel(tabs_);
+  history_panel_ = new HistoryPanel(tabs_);
+  const QString db = QString::fromStdString(capture_session_->dbPath());
+  history_panel_->setDatabase(db);
+  history_panel_->refresh();
+  tabs_->addTab(capture_panel_, QString());
+  tabs_->addTab(result_panel_, QString());
+  tabs_->addTab(history_panel_, QString());
+
+  connect(capture_panel_, &CapturePanel::captureStarted, this, [this] {
+    jobs_dock_->show();
+    jobs_dock_->raise();
+  });
+  connect(capture_session_, &CaptureSession::gradeFinished, this, [this](const QString& code, const QString& db_path) {
+    result_panel_->showSpecimen(db_path, code);
+    history_panel_->refresh();
+    // Not while the operator is typing the next specimen's ID: that would steal the scanner's keys.
+    if (capture_panel_->specimen().code.empty()) tabs_->setCurrentWidget(result_panel_);
+  });
+  connect(capture_session_, &CaptureSession::gradeFailed, this, [this](const QString& code, const QString& message) {
+    result_panel_->showFailure(code, message);
+    if (capture_panel_->specimen().code.empty()) tabs_->setCurrentWidget(result_panel_);
+  });
+  connect(history_panel_, &HistoryPanel::rowOpened, this, [this](const ResultRow& row, const QString& db_path) {
+    result_panel_->showRow(row, db_path);
+    tabs_->setCurrentWidget(result_panel_);
+  });
+}
+
+void MainWindow::showInstallation() { tabs_->setCurrentWidget(welcome_); }
 
 void MainWindow::createActions() {
   QStyle* s = style();
@@ -108,6 +167,9 @@ void MainWindow::createActions() {
   about_action_ = new QAction(s->standardIcon(QStyle::SP_MessageBoxInformation), QString(), this);
   about_action_->setMenuRole(QAction::AboutRole);
   connect(about_action_, &QAction::triggered, this, &MainWindow::showAbout);
+  installation_action_ = new QAction(this);
+  installation_action_->setObjectName(QStringLiteral("installationAction"));
+  connect(installation_action_, &QAction::triggered, this, &MainWindow::showInstallation);
   about_qt_action_ = new QAction(this);
   about_qt_action_->setMenuRole(QAction::AboutQtRole);
   connect(about_qt_action_, &QAction::triggered, qApp, &QApplication::aboutQt);
@@ -147,6 +209,8 @@ void MainWindow::createMenus() {
 
   help_menu_ = menuBar()->addMenu(QString());
   help_menu_->setObjectName(QStringLiteral("helpMenu"));
+  help_menu_->addAction(installation_action_);
+  help_menu_->addSeparator();
   help_menu_->addAction(about_action_);
   help_menu_->addAction(about_qt_action_);
 }
@@ -194,6 +258,11 @@ void MainWindow::applyGeneralSettings(const GeneralSettings& general) {
   log_dock_->setMinimumLevel(general_.log_level);
   if (general_.language != languages_.language()) languages_.setLanguage(general_.language);
   welcome_->setGeneralSettings(general_);
+  if (result_panel_) {
+    ReportOptions report;
+    if (!general_.lab_name.isEmpty()) report.lab_name = general_.lab_name.toStdString();
+    result_panel_->setReportOptions(report);
+  }
   retranslateUi();
 }
 
@@ -254,6 +323,13 @@ void MainWindow::retranslateUi() {
   help_menu_->setTitle(tr("&Help"));
   about_action_->setText(tr("&About FabricQA"));
   about_qt_action_->setText(tr("About &Qt"));
+  installation_action_->setText(tr("&Installation and Paths"));
+  if (capture_panel_) {
+    tabs_->setTabText(tabs_->indexOf(capture_panel_), tr("Capture && Grade"));
+    tabs_->setTabText(tabs_->indexOf(result_panel_), tr("Results"));
+    tabs_->setTabText(tabs_->indexOf(history_panel_), tr("History"));
+  }
+  tabs_->setTabText(tabs_->indexOf(welcome_), tr("Installation"));
   for (QAction* action : {self_test_action_, open_folder_action_, settings_action_}) {
     action->setIconText(ToolbarText(action->text()));
   }

@@ -12,15 +12,20 @@ class QActionGroup;
 class QLabel;
 class QMenu;
 class QSettings;
+class QTabWidget;
 class QToolBar;
 
 namespace fabricqa::ui {
 
+class CapturePanel;
+class CaptureSession;
+class HistoryPanel;
 class JobEventBridge;
 class JobTableModel;
 class JobsDock;
 class LanguageManager;
 class LogDock;
+class ResultPanel;
 class WelcomePanel;
 
 class MainWindow : public QMainWindow {
@@ -43,6 +48,12 @@ class MainWindow : public QMainWindow {
   JobsDock* jobsDock() const { return jobs_dock_; }
   LogDock* logDock() const { return log_dock_; }
   const GeneralSettings& generalSettings() const { return general_; }
+  // The operator's views; null only if the rig could not be set up (the log says why).
+  CaptureSession* captureSession() const { return capture_session_; }
+  CapturePanel* capturePanel() const { return capture_panel_; }
+  ResultPanel* resultPanel() const { return result_panel_; }
+  HistoryPanel* historyPanel() const { return history_panel_; }
+  QTabWidget* centralTabs() const { return tabs_; }
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -57,6 +68,8 @@ class MainWindow : public QMainWindow {
   void updateStatus();
   void onJobChanged(const JobSnapshot& snapshot);
   void retranslateUi();
+  void createWorkflow();
+  void showInstallation();
 
   JobQueue& queue_;
   QSettings& settings_;
@@ -68,6 +81,11 @@ class MainWindow : public QMainWindow {
   JobsDock* jobs_dock_;
   LogDock* log_dock_;
   WelcomePanel* welcome_;
+  QTabWidget* tabs_;
+  CaptureSession* capture_session_ = nullptr;
+  CapturePanel* capture_panel_ = nullptr;
+  ResultPanel* result_panel_ = nullptr;
+  HistoryPanel* history_panel_ = nullptr;
   QToolBar* toolbar_;
   QLabel* jobs_status_;
 
@@ -81,6 +99,7 @@ class MainWindow : public QMainWindow {
   QAction* self_test_action_ = nullptr;
   QAction* settings_action_ = nullptr;
   QAction* about_action_ = nullptr;
+  QAction* installation_action_ = nullptr;
   QAction* about_qt_action_ = nullptr;
   QActionGroup* language_group_ = nullptr;
 };

@@ -1,12 +1,15 @@
 // fabricqa: the workstation GUI.
 //   --quit-after-start   show the window, print the start-up time, quit (start-up check)
 //   --screenshot PATH    show the window, run the self-test, save the window as PNG, quit
+//   --screenshot-specimen ID  with --screenshot: Capture & Grade simulated specimen ID instead
+//                        of the self-test and take the screenshot of its result
 //   --language CODE      interface language for this run (en, de, zh_CN)
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QLabel>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -19,6 +22,8 @@
 #include "core/common/paths.h"
 #include "core/common/version.h"
 #include "core/jobs/job_queue.h"
+#include "ui/capture/capture_panel.h"
+#include "ui/capture/capture_session.h"
 #include "ui/i18n/language_manager.h"
 #include "ui/jobs/job_event_bridge.h"
 #include "ui/main_window.h"
@@ -68,26 +73,53 @@ JobQueueOptions JobQueueOptionsFrom(const QSettings& settings) {
   return options;
 }
 
+void GrabWindowLater(ui::MainWindow& window, const QString& path) {
+  QTimer::singleShot(600, &window, [&window, path] {
+    QDir().mkpath(QFileInfo(path).absolutePath());
+    const bool saved = window.grab().save(path, "PNG");
+    if (saved) {
+      std::printf("screenshot: %s\n", qPrintable(QFileInfo(path).absoluteFilePath()));
+    } else {
+      std::fprintf(stderr, "error: cannot write the screenshot to %s\n", qPrintable(path));
+    }
+    QApplication::exit(saved ? 0 : static_cast<int>(ErrorKind::kBadInput));
+  });
+}
+
 // Waits for the self-test to finish, lets the docks repaint, then grabs the window.
 void ScheduleScreenshot(ui::MainWindow& window, const QString& path) {
   const JobId id = window.runSelfTest();
   QObject::connect(window.jobEvents(), &ui::JobEventBridge::jobChanged, &window,
                    [&window, path, id](const JobSnapshot& snapshot) {
                      if (snapshot.id != id || !IsFinished(snapshot.state)) return;
-                     QTimer::singleShot(600, &window, [&window, path] {
-                       QDir().mkpath(QFileInfo(path).absolutePath());
-                       const bool saved = window.grab().save(path, "PNG");
-                       if (saved) {
-                         std::printf("screenshot: %s\n", qPrintable(QFileInfo(path).absoluteFilePath()));
-                       } else {
-                         std::fprintf(stderr, "error: cannot write the screenshot to %s\n", qPrintable(path));
-                       }
-                       QApplication::exit(saved ? 0 : static_cast<int>(ErrorKind::kBadInput));
-                     });
+                     GrabWindowLater(window, path);
                    });
   // A self-test that hangs must not hang the documentation build with it.
   QTimer::singleShot(120000, &window, [] {
     std::fprintf(stderr, "error: the self-test did not finish within 120 s; no screenshot taken\n");
+    QApplication::exit(static_cast<int>(ErrorKind::kInternal));
+  });
+}
+
+// One simulated Capture & Grade, then the window with its result.
+void ScheduleCaptureScreenshot(ui::MainWindow& window, const QString& path, const QString& specimen) {
+  if (!window.capturePanel()) {
+    std::fprintf(stderr, "error: the capture view is not available (see the log); no screenshot taken\n");
+    QTimer::singleShot(0, &window, [] { QApplication::exit(static_cast<int>(ErrorKind::kDevice)); });
+    return;
+  }
+  auto finished = [&window, path] { GrabWindowLater(window, path); };
+  QObject::connect(window.captureSession(), &ui::CaptureSession::gradeFinished, &window, finished);
+  QObject::connect(window.captureSession(), &ui::CaptureSession::gradeFailed, &window, finished);
+  QTimer::singleShot(0, &window, [&window, specimen] {
+    window.capturePanel()->setSpecimenCode(specimen);
+    if (!window.capturePanel()->captureAndGrade()) {
+      std::fprintf(stderr, "error: %s\n", qPrintable(window.capturePanel()->statusLabel()->text()));
+      QApplication::exit(static_cast<int>(ErrorKind::kUsage));
+    }
+  });
+  QTimer::singleShot(900000, &window, [] {
+    std::fprintf(stderr, "error: Capture & Grade did not finish within 900 s; no screenshot taken\n");
     QApplication::exit(static_cast<int>(ErrorKind::kInternal));
   });
 }
@@ -126,7 +158,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption language_option(QStringLiteral("language"),
                                            QStringLiteral("Interface language for this run: en, de or zh_CN."),
                                            QStringLiteral("code"));
-  parser.addOptions({quit_option, screenshot_option, language_option});
+  const QCommandLineOption screenshot_specimen_option(
+      QStringLiteral("screenshot-specimen"),
+      QStringLiteral("With --screenshot: Capture & Grade simulated specimen <id> first and show its result."),
+      QStringLiteral("id"));
+  parser.addOptions({quit_option, screenshot_option, screenshot_specimen_option, language_option});
   parser.process(app);
 
   EnableFileLog(DefaultLogPath());
@@ -155,6 +191,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (parser.isSet(quit_option)) QApplication::quit();
   });
-  if (parser.isSet(screenshot_option)) ScheduleScreenshot(window, parser.value(screenshot_option));
+  if (parser.isSet(screenshot_option)) {
+    if (parser.isSet(screenshot_specimen_option)) {
+      ScheduleCaptureScreenshot(window, parser.value(screenshot_option), parser.value(screenshot_specimen_option));
+    } else {
+      ScheduleScreenshot(window, parser.value(screenshot_option));
+    }
+  }
   return QApplication::exec();
 }

@@ -1,0 +1,166 @@
+#include "ui/results/history_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <filesystem>
+
+#include "core/common/error.h"
+#include "core/report/result_fields.h"
+#include "core/store/results_store.h"
+#include "ui/results/result_panel.h"
+
+namespace fabricqa::ui {
+namespace {
+
+enum Column { kCaptured, kSpecimen, kLot, kMethod, kSmoothness, kPilling, kOperator, kColumnCount };
+
+}  // namespace
+
+HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("historyPanel"));
+  from_check_ = new QCheckBox(this);
+  from_date_ = new QDateEdit(QDate::currentDate().addMonths(-1), this);
+  from_date_->setCalendarPopup(true);
+  from_date_->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+  to_check_ = new QCheckBox(this);
+  to_date_ = new QDateEdit(QDate::currentDate(), this);
+  to_date_->setCalendarPopup(true);
+  to_date_->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+  lot_label_ = new QLabel(this);
+  lot_edit_ = new QLineEdit(this);
+  lot_edit_->setObjectName(QStringLiteral("historyLotEdit"));
+  specimen_label_ = new QLabel(this);
+  specimen_edit_ = new QLineEdit(this);
+  specimen_edit_->setObjectName(QStringLiteral("historySpecimenEdit"));
+  method_label_ = new QLabel(this);
+  method_combo_ = new QComboBox(this);
+  method_combo_->addItem(QString());
+  method_combo_->addItems({QStringLiteral("AATCC TM124"), QStringLiteral("ASTM D3512"), QStringLiteral("ASTM D4970"),
+                           QStringLiteral("ISO 12945")});
+  search_button_ = new QPushButton(this);
+  search_button_->setObjectName(QStringLiteral("historySearchButton"));
+  status_ = new QLabel(this);
+  status_->setWordWrap(true);
+  table_ = new QTableWidget(this);
+  table_->setObjectName(QStringLiteral("historyTable"));
+  table_->setColumnCount(kColumnCount);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setStretchLastSection(true);
+
+  auto* filters = new QHBoxLayout;
+  filters->addWidget(from_check_);
+  filters->addWidget(from_date_);
+  filters->addWidget(to_check_);
+  filters->addWidget(to_date_);
+  filters->addWidget(lot_label_);
+  filters->addWidget(lot_edit_);
+  filters->addWidget(specimen_label_);
+  filters->addWidget(specimen_edit_);
+  filters->addWidget(method_label_);
+  filters->addWidget(method_combo_);
+  filters->addWidget(search_button_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(filters);
+  layout->addWidget(status_);
+  layout->addWidget(table_, 1);
+
+  connect(search_button_, &QPushButton::clicked, this, [this] { refresh(); });
+  connect(lot_edit_, &QLineEdit::returnPressed, this, [this] { refresh(); });
+  connect(specimen_edit_, &QLineEdit::returnPressed, this, [this] { refresh(); });
+  connect(table_, &QTableWidget::cellActivated, this, [this](int row, int) { openRow(row); });
+  connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) { openRow(row); });
+  retranslateUi();
+}
+
+void HistoryPanel::setDatabase(const QString& db_path) { db_path_ = db_path; }
+
+ResultQuery HistoryPanel::query() const {
+  ResultQuery q;
+  if (from_check_->isChecked()) q.from_date = from_date_->date().toString(Qt::ISODate).toStdString();
+  if (to_check_->isChecked()) q.to_date = to_date_->date().toString(Qt::ISODate).toStdString();
+  q.lot = lot_edit_->text().trimmed().toStdString();
+  q.specimen_code = specimen_edit_->text().trimmed().toStdString();
+  if (method_combo_->currentIndex() > 0) q.test_method = method_combo_->currentText().toStdString();
+  return q;
+}
+
+bool HistoryPanel::refresh() {
+  rows_.clear();
+  table_->setRowCount(0);
+  std::error_code ec;
+  if (!std::filesystem::exists(db_path_.toStdString(), ec)) {
+    status_->setText(tr("No results yet: %1 does not exist.").arg(db_path_));
+    return true;
+  }
+  try {
+    auto store = ResultsStore::Open(db_path_.toStdString(), SqliteDb::Mode::kReadOnly);
+    rows_ = store->Query(query());
+  } catch (const Error& e) {
+    status_->setText(QString::fromUtf8(e.what()));
+    return false;
+  }
+  // Newest first: the operator looks for what was just measured.
+  std::stable_sort(rows_.begin(), rows_.end(), [](const ResultRow& a, const ResultRow& b) {
+    return a.capture.captured_utc > b.capture.captured_utc;
+  });
+  table_->setRowCount(static_cast<int>(rows_.size()));
+  for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
+    const ResultRow& r = rows_[static_cast<std::size_t>(i)];
+    auto text = [&](int column, const std::string& value) {
+      table_->setItem(i, column, new QTableWidgetItem(QString::fromStdString(value)));
+    };
+    text(kCaptured, r.capture.captured_utc);
+    text(kSpecimen, r.specimen.code);
+    text(kLot, r.specimen.lot);
+    text(kMethod, r.specimen.test_method);
+    text(kOperator, r.specimen.operator_name);
+    for (const GradeRecord& g : r.measurement.grades) {
+      const GradeView view = GradeOf(r, g.standard);
+      if (!view.present) continue;
+      const int column = g.standard == kSmoothnessStandard ? kSmoothness : kPilling;
+      QString shown = FormatGrade(g.standard, view.effective);
+      if (view.effective != view.measured) shown += tr(" (overridden)");
+      table_->setItem(i, column, new QTableWidgetItem(shown));
+    }
+  }
+  table_->resizeColumnsToContents();
+  status_->setText(tr("%n result(s) in %1", nullptr, static_cast<int>(rows_.size())).arg(db_path_));
+  return true;
+}
+
+void HistoryPanel::openRow(int index) {
+  if (index < 0 || index >= static_cast<int>(rows_.size())) return;
+  emit rowOpened(rows_[static_cast<std::size_t>(index)], db_path_);
+}
+
+void HistoryPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslateUi();
+  QWidget::changeEvent(event);
+}
+
+void HistoryPanel::retranslateUi() {
+  from_check_->setText(tr("From"));
+  to_check_->setText(tr("to"));
+  lot_label_->setText(tr("Lot:"));
+  specimen_label_->setText(tr("Specimen:"));
+  method_label_->setText(tr("Method:"));
+  method_combo_->setItemText(0, tr("any"));
+  search_button_->setText(tr("Search"));
+  table_->setHorizontalHeaderLabels(
+      {tr("Captured (UTC)"), tr("Specimen"), tr("Lot"), tr("Method"), tr("Smoothness"), tr("Pilling"), tr("Operator")});
+}
+
+}  // namespace fabricqa::ui
