@@ -1,7 +1,11 @@
 #include "tests/core/camera/scripted_gphoto_api.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 namespace fabricqa::testing {
 namespace {
@@ -330,3 +334,26 @@ std::string ScriptedGphotoApi::ResultText(int result) {
 // layer's; everything of ours stays checked. (Defined once here, for the whole test binary.)
 extern "C" const char* __tsan_default_suppressions();
 extern "C" const char* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }
+
+// libgphoto2's usb1 port driver leaks libusb's device list whenever a machine has no USB device
+// at all (this build machine): each detection allocates an empty list it never frees. Not ours;
+// our own leaks stay reported. libusb is pinned in memory so that those frames keep their names
+// after libgphoto2 unloads its port driver.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libusb_get_device_list\nleak:usb1.so\n";
+}
+namespace {
+bool PinLeakingLibraries() {
+  dlopen("libusb-1.0.so.0", RTLD_NOW | RTLD_NODELETE);
+  std::error_code ec;
+  const char* iolibs = std::getenv("IOLIBS");
+  const std::filesystem::path root = iolibs ? std::filesystem::path(iolibs).parent_path()
+                                            : std::filesystem::path("/usr/lib/x86_64-linux-gnu/libgphoto2_port");
+  for (std::filesystem::recursive_directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().filename() == "usb1.so") dlopen(it->path().c_str(), RTLD_NOW | RTLD_NODELETE);
+  }
+  return true;
+}
+[[maybe_unused]] const bool kPinned = PinLeakingLibraries();
+}  // namespace
