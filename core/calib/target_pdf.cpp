@@ -8,6 +8,7 @@
 #include "core/calib/synthetic_target.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/pdf_document.h"
 
 namespace fabricqa {
 
@@ -18,76 +19,43 @@ PaperSize ParsePaperSize(const std::string& name) {
 }
 
 void PaperSizePt(PaperSize paper, double& w, double& h) {
-  if (paper == PaperSize::kA4) {
-    w = 595.28, h = 841.89;
-  } else {
-    w = 612, h = 792;
-  }
+  const PdfPageSize size = paper == PaperSize::kA4 ? PdfPageSize::A4() : PdfPageSize::Letter();
+  w = size.width_pt;
+  h = size.height_pt;
 }
 
 namespace {
 
-constexpr double kPtPerMm = 72.0 / 25.4;
+std::string Num(double v) { return cv::format("%g", v); }
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  std::string s = buf;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s == "-0" ? "0" : s;
-}
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '(' || c == ')' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
-// One page's content stream, drawn in mm with the origin at the paper's top-left and y down
-// (the target frame's orientation as a camera sees it), converted to PDF points here.
+// One sheet drawn in mm with the origin at the paper's top-left and y down (the target frame's
+// orientation as a camera sees it), on a page of the shared PDF writer.
 class Page {
  public:
-  explicit Page(double height_pt) : height_pt_(height_pt) {}
-  double X(double mm) const { return mm * kPtPerMm; }
-  double Y(double mm) const { return height_pt_ - mm * kPtPerMm; }
+  explicit Page(PdfDocument& pdf) : pdf_(pdf) {}
+  static cv::Point2d Pt(double x_mm, double y_mm) { return {x_mm * kPointsPerMm, y_mm * kPointsPerMm}; }
 
   void Polygon(const std::vector<cv::Point2d>& pts) {
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      s_ << Num(X(pts[i].x)) << ' ' << Num(Y(pts[i].y)) << (i == 0 ? " m\n" : " l\n");
-    s_ << "h f\n";
+    std::vector<cv::Point2d> points;
+    for (const auto& p : pts) points.push_back(Pt(p.x, p.y));
+    pdf_.Polygon(points, true);
   }
-  void Circle(double cx, double cy, double r) {
-    // Four cubic Bezier arcs; k = 4/3 (sqrt 2 - 1) keeps the radius error below 0.03 %.
-    const double k = 0.5522847498 * r;
-    auto P = [&](double x, double y) { return Num(X(cx + x)) + " " + Num(Y(cy + y)); };
-    s_ << P(r, 0) << " m\n";
-    s_ << P(r, k) << ' ' << P(k, r) << ' ' << P(0, r) << " c\n";
-    s_ << P(-k, r) << ' ' << P(-r, k) << ' ' << P(-r, 0) << " c\n";
-    s_ << P(-r, -k) << ' ' << P(-k, -r) << ' ' << P(0, -r) << " c\n";
-    s_ << P(k, -r) << ' ' << P(r, -k) << ' ' << P(r, 0) << " c\nh f\n";
-  }
+  void Circle(double cx, double cy, double r) { pdf_.Circle(cx * kPointsPerMm, cy * kPointsPerMm, r * kPointsPerMm, true); }
   void Line(double x0, double y0, double x1, double y1, double width_mm, bool dashed = false) {
-    s_ << Num(width_mm * kPtPerMm) << " w " << (dashed ? "[6 4] 0 d " : "[] 0 d ") << Num(X(x0)) << ' ' << Num(Y(y0))
-       << " m " << Num(X(x1)) << ' ' << Num(Y(y1)) << " l S\n";
+    pdf_.SetLineWidth(width_mm * kPointsPerMm);
+    pdf_.SetDash(dashed ? 6 : 0, dashed ? 4 : 0);
+    pdf_.Line(x0 * kPointsPerMm, y0 * kPointsPerMm, x1 * kPointsPerMm, y1 * kPointsPerMm);
   }
   void Text(double x, double y, double size_pt, const std::string& text, bool bold = false) {
-    s_ << "BT /" << (bold ? "F2 " : "F1 ") << Num(size_pt) << " Tf " << Num(X(x)) << ' ' << Num(Y(y)) << " Td ("
-       << Escape(text) << ") Tj ET\n";
+    pdf_.Text(x * kPointsPerMm, y * kPointsPerMm, text, size_pt, bold ? PdfFont::kBold : PdfFont::kRegular);
   }
-  // Text rotated by 90 deg (reading upwards), for the vertical ruler's labels.
+  // Reading upwards, for the vertical ruler's labels.
   void TextUp(double x, double y, double size_pt, const std::string& text) {
-    s_ << "BT /F1 " << Num(size_pt) << " Tf 0 1 -1 0 " << Num(X(x)) << ' ' << Num(Y(y)) << " Tm (" << Escape(text)
-       << ") Tj ET\n";
+    pdf_.TextUp(x * kPointsPerMm, y * kPointsPerMm, text, size_pt);
   }
-  std::string str() const { return s_.str(); }
 
  private:
-  double height_pt_;
-  std::ostringstream s_;
+  PdfDocument& pdf_;
 };
 
 // A ruler with 1 mm ticks from (x, y) along x (or y): checks the printer's scale in both axes.
@@ -151,11 +119,11 @@ Shapes TwoPlaneSheet(const TargetSpec& spec, int plane) {
   return s;
 }
 
-std::string DrawSheet(const Shapes& shapes, const TargetSpec& spec, PaperSize paper, const std::string& title,
-                      const std::string& subtitle) {
+void DrawSheet(PdfDocument& pdf, const Shapes& shapes, const TargetSpec& spec, PaperSize paper,
+               const std::string& title, const std::string& subtitle) {
   double w_pt, h_pt;
   PaperSizePt(paper, w_pt, h_pt);
-  const double w_mm = w_pt / kPtPerMm, h_mm = h_pt / kPtPerMm;
+  const double w_mm = w_pt / kPointsPerMm, h_mm = h_pt / kPointsPerMm;
   const double margin = 12, footer = 40;  // rulers and notes below the target
   const double avail_w = w_mm - 2 * margin - 10, avail_h = h_mm - 2 * margin - footer - 10;
   const double tw = shapes.x1 - shapes.x0, th = shapes.y1 - shapes.y0;
@@ -170,7 +138,8 @@ std::string DrawSheet(const Shapes& shapes, const TargetSpec& spec, PaperSize pa
                             tw, th, paper == PaperSize::kA4 ? "A4" : "Letter", avail_w, avail_h));
     }
   }
-  Page page(h_pt);
+  pdf.NewPage(paper == PaperSize::kA4 ? PdfPageSize::A4() : PdfPageSize::Letter());
+  Page page(pdf);
   const double box_w = rotate ? th : tw, box_h = rotate ? tw : th;
   const double left = margin + 10 + 0.5 * (avail_w - box_w), top = margin + 0.5 * (avail_h - box_h);
   // Target frame -> sheet (mm, y down). Rotation by 90 deg is a rigid motion: no mirroring.
@@ -207,64 +176,27 @@ std::string DrawSheet(const Shapes& shapes, const TargetSpec& spec, PaperSize pa
                 " mm; the vertical one on the left 100 mm.");
   page.Text(margin + 10, fy + 22, 9, title);
   if (!subtitle.empty()) page.Text(margin + 10, fy + 28, 9, subtitle);
-  return page.str();
-}
-
-std::string AssemblePdf(const std::vector<std::string>& pages, double w_pt, double h_pt) {
-  std::vector<std::string> objects;
-  const int n = int(pages.size());
-  // 1 catalog, 2 pages, 3 Helvetica, 4 Helvetica-Bold, then page i: 5+2i, its content: 6+2i.
-  objects.push_back("<< /Type /Catalog /Pages 2 0 R >>");
-  std::string kids;
-  for (int i = 0; i < n; ++i) kids += std::to_string(5 + 2 * i) + " 0 R ";
-  objects.push_back("<< /Type /Pages /Kids [" + kids + "] /Count " + std::to_string(n) + " >>");
-  objects.push_back("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
-  objects.push_back("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica-Bold /Encoding /WinAnsiEncoding >>");
-  for (int i = 0; i < n; ++i) {
-    objects.push_back("<< /Type /Page /Parent 2 0 R /MediaBox [0 0 " + Num(w_pt) + " " + Num(h_pt) +
-                      "] /Resources << /Font << /F1 3 0 R /F2 4 0 R >> >> /Contents " + std::to_string(6 + 2 * i) +
-                      " 0 R >>");
-    objects.push_back("<< /Length " + std::to_string(pages[i].size()) + " >>\nstream\n" + pages[i] + "\nendstream");
-  }
-  std::string pdf = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";
-  std::vector<std::size_t> offsets;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    offsets.push_back(pdf.size());
-    pdf += std::to_string(i + 1) + " 0 obj\n" + objects[i] + "\nendobj\n";
-  }
-  const std::size_t xref = pdf.size();
-  pdf += "xref\n0 " + std::to_string(objects.size() + 1) + "\n0000000000 65535 f \n";
-  for (std::size_t off : offsets) {
-    char line[24];
-    std::snprintf(line, sizeof line, "%010zu 00000 n \n", off);
-    pdf += line;
-  }
-  pdf += "trailer\n<< /Size " + std::to_string(objects.size() + 1) + " /Root 1 0 R >>\nstartxref\n" +
-         std::to_string(xref) + "\n%%EOF\n";
-  return pdf;
 }
 
 }  // namespace
 
 std::string TargetPdf(const TargetSpec& spec, PaperSize paper) {
   spec.Check();
-  double w_pt, h_pt;
-  PaperSizePt(paper, w_pt, h_pt);
-  std::vector<std::string> pages;
+  PdfDocument pdf("FabricQA calibration target: " + spec.Text());
   if (spec.type == TargetType::kTwoPlaneCircles) {
     for (int plane = 0; plane < 2; ++plane) {
-      pages.push_back(DrawSheet(TwoPlaneSheet(spec, plane), spec, paper,
+      DrawSheet(pdf, TwoPlaneSheet(spec, plane), spec, paper,
                                 "FabricQA two-plane target, plane " + std::to_string(plane + 1) + " of 2: " + spec.Text(),
                                 "Mount both sheets on flat boards meeting at the fold lines at 90 deg, the V opening "
-                                "towards the cameras."));
+                                "towards the cameras.");
     }
   } else {
-    pages.push_back(DrawSheet(PlanarShapes(spec), spec, paper, "FabricQA calibration target: " + spec.Text(),
+    DrawSheet(pdf, PlanarShapes(spec), spec, paper, "FabricQA calibration target: " + spec.Text(),
                               "Mount flat and rigid. fabricqa-cli calibrate --target " + TargetTypeName(spec.type) +
                                   " --cols " + std::to_string(spec.cols) + " --rows " + std::to_string(spec.rows) +
-                                  " --spacing " + Num(spec.spacing)));
+                                  " --spacing " + Num(spec.spacing));
   }
-  return AssemblePdf(pages, w_pt, h_pt);
+  return pdf.Serialize();
 }
 
 void WriteTargetPdf(const std::string& path, const TargetSpec& spec, PaperSize paper) {

@@ -98,6 +98,19 @@ void PdfDocument::SetFillColor(double r, double g, double b) {
 }
 void PdfDocument::SetLineWidth(double w) { Current().content += Num(w) + " w\n"; }
 
+void PdfDocument::SetDash(double on_pt, double off_pt) {
+  Current().content += on_pt > 0 ? "[" + Num(on_pt) + " " + Num(off_pt) + "] 0 d\n" : std::string("[] 0 d\n");
+}
+
+void PdfDocument::Polygon(const std::vector<cv::Point2d>& points, bool fill, bool stroke) {
+  if (points.size() < 2 || (!fill && !stroke)) return;
+  std::string& c = Current().content;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    c += Num(points[i].x) + " " + Num(Y(points[i].y)) + (i == 0 ? " m\n" : " l\n");
+  }
+  c += fill && stroke ? "b\n" : fill ? "h f\n" : "s\n";
+}
+
 void PdfDocument::Line(double x0, double y0, double x1, double y1) {
   Current().content += Num(x0) + " " + Num(Y(y0)) + " m " + Num(x1) + " " + Num(Y(y1)) + " l S\n";
 }
@@ -125,6 +138,11 @@ void PdfDocument::Circle(double cx, double cy, double r, bool fill, bool stroke)
 void PdfDocument::Text(double x, double y, const std::string& utf8, double size, PdfFont font) {
   Current().content += "BT /" + std::string(FontResource(font)) + " " + Num(size) + " Tf " + Num(x) + " " +
                        Num(Y(y)) + " Td (" + EscapePdfString(Utf8ToWinAnsi(utf8)) + ") Tj ET\n";
+}
+
+void PdfDocument::TextUp(double x, double y, const std::string& utf8, double size, PdfFont font) {
+  Current().content += "BT /" + std::string(FontResource(font)) + " " + Num(size) + " Tf 0 1 -1 0 " + Num(x) + " " +
+                       Num(Y(y)) + " Tm (" + EscapePdfString(Utf8ToWinAnsi(utf8)) + ") Tj ET\n";
 }
 
 double PdfDocument::TextWidth(const std::string& utf8, double size, PdfFont font) const {

@@ -32,11 +32,16 @@ class PdfDocument {
   void SetStrokeColor(double r, double g, double b);
   void SetFillColor(double r, double g, double b);
   void SetLineWidth(double width_pt);
+  // Dash pattern for the following strokes; 0 = solid.
+  void SetDash(double on_pt, double off_pt);
   void Line(double x0, double y0, double x1, double y1);
+  void Polygon(const std::vector<cv::Point2d>& points, bool fill, bool stroke = false);
   void Rect(double x, double y, double w, double h, bool fill, bool stroke = true);
   void Circle(double cx, double cy, double radius, bool fill, bool stroke = false);
   // Text baseline at (x, y). UTF-8 input; characters outside Latin-1 print as '?'.
   void Text(double x, double y, const std::string& utf8, double size_pt, PdfFont font = PdfFont::kRegular);
+  // Text reading upwards (rotated 90 deg counter-clockwise), baseline starting at (x, y).
+  void TextUp(double x, double y, const std::string& utf8, double size_pt, PdfFont font = PdfFont::kRegular);
   double TextWidth(const std::string& utf8, double size_pt, PdfFont font = PdfFont::kRegular) const;
   // Word-wrapped text in a box of width w starting at baseline y; returns the y after the last line.
   double Paragraph(double x, double y, double w, const std::string& utf8, double size_pt,

@@ -257,13 +257,14 @@ TEST(TargetPdf, A4ChessboardParsesWithTheRulerNoteAndExactMediaBox) {
   const std::string path = TempPath("chess.pdf");
   WriteTargetPdf(path, spec, PaperSize::kA4);
   const std::string bytes = ReadFileBytes(path);
-  EXPECT_NE(bytes.find("/MediaBox [0 0 595.28 841.89]"), std::string::npos);
+  // A4 is 210 x 297 mm = 595.2756 x 841.8898 pt, written to 1/1000 pt.
+  EXPECT_NE(bytes.find("/MediaBox [0 0 595.276 841.89]"), std::string::npos);
   const std::string text = RunCommand("pdftotext -layout '" + path + "' - 2>&1");
   EXPECT_NE(text.find("PRINT AT 100 %"), std::string::npos) << text;
   EXPECT_NE(text.find("NO FIT-TO-PAGE"), std::string::npos) << text;
   EXPECT_NE(text.find("150 mm"), std::string::npos) << text;
   const std::string info = RunCommand("pdfinfo '" + path + "' 2>&1");
-  EXPECT_NE(info.find("595.28 x 841.89"), std::string::npos) << info;
+  EXPECT_NE(info.find("595.276 x 841.89 pts (A4)"), std::string::npos) << info;
   EXPECT_TRUE(std::regex_search(info, std::regex(R"(Pages:\s+1\n)"))) << info;
   std::filesystem::remove(path);
 }
