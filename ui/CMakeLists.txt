@@ -35,3 +35,8 @@ fabricqa_add_library(ui
   # Only for vtkVersion in the About box; the 3D viewer brings the rendering modules later.
   PRIVATE_DEPS VTK::CommonCore opencv_imgcodecs opencv_imgproc)
 add_subdirectory(viewer)
+# The results panel's "Open in 3D" exists only when the viewer is built.
+if(TARGET fabricqa_ui_viewer)
+  target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_viewer)
+  target_compile_definitions(fabricqa_ui PRIVATE FABRICQA_HAVE_SURFACE_VIEWER=1)
+endif()

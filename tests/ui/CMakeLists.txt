@@ -3,5 +3,5 @@ fabricqa_add_test(test_ui_jobs SOURCES test_job_adapter.cpp ui_test_main.h DEPS 
 fabricqa_add_test(test_ui_log SOURCES test_log_dock.cpp ui_test_main.h DEPS fabricqa::ui QT)
 fabricqa_add_test(test_ui_option_form SOURCES test_option_form.cpp ui_test_main.h DEPS fabricqa::ui QT)
 fabricqa_add_test(test_ui_main_window SOURCES test_main_window.cpp ui_test_main.h DEPS fabricqa::ui QT)
-fabricqa_add_test(test_ui_capture SOURCES test_capture.cpp ui_test_main.h DEPS fabricqa::ui QT TIMEOUT 1500)
+fabricqa_add_test(test_ui_capture SOURCES test_capture.cpp ui_test_main.h DEPS fabricqa::ui fabricqa::ui_viewer QT TIMEOUT 1500)
 add_subdirectory(viewer)

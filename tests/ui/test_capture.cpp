@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QTableWidget>
+#include <QSignalSpy>
 #include <QThread>
 
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "ui/results/history_panel.h"
 #include "ui/results/override_dialog.h"
 #include "ui/results/result_panel.h"
+#include "ui/viewer/surface_viewer.h"
 
 using namespace fabricqa;
 using namespace fabricqa::ui;
@@ -53,23 +55,53 @@ class TestCapture : public QObject {
     queue_.reset();
   }
 
+  // First: the session keeps the models once loaded, so this must run before a grade succeeds.
+  void missingModelFailsVisiblyAndKeepsThePair() {
+    QTemporaryDir empty_resources;
+    qputenv("FABRICQA_RESOURCES", empty_resources.path().toUtf8());
+    CapturePanel* panel = window_->capturePanel();
+    panel->setSpecimenCode(QStringLiteral("UI-NOMODEL"));
+    QSignalSpy failed(window_->captureSession(), &CaptureSession::gradeFailed);
+    QVERIFY(panel->captureAndGrade());
+    ResultPanel* results = window_->resultPanel();
+    QTRY_VERIFY_WITH_TIMEOUT(failed.count() > 0, 600000);
+    qunsetenv("FABRICQA_RESOURCES");
+    QVERIFY(!results->row().has_value());
+    QVERIFY2(results->message().contains(empty_resources.path()), qPrintable(results->message()));
+    QVERIFY2(results->message().contains(QStringLiteral("the pair is kept")), qPrintable(results->message()));
+    // The Jobs dock lists the failed job with the same message.
+    bool failed_job = false;
+    for (const JobSnapshot& job : queue_->Jobs()) {
+      if (job.name == "Capture UI-NOMODEL" && job.state == JobState::kFailed &&
+          job.error.find(empty_resources.path().toStdString()) != std::string::npos) {
+        failed_job = true;
+      }
+    }
+    QVERIFY(failed_job);
+    QVERIFY(!window_->captureSession()->busy("UI-NOMODEL"));
+  }
+
   void captureAndGradeStoresAndShowsTheGrade() {
     CapturePanel* panel = window_->capturePanel();
     panel->findChild<QLineEdit*>(QStringLiteral("specimenIdEdit"))->setText(QStringLiteral("UI-0001"));
     panel->findChild<QLineEdit*>(QStringLiteral("lotEdit"))->setText(QStringLiteral("LOT-7"));
     panel->findChild<QLineEdit*>(QStringLiteral("operatorEdit"))->setText(QStringLiteral("tester"));
     QVERIFY(panel->simulatedSpecimen().has_value());
+    QSignalSpy finished(window_->captureSession(), &CaptureSession::gradeFinished);
+    QSignalSpy failed(window_->captureSession(), &CaptureSession::gradeFailed);
     // Enter in the ID field starts, as a barcode scanner's Enter does.
     QTest::keyClick(panel->findChild<QLineEdit*>(QStringLiteral("specimenIdEdit")), Qt::Key_Return);
     QVERIFY(window_->captureSession()->busy("UI-0001"));
     QVERIFY(panel->specimen().code.empty());  // ready for the next scan
 
     ResultPanel* results = window_->resultPanel();
-    QTRY_VERIFY_WITH_TIMEOUT(results->row().has_value() || !results->message().isEmpty(), 800000);
-    QVERIFY2(results->row().has_value(), qPrintable(results->message()));
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() + failed.count() > 0, 800000);
+    QVERIFY2(finished.count() == 1 && results->row().has_value(), qPrintable(results->message()));
     QCOMPARE(QString::fromStdString(results->row()->specimen.code), QStringLiteral("UI-0001"));
     QVERIFY(results->gradeText(QStringLiteral("AATCC TM124")).startsWith(QStringLiteral("SA-")));
     QVERIFY(!results->gradeText(QStringLiteral("ASTM D3512")).isEmpty());
+    QVERIFY(QFileInfo::exists(results->heightMapPath()));
+    if (auto* open3d = results->findChild<QPushButton*>(QStringLiteral("open3dButton"))) QVERIFY(open3d->isEnabled());
 
     auto store = ResultsStore::Open(ResultsStore::DefaultPath(), SqliteDb::Mode::kReadOnly);
     ResultQuery query;
@@ -146,6 +178,26 @@ class TestCapture : public QObject {
     const QByteArray text = csv_file.readAll();
     QVERIFY(text.contains("UI-0001"));
     QVERIFY(text.contains("LOT-7"));
+  }
+
+  void openIn3dShowsTheHeightMap() {
+    ResultPanel* results = window_->resultPanel();
+    if (!results->findChild<QPushButton*>(QStringLiteral("open3dButton"))) QSKIP("the 3D viewer is not built in");
+    // VTK renders through GLX: only on an X server (xvfb-run with QT_QPA_PLATFORM=xcb).
+    if (QGuiApplication::platformName() != QLatin1String("xcb")) QSKIP("the 3D viewer needs GLX (xcb platform)");
+    QWidget* widget = results->open3d();
+    QVERIFY(widget);
+    auto* viewer = qobject_cast<SurfaceViewer*>(widget);
+    QVERIFY(viewer);
+    QVERIFY(QTest::qWaitForWindowExposed(viewer->window()));
+    const QImage image = viewer->renderImage(QSize(320, 240));
+    QCOMPARE(image.size(), QSize(320, 240));
+    // Not a blank frame: the surface's colour map spans many colours.
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 4)
+      for (int x = 0; x < image.width(); x += 4) colours.insert(image.pixel(x, y));
+    QVERIFY(colours.size() > 20);
+    viewer->window()->close();
   }
 
   void livePreviewDeliversFramesOnTheGuiThread() {

@@ -30,6 +30,12 @@
 #include "core/store/results_store.h"
 #include "core/wrinkle/smoothness_model.h"
 #include "ui/results/override_dialog.h"
+#ifdef FABRICQA_HAVE_SURFACE_VIEWER
+#include <QDialog>
+
+#include "core/surface/height_map.h"
+#include "ui/viewer/surface_viewer.h"
+#endif
 
 namespace fabricqa::ui {
 namespace {
@@ -130,10 +136,16 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
   csv_button_->setObjectName(QStringLiteral("exportCsvButton"));
   connect(pdf_button_, &QPushButton::clicked, this, [this] { askExport(true); });
   connect(csv_button_, &QPushButton::clicked, this, [this] { askExport(false); });
+#ifdef FABRICQA_HAVE_SURFACE_VIEWER
+  view3d_button_ = new QPushButton(this);
+  view3d_button_->setObjectName(QStringLiteral("open3dButton"));
+  connect(view3d_button_, &QPushButton::clicked, this, &ResultPanel::open3d);
+#endif
 
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(pdf_button_);
   buttons->addWidget(csv_button_);
+  if (view3d_button_) buttons->addWidget(view3d_button_);
   buttons->addStretch(1);
   auto* left = new QVBoxLayout;
   left->addWidget(title_);
@@ -144,7 +156,8 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
   left->addWidget(features_, 1);
   auto* left_widget = new QWidget(this);
   left_widget->setLayout(left);
-  left_widget->setMaximumWidth(480);
+  left_widget->setMinimumWidth(400);
+  left_widget->setMaximumWidth(520);
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(left_widget);
   layout->addWidget(tabs_, 1);
@@ -217,6 +230,7 @@ void ResultPanel::rebuild() {
   features_->setRowCount(0);
   pdf_button_->setEnabled(row_.has_value());
   csv_button_->setEnabled(row_.has_value());
+  if (view3d_button_) view3d_button_->setEnabled(!heightMapPath().isEmpty());
   if (!row_) {
     title_->setText(tr("No result yet"));
     details_->setText(tr("Capture & Grade a specimen or open one from the history."));
@@ -225,13 +239,19 @@ void ResultPanel::rebuild() {
   const ResultRow& r = *row_;
   const SpecimenRecord& s = r.specimen;
   title_->setText(tr("Specimen %1").arg(QString::fromStdString(s.code)));
-  details_->setText(tr("Lot %1 · %2 · %3 · cycles %4<br>captured %5 · operator %6")
-                        .arg(QString::fromStdString(s.lot).toHtmlEscaped(),
-                             QString::fromStdString(s.description).toHtmlEscaped(),
-                             QString::fromStdString(s.test_method).toHtmlEscaped(),
-                             QString::fromStdString(s.cycles).toHtmlEscaped(),
-                             QString::fromStdString(r.capture.captured_utc).toHtmlEscaped(),
-                             QString::fromStdString(s.operator_name).toHtmlEscaped()));
+  // Only what was entered: a lab that records no lot or cycles gets no empty labels.
+  QStringList line1, line2;
+  auto part = [](QStringList& list, const QString& format, const std::string& value) {
+    if (!value.empty()) list << format.arg(QString::fromStdString(value).toHtmlEscaped());
+  };
+  part(line1, tr("lot %1"), s.lot);
+  part(line1, QStringLiteral("%1"), s.description);
+  part(line1, QStringLiteral("%1"), s.test_method);
+  part(line1, tr("%1 cycles"), s.cycles);
+  part(line2, tr("captured %1"), r.capture.captured_utc);
+  part(line2, tr("operator %1"), s.operator_name);
+  if (!r.capture.complete) line2 << tr("<b>incomplete pair</b>");
+  details_->setText(line1.join(QStringLiteral(" · ")) + QStringLiteral("<br>") + line2.join(QStringLiteral(" · ")));
 
   for (const GradeRecord& g : r.measurement.grades) {
     const GradeView view = GradeOf(r, g.standard);
@@ -392,6 +412,45 @@ void ResultPanel::askExport(bool pdf) {
   if (!ok) QMessageBox::warning(this, tr("Export failed"), problem);
 }
 
+QString ResultPanel::heightMapPath() const {
+  if (!row_) return {};
+  // The images are written into <out>/images and the reconstruction into <out>.
+  const Json* artifacts = result_.Find("artifacts");
+  const Json* photo = artifacts ? artifacts->Find("photo") : nullptr;
+  if (!photo || !photo->is_string()) return {};
+  const std::filesystem::path out = std::filesystem::path(photo->AsString()).parent_path().parent_path();
+  std::error_code ec;
+  if (!std::filesystem::exists(out / "height.pfm", ec) || !std::filesystem::exists(out / "height.json", ec)) return {};
+  return QString::fromStdString((out / "height.pfm").string());
+}
+
+QWidget* ResultPanel::open3d() {
+#ifdef FABRICQA_HAVE_SURFACE_VIEWER
+  const QString pfm = heightMapPath();
+  if (pfm.isEmpty()) return nullptr;
+  const std::string json = std::filesystem::path(pfm.toStdString()).replace_extension(".json").string();
+  auto* dialog = new QDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setWindowTitle(tr("Specimen %1 in 3D").arg(QString::fromStdString(row_->specimen.code)));
+  auto* viewer = new SurfaceViewer(dialog);
+  auto* layout = new QVBoxLayout(dialog);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(viewer);
+  try {
+    viewer->setHeightMap(ReadHeightMap(pfm.toStdString(), json));
+  } catch (const Error& e) {
+    delete dialog;
+    QMessageBox::warning(this, tr("Cannot open in 3D"), QString::fromUtf8(e.what()));
+    return nullptr;
+  }
+  dialog->resize(1000, 720);
+  dialog->show();
+  return viewer;
+#else
+  return nullptr;
+#endif
+}
+
 void ResultPanel::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     retranslateUi();
@@ -403,6 +462,7 @@ void ResultPanel::changeEvent(QEvent* event) {
 void ResultPanel::retranslateUi() {
   pdf_button_->setText(tr("Export PDF..."));
   csv_button_->setText(tr("Export CSV..."));
+  if (view3d_button_) view3d_button_->setText(tr("Open in 3D..."));
   features_->setHorizontalHeaderLabels({tr("Feature"), tr("Value")});
 }
 

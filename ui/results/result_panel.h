@@ -44,6 +44,11 @@ class ResultPanel : public QWidget {
                      QString* problem = nullptr);
   bool exportPdf(const QString& path, QString* problem = nullptr);
   bool exportCsv(const QString& path, QString* problem = nullptr);
+  // The reconstruction's height map (height.pfm next to the result), empty if it is gone.
+  QString heightMapPath() const;
+  // "Open in 3D": a window with the 3D viewer on the height map; null when the viewer is not
+  // built into this program or the map cannot be read (the user was told why).
+  QWidget* open3d();
 
  signals:
   void rowChanged();
@@ -72,6 +77,7 @@ class ResultPanel : public QWidget {
   QTableWidget* features_;
   QPushButton* pdf_button_;
   QPushButton* csv_button_;
+  QPushButton* view3d_button_ = nullptr;  // only when the 3D viewer is linked
   std::map<QString, QLabel*> grade_labels_;
 };
 
