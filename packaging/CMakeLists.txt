@@ -15,6 +15,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://fabricqa.invalid")
 # The runtime libraries are found by dpkg-shlibdeps from what the binaries actually link.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-qpa-plugins, libgl1-mesa-dri")
+# A CJK font for the Chinese interface; Mesa for the 3D viewer without a GPU driver.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-qpa-plugins, libgl1-mesa-dri, fonts-noto-cjk | fonts-wqy-microhei")
 set(CPACK_STRIP_FILES ON)
 include(CPack)
