@@ -9,6 +9,8 @@ ASAN_DIR=${ASAN_DIR:-BUILD-asan}
 JOBS=$(nproc)
 
 scripts/install-deps.sh
+# Paths relative to the checkout, so a fresh clone elsewhere still hits ccache's cache.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 start=$(date +%s)
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DFABRICQA_BUILD_TESTS=ON
 cmake --build "$BUILD_DIR" -j"$JOBS"
