@@ -117,7 +117,8 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   left->addStretch(1);
   auto* left_widget = new QWidget(this);
   left_widget->setLayout(left);
-  left_widget->setMaximumWidth(460);
+  left_widget->setMinimumWidth(400);
+  left_widget->setMaximumWidth(520);
 
   preview_ = new LivePreview(session_, this);
   auto* layout = new QHBoxLayout(this);

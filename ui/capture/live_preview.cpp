@@ -115,6 +115,7 @@ void CameraPreview::start() {
   if (device_->LiveViewRunning()) return;
   std::shared_ptr<Mailbox> mailbox = mailbox_;
   QPointer<CameraPreview> self(this);
+  accepting_ = true;
   try {
     if (device_->State() != ConnectionState::kConnected) device_->Open();
     device_->StartLiveView([mailbox, self](const LiveFrame& frame) {
@@ -132,7 +133,7 @@ void CameraPreview::start() {
           self.data(),
           [mailbox, self, done] {
             mailbox->busy.store(false);
-            if (self) self->show(done);
+            if (self && self->accepting_) self->show(done);
           },
           Qt::QueuedConnection);
     });
@@ -146,6 +147,7 @@ void CameraPreview::start() {
 }
 
 void CameraPreview::stop() {
+  accepting_ = false;
   device_->StopLiveView();
   mailbox_->busy.store(false);
   fps_ = 0;

@@ -69,6 +69,7 @@ class CameraPreview : public QWidget {
   QString side_;
   std::shared_ptr<Mailbox> mailbox_;
   PreviewFrame last_;
+  bool accepting_ = false;  // false after stop(): a frame already on its way is not shown
   std::uint64_t shown_ = 0;
   double fps_ = 0;
   qint64 fps_window_start_ms_ = 0;
