@@ -63,10 +63,10 @@ struct CaptureSession::Shared {
 };
 
 QString CaptureJobName(const std::string& code) {
-  return QObject::tr("Capture %1").arg(QString::fromStdString(code));
+  return CaptureSession::tr("Capture %1").arg(QString::fromStdString(code));
 }
 QString GradeJobName(const std::string& code) {
-  return QObject::tr("Grade %1").arg(QString::fromStdString(code));
+  return CaptureSession::tr("Grade %1").arg(QString::fromStdString(code));
 }
 
 CaptureSession::CaptureSession(JobQueue& queue, JobEventBridge& events, CaptureSessionOptions options,
@@ -123,10 +123,11 @@ JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::option
   const std::string sessions = options_.sessions_dir.empty() ? SessionsDir() : options_.sessions_dir;
   const std::string session_dir = (fs::path(sessions) / date / (FolderSafe(specimen.code) + "-" + time)).string();
   const std::string db_path = dbPath();
-  in_progress_.insert(specimen.code);
+  const JobNames names{CaptureJobName(specimen.code).toStdString(), GradeJobName(specimen.code).toStdString()};
+  in_progress_[specimen.code] = names;
 
   JobSpec capture;
-  capture.name = CaptureJobName(specimen.code).toStdString();
+  capture.name = names.capture;
   capture.priority = JobPriority::kCamera;
   // The stages share what the capture produced; the queue keeps the stage functions alive.
   auto step = std::make_shared<CaptureStep>();
@@ -150,7 +151,7 @@ JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::option
                               WriteCalibration(step->calib, calibration);
                               FQA_LOG_INFO << "specimen " << specimen.code << ": pair saved in " << step->session_dir;
                             }});
-  capture.stages.push_back({"queue grading", 0.2, [queue = &queue_, shared = shared_, step, specimen, db_path](JobContext&) {
+  capture.stages.push_back({"queue grading", 0.2, [queue = &queue_, shared = shared_, step, specimen, db_path, grade_name = names.grade](JobContext&) {
                               GradeOptions options;
                               options.pilling_standard =
                                   specimen.test_method == "AATCC TM124" || specimen.test_method.empty()
@@ -176,7 +177,7 @@ JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::option
                               input.pair_complete = step->complete;
                               auto job = std::make_shared<GradeJob>(std::move(input), options, models);
                               JobSpec grade;
-                              grade.name = GradeJobName(specimen.code).toStdString();
+                              grade.name = grade_name;
                               grade.priority = JobPriority::kAnalysis;
                               grade.stages = job->Stages();
                               // Every stage holds the job (its state lives there) until the queue drops the spec.
@@ -199,12 +200,11 @@ JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::option
 
 void CaptureSession::onJobChanged(const JobSnapshot& snapshot) {
   if (!IsFinished(snapshot.state)) return;
-  const QString name = QString::fromStdString(snapshot.name);
   for (auto it = in_progress_.begin(); it != in_progress_.end(); ++it) {
-    const std::string code = *it;
+    const std::string code = it->first;
     const QString qcode = QString::fromStdString(code);
-    const bool is_capture = name == CaptureJobName(code);
-    const bool is_grade = name == GradeJobName(code);
+    const bool is_capture = snapshot.name == it->second.capture;
+    const bool is_grade = snapshot.name == it->second.grade;
     if (!is_capture && !is_grade) continue;
     if (snapshot.state != JobState::kDone) {
       in_progress_.erase(it);

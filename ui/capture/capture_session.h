@@ -11,7 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <set>
+#include <map>
 #include <string>
 
 #include "core/jobs/job_queue.h"
@@ -84,7 +84,12 @@ class CaptureSession : public QObject {
   JobQueue& queue_;
   CaptureSessionOptions options_;
   std::shared_ptr<Shared> shared_;
-  std::set<std::string> in_progress_;  // GUI thread
+  // GUI thread: specimen ID -> the names its capture and grade jobs were given (translated once,
+  // at submission, so a language switch while they run cannot lose them).
+  struct JobNames {
+    std::string capture, grade;
+  };
+  std::map<std::string, JobNames> in_progress_;
 };
 
 QString CaptureJobName(const std::string& code);
