@@ -16,6 +16,7 @@
 #include "core/common/error.h"
 #include "ui/capture/capture_session.h"
 #include "ui/capture/live_preview.h"
+#include "core/pipeline/simulated_rig.h"
 
 namespace fabricqa::ui {
 namespace {
@@ -94,6 +95,9 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
       sim_labels_[i] = new QLabel(sim_box_);
       sim_form->addRow(sim_labels_[i], fields[i]);
     }
+    sim_note_ = new QLabel(sim_box_);
+    sim_note_->setWordWrap(true);
+    sim_form->addRow(sim_note_);
   }
 
   capture_button_ = new QPushButton(this);
@@ -245,6 +249,11 @@ void CapturePanel::retranslateUi() {
     const QString sim_labels[] = {tr("Texture:"), tr("Wrinkle severity (0-1):"), tr("Pilling grade (5-1):"),
                                   tr("Seed:")};
     for (int i = 0; i < 4; ++i) sim_labels_[i]->setText(sim_labels[i]);
+    const auto& rig = session_.simulatedRig()->options().rig;
+    sim_note_->setText(tr("Captures at %1 x %2 (scale %3; setting capture/simulated_scale).")
+                           .arg(qRound(sim::kSensorWidthPx * rig.scale))
+                           .arg(qRound(sim::kSensorHeightPx * rig.scale))
+                           .arg(rig.scale));
   }
   capture_button_->setText(tr("Capture && Grade"));
 }

@@ -69,6 +69,7 @@ class CapturePanel : public QWidget {
   QLineEdit* operator_edit_;
   QGroupBox* sim_box_ = nullptr;
   QLabel* sim_labels_[4] = {};
+  QLabel* sim_note_ = nullptr;
   QComboBox* texture_combo_ = nullptr;
   QDoubleSpinBox* wrinkle_spin_ = nullptr;
   QDoubleSpinBox* pilling_spin_ = nullptr;
