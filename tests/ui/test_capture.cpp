@@ -211,6 +211,17 @@ class TestCapture : public QObject {
     preview->start();
     QVERIFY(preview->running());
     QTRY_VERIFY_WITH_TIMEOUT(preview->camera(0)->framesShown() >= 3 && preview->camera(1)->framesShown() >= 3, 120000);
+
+    // A capture while live view runs: both go on, and the next specimen is graded as well.
+    QSignalSpy finished(window_->captureSession(), &CaptureSession::gradeFinished);
+    QSignalSpy failed(window_->captureSession(), &CaptureSession::gradeFailed);
+    window_->capturePanel()->setSpecimenCode(QStringLiteral("UI-0002"));
+    QVERIFY(window_->capturePanel()->captureAndGrade());
+    const std::uint64_t before_capture = preview->camera(1)->framesShown();
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() + failed.count() > 0, 800000);
+    QVERIFY2(finished.count() == 1, failed.isEmpty() ? "" : qPrintable(failed.first().at(1).toString()));
+    QTRY_VERIFY_WITH_TIMEOUT(preview->camera(1)->framesShown() > before_capture + 2, 120000);
+    QCOMPARE(QString::fromStdString(window_->resultPanel()->row()->specimen.code), QStringLiteral("UI-0002"));
     preview->stop();
     QVERIFY(!preview->running());
     QCOMPARE(off_thread, 0);
