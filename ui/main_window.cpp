@@ -138,6 +138,7 @@ void MainWindow::createWorkflow() {
     result_panel_->showFailure(code, message);
     if (capture_panel_->specimen().code.empty()) tabs_->setCurrentWidget(result_panel_);
   });
+  connect(result_panel_, &ResultPanel::gradeOverridden, this, [this] { history_panel_->refresh(); });
   connect(history_panel_, &HistoryPanel::rowOpened, this, [this](const ResultRow& row, const QString& db_path) {
     result_panel_->showRow(row, db_path);
     tabs_->setCurrentWidget(result_panel_);

@@ -160,6 +160,10 @@ class TestCapture : public QObject {
     QCOMPARE(rows.size(), std::size_t(1));
     QCOMPARE(rows[0].overrides.size(), std::size_t(1));
     QCOMPARE(rows[0].EffectiveGrade("ASTM D3512"), 1.5);
+    // The history shows the effective grade and that it was overridden.
+    QTableWidget* history = window_->historyPanel()->table();
+    QCOMPARE(history->rowCount(), 1);
+    QVERIFY2(history->item(0, 5)->text().startsWith(QStringLiteral("1.5")), qPrintable(history->item(0, 5)->text()));
   }
 
   void exportsAreWrittenFromTheStoredRow() {

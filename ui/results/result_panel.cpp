@@ -352,7 +352,9 @@ bool ResultPanel::overrideGrade(const QString& standard, double value, const QSt
     }
     FQA_LOG_INFO << "grade " << standard.toStdString() << " of " << row_->specimen.code << " overridden to "
                  << value << " by " << who.toStdString() << ": " << reason.toStdString();
-    return showSpecimen(db_path_, QString::fromStdString(row_->specimen.code));
+    const bool shown = showSpecimen(db_path_, QString::fromStdString(row_->specimen.code));
+    emit gradeOverridden();
+    return shown;
   } catch (const Error& e) {
     return fail(QString::fromUtf8(e.what()));
   }

@@ -52,6 +52,7 @@ class ResultPanel : public QWidget {
 
  signals:
   void rowChanged();
+  void gradeOverridden();
 
  protected:
   void changeEvent(QEvent* event) override;
