@@ -8,6 +8,7 @@
 #include <QSettings>
 #include <QTableWidget>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QThread>
 
 #include <filesystem>
@@ -235,6 +236,25 @@ class TestCapture : public QObject {
     const std::uint64_t shown = preview->camera(0)->framesShown();
     QTest::qWait(300);
     QCOMPARE(preview->camera(0)->framesShown(), shown);
+  }
+
+  void historyFiltersAndOpensARowInTheResultsPanel() {
+    HistoryPanel* history = window_->historyPanel();
+    QVERIFY(history->refresh());
+    QCOMPARE(history->table()->rowCount(), 2);  // UI-0001 and UI-0002, newest first
+    QCOMPARE(history->table()->item(0, 1)->text(), QStringLiteral("UI-0002"));
+    history->findChild<QLineEdit*>(QStringLiteral("historySpecimenEdit"))->setText(QStringLiteral("UI-0001"));
+    QVERIFY(history->refresh());
+    QCOMPARE(history->table()->rowCount(), 1);
+    history->findChild<QLineEdit*>(QStringLiteral("historyLotEdit"))->setText(QStringLiteral("no such lot"));
+    QVERIFY(history->refresh());
+    QCOMPARE(history->table()->rowCount(), 0);
+    history->findChild<QLineEdit*>(QStringLiteral("historyLotEdit"))->clear();
+    QVERIFY(history->refresh());
+    history->openRow(0);
+    QCOMPARE(QString::fromStdString(window_->resultPanel()->row()->specimen.code), QStringLiteral("UI-0001"));
+    QCOMPARE(window_->centralTabs()->currentWidget(), static_cast<QWidget*>(window_->resultPanel()));
+    QCOMPARE(window_->resultPanel()->gradeText(QStringLiteral("ASTM D3512")), QStringLiteral("1.5"));
   }
 
  private:
