@@ -24,7 +24,7 @@
     <name>QObject</name>
     <message>
         <source>cannot read %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht gelesen werden</translation>
     </message>
 </context>
 <context>
@@ -81,243 +81,243 @@
     <name>fabricqa::ui::CameraPreview</name>
     <message>
         <source>Clipping: %1 % white, %2 % black - adjust the exposure</source>
-        <translation type="unfinished"></translation>
+        <translation>Übersteuert: %1 % Weiß, %2 % Schwarz – Belichtung anpassen</translation>
     </message>
     <message>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>verbunden</translation>
     </message>
     <message>
         <source>DISCONNECTED</source>
-        <translation type="unfinished"></translation>
+        <translation>GETRENNT</translation>
     </message>
     <message>
         <source>closed</source>
-        <translation type="unfinished"></translation>
+        <translation>geschlossen</translation>
     </message>
     <message>
         <source>%1 | %2 x %3 | %4 fps | sharpness %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 | %2 x %3 | %4 fps | Schärfe %5</translation>
     </message>
     <message>
         <source> | live view off</source>
-        <translation type="unfinished"></translation>
+        <translation> | Live-Ansicht aus</translation>
     </message>
     <message>
         <source>Live view is off</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Ansicht ist aus</translation>
     </message>
     <message>
         <source>%1 camera: %2 (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Kamera: %2 (%3)</translation>
     </message>
     <message>
         <source>Left</source>
-        <translation type="unfinished"></translation>
+        <translation>Linke</translation>
     </message>
     <message>
         <source>Right</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechte</translation>
     </message>
     <message>
         <source>SIMULATED</source>
-        <translation type="unfinished"></translation>
+        <translation>SIMULIERT</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CapturePanel</name>
     <message>
         <source>Specimen %1: capturing, then grading (see the Jobs dock). You can enter the next specimen now.</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe %1: wird aufgenommen, danach bewertet (siehe Fenster „Aufträge“). Sie können jetzt die nächste Probe eingeben.</translation>
     </message>
     <message>
         <source>Specimen</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe</translation>
     </message>
     <message>
         <source>Specimen &amp;ID:</source>
-        <translation type="unfinished"></translation>
+        <translation>Proben-&amp;ID:</translation>
     </message>
     <message>
         <source>&amp;Lot:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Charge:</translation>
     </message>
     <message>
         <source>&amp;Fabric:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Stoff:</translation>
     </message>
     <message>
         <source>Fi&amp;bre content:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Faserzusammensetzung:</translation>
     </message>
     <message>
         <source>C&amp;onstruction:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Konstruktion:</translation>
     </message>
     <message>
         <source>Colo&amp;ur:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fa&amp;rbe:</translation>
     </message>
     <message>
         <source>Test &amp;method:</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüf&amp;methode:</translation>
     </message>
     <message>
         <source>&amp;Cycles (wash / abrasion):</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zyklen (Wäsche / Scheuern):</translation>
     </message>
     <message>
         <source>O&amp;perator:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bediener:</translation>
     </message>
     <message>
         <source>scan or type, Enter starts</source>
-        <translation type="unfinished"></translation>
+        <translation>scannen oder eingeben, Eingabetaste startet</translation>
     </message>
     <message>
         <source>SIMULATED specimen (no camera attached)</source>
-        <translation type="unfinished"></translation>
+        <translation>SIMULIERTE Probe (keine Kamera angeschlossen)</translation>
     </message>
     <message>
         <source>The simulated rig renders this specimen; it is not a real measurement.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Probe wird vom simulierten Messaufbau erzeugt; es handelt sich nicht um eine echte Messung.</translation>
     </message>
     <message>
         <source>Texture:</source>
-        <translation type="unfinished"></translation>
+        <translation>Textur:</translation>
     </message>
     <message>
         <source>Wrinkle severity (0-1):</source>
-        <translation type="unfinished"></translation>
+        <translation>Knitterstärke (0-1):</translation>
     </message>
     <message>
         <source>Pilling grade (5-1):</source>
-        <translation type="unfinished"></translation>
+        <translation>Pillingnote (5-1):</translation>
     </message>
     <message>
         <source>Seed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Startwert:</translation>
     </message>
     <message>
         <source>Captures at %1 x %2 (scale %3; setting capture/simulated_scale).</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahme mit %1 x %2 (Maßstab %3; Einstellung capture/simulated_scale).</translation>
     </message>
     <message>
         <source>Capture &amp;&amp; Grade</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnehmen &amp;&amp; Bewerten</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
     <message>
         <source>Capture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahme %1</translation>
     </message>
     <message>
         <source>Grade %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertung %1</translation>
     </message>
     <message>
         <source>Enter or scan a specimen ID first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst eine Proben-ID eingeben oder scannen.</translation>
     </message>
     <message>
         <source>Specimen ID &quot;%1&quot; is being captured or graded right now; use a new ID.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Proben-ID „%1“ wird gerade aufgenommen oder bewertet; bitte eine neue ID verwenden.</translation>
     </message>
     <message>
         <source>Specimen ID &quot;%1&quot; is already used in %2; every specimen needs its own ID.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Proben-ID „%1“ wird bereits in %2 verwendet; jede Probe braucht eine eigene ID.</translation>
     </message>
     <message>
         <source>The results database cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Ergebnisdatenbank kann nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>abgebrochen</translation>
     </message>
     <message>
         <source>Capture failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahme fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>Grading failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertung fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::HistoryPanel</name>
     <message>
         <source>No results yet: %1 does not exist.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch keine Ergebnisse: %1 existiert nicht.</translation>
     </message>
     <message>
         <source> (overridden)</source>
-        <translation type="unfinished"></translation>
+        <translation> (überschrieben)</translation>
     </message>
     <message numerus="yes">
         <source>%n result(s) in %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Ergebnis in %1</numerusform>
+            <numerusform>%n Ergebnisse in %1</numerusform>
         </translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>Von</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>bis</translation>
     </message>
     <message>
         <source>Lot:</source>
-        <translation type="unfinished"></translation>
+        <translation>Charge:</translation>
     </message>
     <message>
         <source>Specimen:</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe:</translation>
     </message>
     <message>
         <source>Method:</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode:</translation>
     </message>
     <message>
         <source>any</source>
-        <translation type="unfinished"></translation>
+        <translation>alle</translation>
     </message>
     <message>
         <source>Search</source>
-        <translation type="unfinished"></translation>
+        <translation>Suchen</translation>
     </message>
     <message>
         <source>Captured (UTC)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufgenommen (UTC)</translation>
     </message>
     <message>
         <source>Specimen</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe</translation>
     </message>
     <message>
         <source>Lot</source>
-        <translation type="unfinished"></translation>
+        <translation>Charge</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode</translation>
     </message>
     <message>
         <source>Smoothness</source>
-        <translation type="unfinished"></translation>
+        <translation>Glätte</translation>
     </message>
     <message>
         <source>Pilling</source>
-        <translation type="unfinished"></translation>
+        <translation>Pilling</translation>
     </message>
     <message>
         <source>Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>Bediener</translation>
     </message>
 </context>
 <context>
@@ -394,11 +394,11 @@
     <name>fabricqa::ui::LivePreview</name>
     <message>
         <source>Stop live view</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Ansicht beenden</translation>
     </message>
     <message>
         <source>Start live view</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Ansicht starten</translation>
     </message>
 </context>
 <context>
@@ -519,23 +519,23 @@
     </message>
     <message>
         <source>&amp;Installation and Paths</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Installation und Pfade</translation>
     </message>
     <message>
         <source>Capture &amp;&amp; Grade</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnehmen &amp;&amp; Bewerten</translation>
     </message>
     <message>
         <source>Results</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnisse</translation>
     </message>
     <message>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlauf</translation>
     </message>
     <message>
         <source>Installation</source>
-        <translation type="unfinished"></translation>
+        <translation>Installation</translation>
     </message>
 </context>
 <context>
@@ -549,198 +549,198 @@
     <name>fabricqa::ui::OverrideDialog</name>
     <message>
         <source>Override the %1 grade</source>
-        <translation type="unfinished"></translation>
+        <translation>%1-Note überschreiben</translation>
     </message>
     <message>
         <source>Why the measured grade is wrong (kept in the audit log and shown in reports)</source>
-        <translation type="unfinished"></translation>
+        <translation>Warum die gemessene Note falsch ist (wird im Audit-Protokoll gespeichert und in Berichten angezeigt)</translation>
     </message>
     <message>
         <source>Measured grade:</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessene Note:</translation>
     </message>
     <message>
         <source>New grade:</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue Note:</translation>
     </message>
     <message>
         <source>Who:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wer:</translation>
     </message>
     <message>
         <source>Reason (required):</source>
-        <translation type="unfinished"></translation>
+        <translation>Begründung (erforderlich):</translation>
     </message>
     <message>
         <source>An override needs a reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Überschreiben ist eine Begründung erforderlich.</translation>
     </message>
     <message>
         <source>An override needs the name of who makes it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Überschreiben ist der Name der ausführenden Person erforderlich.</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::ResultPanel</name>
     <message>
         <source>No stored result for specimen %1 in %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein gespeichertes Ergebnis für Probe %1 in %2.</translation>
     </message>
     <message>
         <source>Specimen %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe %1</translation>
     </message>
     <message>
         <source>No result yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch kein Ergebnis</translation>
     </message>
     <message>
         <source>Capture &amp; Grade a specimen or open one from the history.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Probe mit „Aufnehmen &amp; Bewerten“ prüfen oder eine aus dem Verlauf öffnen.</translation>
     </message>
     <message>
         <source>lot %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Charge %1</translation>
     </message>
     <message>
         <source>%1 cycles</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Zyklen</translation>
     </message>
     <message>
         <source>captured %1</source>
-        <translation type="unfinished"></translation>
+        <translation>aufgenommen %1</translation>
     </message>
     <message>
         <source>operator %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bediener %1</translation>
     </message>
     <message>
         <source>&lt;b&gt;incomplete pair&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;unvollständiges Bildpaar&lt;/b&gt;</translation>
     </message>
     <message>
         <source>%1 smoothness</source>
-        <translation type="unfinished"></translation>
+        <translation>Glätte nach %1</translation>
     </message>
     <message>
         <source>%1 pilling</source>
-        <translation type="unfinished"></translation>
+        <translation>Pilling nach %1</translation>
     </message>
     <message>
         <source>continuous score %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kontinuierlicher Wert %1</translation>
     </message>
     <message>
         <source>confidence %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Konfidenz %1</translation>
     </message>
     <message>
         <source>overridden by %1 (measured %2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>überschrieben von %1 (gemessen %2): %3</translation>
     </message>
     <message>
         <source>model %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Modell %1</translation>
     </message>
     <message>
         <source>Override...</source>
-        <translation type="unfinished"></translation>
+        <translation>Überschreiben …</translation>
     </message>
     <message>
         <source>Photo</source>
-        <translation type="unfinished"></translation>
+        <translation>Foto</translation>
     </message>
     <message>
         <source>Wrinkle map</source>
-        <translation type="unfinished"></translation>
+        <translation>Knitterkarte</translation>
     </message>
     <message>
         <source>Pill map</source>
-        <translation type="unfinished"></translation>
+        <translation>Pillkarte</translation>
     </message>
     <message>
         <source>Range map</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefenkarte</translation>
     </message>
     <message>
         <source>Wrinkle amplitude (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Knitteramplitude (mm)</translation>
     </message>
     <message>
         <source>Wrinkle sharpness</source>
-        <translation type="unfinished"></translation>
+        <translation>Knitterschärfe</translation>
     </message>
     <message>
         <source>Pill height (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pillhöhe (mm)</translation>
     </message>
     <message>
         <source>Histograms</source>
-        <translation type="unfinished"></translation>
+        <translation>Histogramme</translation>
     </message>
     <message>
         <source>No result is shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es wird kein Ergebnis angezeigt.</translation>
     </message>
     <message>
         <source>An override needs a reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zum Überschreiben ist eine Begründung erforderlich.</translation>
     </message>
     <message>
         <source>This result has no %1 grade.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieses Ergebnis hat keine %1-Note.</translation>
     </message>
     <message>
         <source>Override not saved</source>
-        <translation type="unfinished"></translation>
+        <translation>Überschreibung nicht gespeichert</translation>
     </message>
     <message>
         <source>Export PDF report</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF-Bericht exportieren</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV exportieren</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF (*.pdf)</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Export fehlgeschlagen</translation>
     </message>
     <message>
         <source>Specimen %1 in 3D</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe %1 in 3D</translation>
     </message>
     <message>
         <source>Cannot open in 3D</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht kann nicht geöffnet werden</translation>
     </message>
     <message>
         <source>Export PDF...</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF exportieren …</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV exportieren …</translation>
     </message>
     <message>
         <source>Open in 3D...</source>
-        <translation type="unfinished"></translation>
+        <translation>In 3D öffnen …</translation>
     </message>
     <message>
         <source>Feature</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmal</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>Wert</translation>
     </message>
 </context>
 <context>

@@ -24,7 +24,7 @@
     <name>QObject</name>
     <message>
         <source>cannot read %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取 %1</translation>
     </message>
 </context>
 <context>
@@ -81,242 +81,242 @@
     <name>fabricqa::ui::CameraPreview</name>
     <message>
         <source>Clipping: %1 % white, %2 % black - adjust the exposure</source>
-        <translation type="unfinished"></translation>
+        <translation>像素饱和：白 %1 %，黑 %2 % - 请调整曝光</translation>
     </message>
     <message>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>已连接</translation>
     </message>
     <message>
         <source>DISCONNECTED</source>
-        <translation type="unfinished"></translation>
+        <translation>已断开</translation>
     </message>
     <message>
         <source>closed</source>
-        <translation type="unfinished"></translation>
+        <translation>已关闭</translation>
     </message>
     <message>
         <source>%1 | %2 x %3 | %4 fps | sharpness %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 | %2 x %3 | %4 fps | 清晰度 %5</translation>
     </message>
     <message>
         <source> | live view off</source>
-        <translation type="unfinished"></translation>
+        <translation> | 实时画面已关闭</translation>
     </message>
     <message>
         <source>Live view is off</source>
-        <translation type="unfinished"></translation>
+        <translation>实时画面已关闭</translation>
     </message>
     <message>
         <source>%1 camera: %2 (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1相机：%2（%3）</translation>
     </message>
     <message>
         <source>Left</source>
-        <translation type="unfinished"></translation>
+        <translation>左</translation>
     </message>
     <message>
         <source>Right</source>
-        <translation type="unfinished"></translation>
+        <translation>右</translation>
     </message>
     <message>
         <source>SIMULATED</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CapturePanel</name>
     <message>
         <source>Specimen %1: capturing, then grading (see the Jobs dock). You can enter the next specimen now.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1：正在采集，随后评级（见“任务”面板）。现在可以录入下一个试样。</translation>
     </message>
     <message>
         <source>Specimen</source>
-        <translation type="unfinished"></translation>
+        <translation>试样</translation>
     </message>
     <message>
         <source>Specimen &amp;ID:</source>
-        <translation type="unfinished"></translation>
+        <translation>试样编号(&amp;I)：</translation>
     </message>
     <message>
         <source>&amp;Lot:</source>
-        <translation type="unfinished"></translation>
+        <translation>批号(&amp;L)：</translation>
     </message>
     <message>
         <source>&amp;Fabric:</source>
-        <translation type="unfinished"></translation>
+        <translation>织物(&amp;F)：</translation>
     </message>
     <message>
         <source>Fi&amp;bre content:</source>
-        <translation type="unfinished"></translation>
+        <translation>纤维成分(&amp;B)：</translation>
     </message>
     <message>
         <source>C&amp;onstruction:</source>
-        <translation type="unfinished"></translation>
+        <translation>织物结构(&amp;O)：</translation>
     </message>
     <message>
         <source>Colo&amp;ur:</source>
-        <translation type="unfinished"></translation>
+        <translation>颜色(&amp;U)：</translation>
     </message>
     <message>
         <source>Test &amp;method:</source>
-        <translation type="unfinished"></translation>
+        <translation>测试方法(&amp;M)：</translation>
     </message>
     <message>
         <source>&amp;Cycles (wash / abrasion):</source>
-        <translation type="unfinished"></translation>
+        <translation>循环次数（洗涤 / 摩擦）(&amp;C)：</translation>
     </message>
     <message>
         <source>O&amp;perator:</source>
-        <translation type="unfinished"></translation>
+        <translation>操作员(&amp;P)：</translation>
     </message>
     <message>
         <source>scan or type, Enter starts</source>
-        <translation type="unfinished"></translation>
+        <translation>扫码或输入，按 Enter 开始</translation>
     </message>
     <message>
         <source>SIMULATED specimen (no camera attached)</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟试样（未连接相机）</translation>
     </message>
     <message>
         <source>The simulated rig renders this specimen; it is not a real measurement.</source>
-        <translation type="unfinished"></translation>
+        <translation>此试样由模拟装置渲染生成，并非真实测量。</translation>
     </message>
     <message>
         <source>Texture:</source>
-        <translation type="unfinished"></translation>
+        <translation>纹理：</translation>
     </message>
     <message>
         <source>Wrinkle severity (0-1):</source>
-        <translation type="unfinished"></translation>
+        <translation>起皱程度（0-1）：</translation>
     </message>
     <message>
         <source>Pilling grade (5-1):</source>
-        <translation type="unfinished"></translation>
+        <translation>起球等级（5-1）：</translation>
     </message>
     <message>
         <source>Seed:</source>
-        <translation type="unfinished"></translation>
+        <translation>随机种子：</translation>
     </message>
     <message>
         <source>Captures at %1 x %2 (scale %3; setting capture/simulated_scale).</source>
-        <translation type="unfinished"></translation>
+        <translation>采集分辨率为 %1 x %2（缩放 %3；设置项 capture/simulated_scale）。</translation>
     </message>
     <message>
         <source>Capture &amp;&amp; Grade</source>
-        <translation type="unfinished"></translation>
+        <translation>采集 &amp;&amp; 评级</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
     <message>
         <source>Capture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>采集 %1</translation>
     </message>
     <message>
         <source>Grade %1</source>
-        <translation type="unfinished"></translation>
+        <translation>评级 %1</translation>
     </message>
     <message>
         <source>Enter or scan a specimen ID first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先输入或扫描试样编号。</translation>
     </message>
     <message>
         <source>Specimen ID &quot;%1&quot; is being captured or graded right now; use a new ID.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样编号“%1”正在采集或评级中，请使用新的编号。</translation>
     </message>
     <message>
         <source>Specimen ID &quot;%1&quot; is already used in %2; every specimen needs its own ID.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样编号“%1”已在 %2 中使用；每个试样都需要唯一的编号。</translation>
     </message>
     <message>
         <source>The results database cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取结果数据库：%1</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>已取消</translation>
     </message>
     <message>
         <source>Capture failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>采集失败：%1</translation>
     </message>
     <message>
         <source>Grading failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>评级失败：%1</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::HistoryPanel</name>
     <message>
         <source>No results yet: %1 does not exist.</source>
-        <translation type="unfinished"></translation>
+        <translation>暂无结果：%1 不存在。</translation>
     </message>
     <message>
         <source> (overridden)</source>
-        <translation type="unfinished"></translation>
+        <translation>（已人工修正）</translation>
     </message>
     <message numerus="yes">
         <source>%n result(s) in %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 中有 %n 条结果</numerusform>
         </translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>从</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>至</translation>
     </message>
     <message>
         <source>Lot:</source>
-        <translation type="unfinished"></translation>
+        <translation>批号：</translation>
     </message>
     <message>
         <source>Specimen:</source>
-        <translation type="unfinished"></translation>
+        <translation>试样：</translation>
     </message>
     <message>
         <source>Method:</source>
-        <translation type="unfinished"></translation>
+        <translation>方法：</translation>
     </message>
     <message>
         <source>any</source>
-        <translation type="unfinished"></translation>
+        <translation>全部</translation>
     </message>
     <message>
         <source>Search</source>
-        <translation type="unfinished"></translation>
+        <translation>搜索</translation>
     </message>
     <message>
         <source>Captured (UTC)</source>
-        <translation type="unfinished"></translation>
+        <translation>采集时间（UTC）</translation>
     </message>
     <message>
         <source>Specimen</source>
-        <translation type="unfinished"></translation>
+        <translation>试样</translation>
     </message>
     <message>
         <source>Lot</source>
-        <translation type="unfinished"></translation>
+        <translation>批号</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished"></translation>
+        <translation>方法</translation>
     </message>
     <message>
         <source>Smoothness</source>
-        <translation type="unfinished"></translation>
+        <translation>平整度</translation>
     </message>
     <message>
         <source>Pilling</source>
-        <translation type="unfinished"></translation>
+        <translation>起球</translation>
     </message>
     <message>
         <source>Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>操作员</translation>
     </message>
 </context>
 <context>
@@ -393,11 +393,11 @@
     <name>fabricqa::ui::LivePreview</name>
     <message>
         <source>Stop live view</source>
-        <translation type="unfinished"></translation>
+        <translation>停止实时画面</translation>
     </message>
     <message>
         <source>Start live view</source>
-        <translation type="unfinished"></translation>
+        <translation>开始实时画面</translation>
     </message>
 </context>
 <context>
@@ -517,23 +517,23 @@
     </message>
     <message>
         <source>&amp;Installation and Paths</source>
-        <translation type="unfinished"></translation>
+        <translation>安装与路径(&amp;I)</translation>
     </message>
     <message>
         <source>Capture &amp;&amp; Grade</source>
-        <translation type="unfinished"></translation>
+        <translation>采集 &amp;&amp; 评级</translation>
     </message>
     <message>
         <source>Results</source>
-        <translation type="unfinished"></translation>
+        <translation>结果</translation>
     </message>
     <message>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>历史记录</translation>
     </message>
     <message>
         <source>Installation</source>
-        <translation type="unfinished"></translation>
+        <translation>安装</translation>
     </message>
 </context>
 <context>
@@ -547,198 +547,198 @@
     <name>fabricqa::ui::OverrideDialog</name>
     <message>
         <source>Override the %1 grade</source>
-        <translation type="unfinished"></translation>
+        <translation>人工修正 %1 等级</translation>
     </message>
     <message>
         <source>Why the measured grade is wrong (kept in the audit log and shown in reports)</source>
-        <translation type="unfinished"></translation>
+        <translation>测得等级有误的原因（记入审计日志并显示在报告中）</translation>
     </message>
     <message>
         <source>Measured grade:</source>
-        <translation type="unfinished"></translation>
+        <translation>测得等级：</translation>
     </message>
     <message>
         <source>New grade:</source>
-        <translation type="unfinished"></translation>
+        <translation>新等级：</translation>
     </message>
     <message>
         <source>Who:</source>
-        <translation type="unfinished"></translation>
+        <translation>修正人：</translation>
     </message>
     <message>
         <source>Reason (required):</source>
-        <translation type="unfinished"></translation>
+        <translation>原因（必填）：</translation>
     </message>
     <message>
         <source>An override needs a reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>人工修正必须填写原因。</translation>
     </message>
     <message>
         <source>An override needs the name of who makes it.</source>
-        <translation type="unfinished"></translation>
+        <translation>人工修正必须填写修正人姓名。</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::ResultPanel</name>
     <message>
         <source>No stored result for specimen %1 in %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 中没有试样 %1 的已存结果。</translation>
     </message>
     <message>
         <source>Specimen %1</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1</translation>
     </message>
     <message>
         <source>No result yet</source>
-        <translation type="unfinished"></translation>
+        <translation>暂无结果</translation>
     </message>
     <message>
         <source>Capture &amp; Grade a specimen or open one from the history.</source>
-        <translation type="unfinished"></translation>
+        <translation>请通过“采集 &amp; 评级”处理一个试样，或从历史记录中打开一个。</translation>
     </message>
     <message>
         <source>lot %1</source>
-        <translation type="unfinished"></translation>
+        <translation>批号 %1</translation>
     </message>
     <message>
         <source>%1 cycles</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 次循环</translation>
     </message>
     <message>
         <source>captured %1</source>
-        <translation type="unfinished"></translation>
+        <translation>采集于 %1</translation>
     </message>
     <message>
         <source>operator %1</source>
-        <translation type="unfinished"></translation>
+        <translation>操作员 %1</translation>
     </message>
     <message>
         <source>&lt;b&gt;incomplete pair&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;图像对不完整&lt;/b&gt;</translation>
     </message>
     <message>
         <source>%1 smoothness</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 平整度</translation>
     </message>
     <message>
         <source>%1 pilling</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 起球</translation>
     </message>
     <message>
         <source>continuous score %1</source>
-        <translation type="unfinished"></translation>
+        <translation>连续评分 %1</translation>
     </message>
     <message>
         <source>confidence %1</source>
-        <translation type="unfinished"></translation>
+        <translation>置信度 %1</translation>
     </message>
     <message>
         <source>overridden by %1 (measured %2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>由 %1 人工修正（测得 %2）：%3</translation>
     </message>
     <message>
         <source>model %1</source>
-        <translation type="unfinished"></translation>
+        <translation>模型 %1</translation>
     </message>
     <message>
         <source>Override...</source>
-        <translation type="unfinished"></translation>
+        <translation>人工修正…</translation>
     </message>
     <message>
         <source>Photo</source>
-        <translation type="unfinished"></translation>
+        <translation>照片</translation>
     </message>
     <message>
         <source>Wrinkle map</source>
-        <translation type="unfinished"></translation>
+        <translation>起皱图</translation>
     </message>
     <message>
         <source>Pill map</source>
-        <translation type="unfinished"></translation>
+        <translation>起球图</translation>
     </message>
     <message>
         <source>Range map</source>
-        <translation type="unfinished"></translation>
+        <translation>深度图</translation>
     </message>
     <message>
         <source>Wrinkle amplitude (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>起皱幅度（mm）</translation>
     </message>
     <message>
         <source>Wrinkle sharpness</source>
-        <translation type="unfinished"></translation>
+        <translation>起皱锐度</translation>
     </message>
     <message>
         <source>Pill height (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>毛球高度（mm）</translation>
     </message>
     <message>
         <source>Histograms</source>
-        <translation type="unfinished"></translation>
+        <translation>直方图</translation>
     </message>
     <message>
         <source>No result is shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>当前未显示任何结果。</translation>
     </message>
     <message>
         <source>An override needs a reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>人工修正必须填写原因。</translation>
     </message>
     <message>
         <source>This result has no %1 grade.</source>
-        <translation type="unfinished"></translation>
+        <translation>此结果没有 %1 等级。</translation>
     </message>
     <message>
         <source>Override not saved</source>
-        <translation type="unfinished"></translation>
+        <translation>人工修正未保存</translation>
     </message>
     <message>
         <source>Export PDF report</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 PDF 报告</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 CSV</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF (*.pdf)</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Export failed</source>
-        <translation type="unfinished"></translation>
+        <translation>导出失败</translation>
     </message>
     <message>
         <source>Specimen %1 in 3D</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1 三维视图</translation>
     </message>
     <message>
         <source>Cannot open in 3D</source>
-        <translation type="unfinished"></translation>
+        <translation>无法以三维方式打开</translation>
     </message>
     <message>
         <source>Export PDF...</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 PDF…</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 CSV…</translation>
     </message>
     <message>
         <source>Open in 3D...</source>
-        <translation type="unfinished"></translation>
+        <translation>以三维方式打开…</translation>
     </message>
     <message>
         <source>Feature</source>
-        <translation type="unfinished"></translation>
+        <translation>特征</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>值</translation>
     </message>
 </context>
 <context>
