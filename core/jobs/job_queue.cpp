@@ -15,6 +15,9 @@ struct JobQueue::Entry {
   JobSnapshot snapshot;  // guarded by JobQueue::mutex_
   std::any result;       // touched only by the worker running the job
   std::chrono::steady_clock::time_point last_publish{};
+  // Set once listeners have had the final snapshot: waiting returns only then, so a waiter never
+  // races the last listener call (and may destroy what the listener touches).
+  bool final_published = false;
 };
 
 int JobQueueOptions::DefaultAnalysisWorkers() {
@@ -124,15 +127,14 @@ JobSnapshot JobQueue::Wait(JobId id) {
   auto it = jobs_.find(id);
   if (it == jobs_.end()) throw Error(ErrorKind::kInternal, "Wait: unknown job id " + std::to_string(id));
   auto entry = it->second;
-  job_finished_.wait(lock, [&] { return IsFinished(entry->snapshot.state); });
+  job_finished_.wait(lock, [&] { return entry->final_published; });
   return entry->snapshot;
 }
 
 void JobQueue::WaitAll() {
   std::unique_lock lock(mutex_);
   job_finished_.wait(lock, [&] {
-    return std::all_of(jobs_.begin(), jobs_.end(),
-                       [](const auto& kv) { return IsFinished(kv.second->snapshot.state); });
+    return std::all_of(jobs_.begin(), jobs_.end(), [](const auto& kv) { return kv.second->final_published; });
   });
 }
 
@@ -285,6 +287,10 @@ void JobQueue::Finish(const std::shared_ptr<Entry>& entry, JobState state, const
   }
   if (state == JobState::kFailed) FQA_LOG_ERROR << "job '" << copy.name << "' failed: " << error;
   Publish(copy);
+  {
+    std::lock_guard lock(mutex_);
+    entry->final_published = true;
+  }
   job_finished_.notify_all();
 }
 

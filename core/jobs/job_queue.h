@@ -43,7 +43,7 @@ class JobQueue {
 
   std::optional<JobSnapshot> Snapshot(JobId id) const;
   std::vector<JobSnapshot> Jobs() const;  // unfinished and finished (newest last)
-  // Blocks until the job finishes and returns its final snapshot.
+  // Blocks until the job has finished and every listener has had its final snapshot.
   JobSnapshot Wait(JobId id);
   void WaitAll();
 
