@@ -1,5 +1,6 @@
 #pragma once
 // What the results store keeps. Plain records; ids are SQLite rowids (0 = not stored yet).
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -37,6 +38,7 @@ struct CaptureRecord {
   std::string calibration_id;  // may be empty for imported pairs
   std::string sidecar_json;
   bool complete = true;
+  std::string study;  // the repeatability study this capture is a repetition of; empty = none
 };
 
 struct GradeRecord {
@@ -56,6 +58,7 @@ struct MeasurementRecord {
   std::string result_json;  // result.json as written for the capture
   std::map<std::string, double> features;  // flat, e.g. "wrinkle.amplitude_mm"
   std::vector<GradeRecord> grades;
+  std::int64_t regrade_of = 0;  // the measurement of the same capture this one re-graded; 0 = first
 };
 
 struct OverrideRecord {
@@ -83,12 +86,16 @@ struct TestRecord {
   std::vector<std::int64_t> specimen_ids;  // usually three (triplicate)
 };
 
+// The AATCC and ASTM methods grade three specimens per test.
+inline constexpr std::size_t kSpecimensPerTest = 3;
+
 // One graded specimen as history and reports show it.
 struct ResultRow {
   SpecimenRecord specimen;
   CaptureRecord capture;
   MeasurementRecord measurement;
   std::vector<OverrideRecord> overrides;  // oldest first
+  std::string test_code;                  // the test (triplicate) the specimen belongs to, if any
   // The grade a report shows: the newest override's value, else the measured one.
   double EffectiveGrade(const std::string& standard) const;
 };
@@ -96,6 +103,8 @@ struct ResultRow {
 struct ResultQuery {
   std::string from_date, to_date;  // ISO 8601 dates (inclusive), empty = open
   std::string lot, specimen_code, test_method;
+  std::string test_code;  // only the specimens of this test
+  std::string study;      // only the captures of this repeatability study
   std::optional<double> grade_min, grade_max;  // on the effective grade of test_method's standard
   bool latest_only = true;  // only each capture's newest measurement (re-grades keep the old)
 };

@@ -1,5 +1,6 @@
 #include "core/store/results_store.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -132,7 +133,8 @@ SpecimenRecord ReadSpecimen(const SqliteStatement& st, int base = 0) {
 
 constexpr const char* kCaptureColumns =
     "c.id, c.specimen_id, c.captured_utc, c.left_path, c.right_path, c.left_sha256, c.right_sha256, "
-    "coalesce(c.calibration_id, ''), c.sidecar_json, c.complete";
+    "coalesce(c.calibration_id, ''), c.sidecar_json, c.complete, c.study";
+constexpr int kCaptureColumnCount = 11;
 
 CaptureRecord ReadCapture(const SqliteStatement& st, int base) {
   CaptureRecord c;
@@ -146,6 +148,7 @@ CaptureRecord ReadCapture(const SqliteStatement& st, int base) {
   c.calibration_id = st.Text(base + 7);
   c.sidecar_json = st.Text(base + 8);
   c.complete = st.Int(base + 9) != 0;
+  c.study = st.Text(base + 10);
   return c;
 }
 
@@ -199,25 +202,32 @@ std::int64_t ResultsStore::AddCapture(CaptureRecord c) {
   if (c.captured_utc.empty()) c.captured_utc = UtcNowIso8601();
   SqliteStatement st(db_,
                      "INSERT INTO captures (specimen_id, captured_utc, left_path, right_path, left_sha256, "
-                     "right_sha256, calibration_id, sidecar_json, complete) VALUES (?,?,?,?,?,?,?,?,?)");
+                     "right_sha256, calibration_id, sidecar_json, complete, study) VALUES (?,?,?,?,?,?,?,?,?,?)");
   st.Bind(1, c.specimen_id).Bind(2, c.captured_utc).Bind(3, c.left_path).Bind(4, c.right_path);
   st.Bind(5, c.left_sha256).Bind(6, c.right_sha256);
   if (c.calibration_id.empty()) st.BindNull(7);
   else st.Bind(7, c.calibration_id);
-  st.Bind(8, c.sidecar_json).Bind(9, static_cast<std::int64_t>(c.complete ? 1 : 0));
+  st.Bind(8, c.sidecar_json).Bind(9, static_cast<std::int64_t>(c.complete ? 1 : 0)).Bind(10, c.study);
   st.Run();
   return db_.LastInsertId();
 }
 
-std::int64_t ResultsStore::AddMeasurement(MeasurementRecord m) {
-  RequireWritable("store a measurement");
-  if (m.created_utc.empty()) m.created_utc = UtcNowIso8601();
-  SqliteTransaction tx(db_);
+std::optional<CaptureRecord> ResultsStore::GetCapture(std::int64_t id) {
+  SqliteStatement st(db_, std::string("SELECT ") + kCaptureColumns + " FROM captures c WHERE c.id = ?");
+  st.Bind(1, id);
+  if (!st.Step()) return std::nullopt;
+  return ReadCapture(st, 0);
+}
+
+std::int64_t ResultsStore::InsertMeasurement(const MeasurementRecord& m) {
   SqliteStatement st(db_,
                      "INSERT INTO measurements (capture_id, created_utc, software_version, valid_fraction, "
-                     "result_json) VALUES (?,?,?,?,?)");
+                     "result_json, regrade_of) VALUES (?,?,?,?,?,?)");
   st.Bind(1, m.capture_id).Bind(2, m.created_utc).Bind(3, m.software_version).Bind(4, m.valid_fraction);
-  st.Bind(5, m.result_json).Run();
+  st.Bind(5, m.result_json);
+  if (m.regrade_of > 0) st.Bind(6, m.regrade_of);
+  else st.BindNull(6);
+  st.Run();
   const std::int64_t id = db_.LastInsertId();
   SqliteStatement feature(db_, "INSERT INTO measurement_features (measurement_id, name, value) VALUES (?,?,?)");
   for (const auto& [name, value] : m.features) {
@@ -234,6 +244,30 @@ std::int64_t ResultsStore::AddMeasurement(MeasurementRecord m) {
     grade.Reset();
     grade.Bind(1, id).Bind(2, g.standard).Bind(3, g.value).Bind(4, g.continuous_score).Bind(5, g.model_id).Run();
   }
+  return id;
+}
+
+std::int64_t ResultsStore::AddMeasurement(MeasurementRecord m) {
+  RequireWritable("store a measurement");
+  if (m.created_utc.empty()) m.created_utc = UtcNowIso8601();
+  SqliteTransaction tx(db_);
+  const std::int64_t id = InsertMeasurement(m);
+  tx.Commit();
+  return id;
+}
+
+std::int64_t ResultsStore::AddRegrade(MeasurementRecord m) {
+  RequireWritable("store a re-grade");
+  if (m.created_utc.empty()) m.created_utc = UtcNowIso8601();
+  SqliteTransaction tx(db_);
+  // Read inside the write transaction, so two re-grades of one capture cannot name the same parent.
+  SqliteStatement latest(db_, "SELECT max(id) FROM measurements WHERE capture_id = ?");
+  latest.Bind(1, m.capture_id);
+  if (!GetCapture(m.capture_id)) {
+    ThrowBadInput("capture " + std::to_string(m.capture_id) + " is not in '" + db_.path() + "'; nothing to re-grade");
+  }
+  m.regrade_of = latest.Step() && !latest.IsNull(0) ? latest.Int(0) : 0;
+  const std::int64_t id = InsertMeasurement(m);
   tx.Commit();
   return id;
 }
@@ -300,6 +334,34 @@ std::optional<TestRecord> ResultsStore::GetTest(const std::string& code) {
   return t;
 }
 
+void ResultsStore::AddSpecimenToTest(const std::string& test_code, std::int64_t specimen_id) {
+  RequireWritable("add a specimen to a test");
+  SqliteTransaction tx(db_);
+  const auto test = GetTest(test_code);
+  if (!test) ThrowBadInput("test ID '" + test_code + "' does not exist; start the test first");
+  const auto specimen = GetSpecimen(specimen_id);
+  if (!specimen) ThrowBadInput("specimen " + std::to_string(specimen_id) + " does not exist");
+  if (std::find(test->specimen_ids.begin(), test->specimen_ids.end(), specimen_id) != test->specimen_ids.end()) {
+    ThrowBadInput("specimen '" + specimen->code + "' is already in test '" + test_code + "'");
+  }
+  if (test->specimen_ids.size() >= kSpecimensPerTest) {
+    ThrowBadInput("test '" + test_code + "' already has its " + std::to_string(kSpecimensPerTest) +
+                  " specimens; start a new test for '" + specimen->code + "'");
+  }
+  SqliteStatement member(db_, "INSERT INTO test_specimens (test_id, specimen_id, position) VALUES (?,?,?)");
+  member.Bind(1, test->id).Bind(2, specimen_id).Bind(3, static_cast<std::int64_t>(test->specimen_ids.size())).Run();
+  tx.Commit();
+}
+
+std::optional<TestRecord> ResultsStore::TestOfSpecimen(std::int64_t specimen_id) {
+  SqliteStatement st(db_,
+                     "SELECT t.code FROM test_specimens ts JOIN tests t ON t.id = ts.test_id WHERE ts.specimen_id = ? "
+                     "ORDER BY t.id LIMIT 1");
+  st.Bind(1, specimen_id);
+  if (!st.Step()) return std::nullopt;
+  return GetTest(st.Text(0));
+}
+
 void ResultsStore::AddModel(const ModelRecord& m) {
   RequireWritable("register a model");
   SqliteTransaction tx(db_);
@@ -323,50 +385,88 @@ std::optional<ModelRecord> ResultsStore::ActiveModel(const std::string& kind) {
   return ModelRecord{st.Text(0), st.Text(1), st.Text(2), st.Text(3), st.Text(4), true};
 }
 
-std::vector<GradeRecord> ResultsStore::GradesOf(std::int64_t measurement_id) {
-  std::vector<GradeRecord> grades;
-  SqliteStatement st(db_,
-                     "SELECT id, standard, value, continuous_score, model_id FROM grades WHERE measurement_id = ? "
-                     "ORDER BY id");
-  st.Bind(1, measurement_id);
-  while (st.Step()) grades.push_back({st.Int(0), st.Text(1), st.Double(2), st.OptionalDouble(3), st.Text(4)});
-  return grades;
-}
+namespace {
 
-std::vector<OverrideRecord> ResultsStore::OverridesOf(std::int64_t measurement_id) {
-  std::vector<OverrideRecord> out;
-  SqliteStatement st(db_,
-                     "SELECT o.id, o.grade_id, o.who, o.when_utc, o.old_value, o.new_value, o.reason FROM overrides o "
-                     "JOIN grades g ON g.id = o.grade_id WHERE g.measurement_id = ? ORDER BY o.id");
-  st.Bind(1, measurement_id);
-  while (st.Step()) {
-    out.push_back({st.Int(0), st.Int(1), st.Text(2), st.Text(3), st.Double(4), st.Double(5), st.Text(6)});
-  }
+// Bound parameters per IN (...) list: far below SQLite's limit, large enough that a history of
+// thousands of rows takes a handful of statements.
+constexpr std::size_t kIdsPerBatch = 400;
+
+std::string Placeholders(std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) out += i ? ",?" : "?";
   return out;
 }
 
+}  // namespace
+
+void ResultsStore::LoadDetails(std::vector<MeasurementRecord*>& measurements,
+                               std::map<std::int64_t, std::vector<OverrideRecord>>* overrides) {
+  std::map<std::int64_t, MeasurementRecord*> by_id;
+  for (MeasurementRecord* m : measurements) by_id[m->id] = m;
+  std::vector<std::int64_t> ids;
+  for (const auto& [id, m] : by_id) ids.push_back(id);
+  for (std::size_t begin = 0; begin < ids.size(); begin += kIdsPerBatch) {
+    const std::size_t n = std::min(kIdsPerBatch, ids.size() - begin);
+    const std::string in = "(" + Placeholders(n) + ")";
+    auto bind = [&](SqliteStatement& st) {
+      for (std::size_t i = 0; i < n; ++i) st.Bind(static_cast<int>(i + 1), ids[begin + i]);
+    };
+    SqliteStatement grades(db_,
+                           "SELECT measurement_id, id, standard, value, continuous_score, model_id FROM grades "
+                           "WHERE measurement_id IN " + in + " ORDER BY id");
+    bind(grades);
+    while (grades.Step()) {
+      by_id.at(grades.Int(0))->grades.push_back(
+          {grades.Int(1), grades.Text(2), grades.Double(3), grades.OptionalDouble(4), grades.Text(5)});
+    }
+    SqliteStatement features(db_,
+                             "SELECT measurement_id, name, value FROM measurement_features WHERE measurement_id IN " + in);
+    bind(features);
+    while (features.Step()) {
+      by_id.at(features.Int(0))->features[features.Text(1)] = features.IsNull(2) ? std::nan("") : features.Double(2);
+    }
+    if (!overrides) continue;
+    SqliteStatement st(db_,
+                       "SELECT g.measurement_id, o.id, o.grade_id, o.who, o.when_utc, o.old_value, o.new_value, o.reason "
+                       "FROM overrides o JOIN grades g ON g.id = o.grade_id WHERE g.measurement_id IN " + in +
+                       " ORDER BY o.id");
+    bind(st);
+    while (st.Step()) {
+      (*overrides)[st.Int(0)].push_back(
+          {st.Int(1), st.Int(2), st.Text(3), st.Text(4), st.Double(5), st.Double(6), st.Text(7)});
+    }
+  }
+}
+
+namespace {
+
+constexpr const char* kMeasurementColumns =
+    "m.id, m.capture_id, m.created_utc, m.software_version, m.valid_fraction, m.result_json, coalesce(m.regrade_of, 0)";
+constexpr int kMeasurementColumnCount = 7;
+
+MeasurementRecord ReadMeasurement(const SqliteStatement& st, int base) {
+  MeasurementRecord m;
+  m.id = st.Int(base + 0);
+  m.capture_id = st.Int(base + 1);
+  m.created_utc = st.Text(base + 2);
+  m.software_version = st.Text(base + 3);
+  m.valid_fraction = st.Double(base + 4);
+  m.result_json = st.Text(base + 5);
+  m.regrade_of = st.Int(base + 6);
+  return m;
+}
+
+}  // namespace
+
 std::vector<MeasurementRecord> ResultsStore::MeasurementsOfCapture(std::int64_t capture_id) {
   std::vector<MeasurementRecord> out;
-  SqliteStatement st(db_,
-                     "SELECT id, capture_id, created_utc, software_version, valid_fraction, result_json FROM "
-                     "measurements WHERE capture_id = ? ORDER BY id");
+  SqliteStatement st(db_, std::string("SELECT ") + kMeasurementColumns +
+                              " FROM measurements m WHERE m.capture_id = ? ORDER BY m.id");
   st.Bind(1, capture_id);
-  while (st.Step()) {
-    MeasurementRecord m;
-    m.id = st.Int(0);
-    m.capture_id = st.Int(1);
-    m.created_utc = st.Text(2);
-    m.software_version = st.Text(3);
-    m.valid_fraction = st.Double(4);
-    m.result_json = st.Text(5);
-    out.push_back(std::move(m));
-  }
-  for (auto& m : out) {
-    m.grades = GradesOf(m.id);
-    SqliteStatement f(db_, "SELECT name, value FROM measurement_features WHERE measurement_id = ?");
-    f.Bind(1, m.id);
-    while (f.Step()) m.features[f.Text(0)] = f.IsNull(1) ? std::nan("") : f.Double(1);
-  }
+  while (st.Step()) out.push_back(ReadMeasurement(st, 0));
+  std::vector<MeasurementRecord*> pointers;
+  for (auto& m : out) pointers.push_back(&m);
+  LoadDetails(pointers, nullptr);
   return out;
 }
 
@@ -385,7 +485,9 @@ std::vector<ResultRow> ResultsStore::Query(const ResultQuery& q) {
       start = end + 1;
     }
   }
-  std::string sql = std::string("SELECT m.id, ") + kCaptureColumns + ", " + spec_cols +
+  std::string sql = std::string("SELECT ") + kMeasurementColumns + ", " + kCaptureColumns + ", " + spec_cols +
+        ", coalesce((SELECT t.code FROM test_specimens ts JOIN tests t ON t.id = ts.test_id"
+        " WHERE ts.specimen_id = s.id ORDER BY t.id LIMIT 1), '')"
         " FROM measurements m JOIN captures c ON c.id = m.capture_id JOIN specimens s ON s.id = c.specimen_id"
         " WHERE 1=1";
   std::vector<std::string> params;
@@ -409,30 +511,42 @@ std::vector<ResultRow> ResultsStore::Query(const ResultQuery& q) {
     sql += " AND s.test_method = ?";
     params.push_back(q.test_method);
   }
+  if (!q.test_code.empty()) {
+    sql += " AND s.id IN (SELECT ts.specimen_id FROM test_specimens ts JOIN tests t ON t.id = ts.test_id"
+           " WHERE t.code = ?)";
+    params.push_back(q.test_code);
+  }
+  if (!q.study.empty()) {
+    sql += " AND c.study = ?";
+    params.push_back(q.study);
+  }
   if (q.latest_only) sql += " AND m.id = (SELECT max(m2.id) FROM measurements m2 WHERE m2.capture_id = m.capture_id)";
   sql += " ORDER BY m.created_utc, m.id";
   SqliteStatement st(db_, sql);
   for (std::size_t i = 0; i < params.size(); ++i) st.Bind(static_cast<int>(i + 1), params[i]);
   std::vector<ResultRow> rows;
-  std::vector<std::int64_t> measurement_ids;
+  constexpr int kCaptureBase = kMeasurementColumnCount;
+  constexpr int kSpecimenBase = kCaptureBase + kCaptureColumnCount;
   while (st.Step()) {
     ResultRow row;
-    measurement_ids.push_back(st.Int(0));
-    row.capture = ReadCapture(st, 1);
-    row.specimen = ReadSpecimen(st, 11);
+    row.measurement = ReadMeasurement(st, 0);
+    row.capture = ReadCapture(st, kCaptureBase);
+    row.specimen = ReadSpecimen(st, kSpecimenBase);
+    row.test_code = st.Text(kSpecimenBase + 11);
     rows.push_back(std::move(row));
   }
+  std::vector<MeasurementRecord*> pointers;
+  for (auto& row : rows) pointers.push_back(&row.measurement);
+  std::map<std::int64_t, std::vector<OverrideRecord>> overrides;
+  LoadDetails(pointers, &overrides);
   std::vector<ResultRow> out;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (auto& m : MeasurementsOfCapture(rows[i].capture.id)) {
-      if (m.id == measurement_ids[i]) rows[i].measurement = std::move(m);
-    }
-    rows[i].overrides = OverridesOf(measurement_ids[i]);
+  for (ResultRow& row : rows) {
+    if (auto it = overrides.find(row.measurement.id); it != overrides.end()) row.overrides = std::move(it->second);
     if (q.grade_min || q.grade_max) {
       double grade = std::nan("");
-      for (const auto& g : rows[i].measurement.grades) {
+      for (const auto& g : row.measurement.grades) {
         if (q.test_method.empty() || g.standard == q.test_method) {
-          grade = rows[i].EffectiveGrade(g.standard);
+          grade = row.EffectiveGrade(g.standard);
           break;
         }
       }
@@ -440,7 +554,7 @@ std::vector<ResultRow> ResultsStore::Query(const ResultQuery& q) {
       if (q.grade_min && grade < *q.grade_min) continue;
       if (q.grade_max && grade > *q.grade_max) continue;
     }
-    out.push_back(std::move(rows[i]));
+    out.push_back(std::move(row));
   }
   return out;
 }

@@ -5,7 +5,7 @@
 
 namespace fabricqa {
 
-inline constexpr std::array<const char*, 1> kMigrations = {
+inline constexpr std::array<const char*, 2> kMigrations = {
     // 1: the initial schema.
     R"sql(
 CREATE TABLE specimens (
@@ -100,6 +100,14 @@ CREATE TABLE overrides (
   reason TEXT NOT NULL CHECK (length(reason) > 0)
 );
 CREATE INDEX overrides_grade ON overrides(grade_id);
+)sql",
+    // 2: re-grades name the measurement they re-graded; captures can be repetitions of a
+    // repeatability study; a specimen's test is looked up by specimen.
+    R"sql(
+ALTER TABLE measurements ADD COLUMN regrade_of INTEGER REFERENCES measurements(id);
+ALTER TABLE captures ADD COLUMN study TEXT NOT NULL DEFAULT '';
+CREATE INDEX captures_study ON captures(study);
+CREATE INDEX test_specimens_specimen ON test_specimens(specimen_id);
 )sql",
 };
 
