@@ -14,6 +14,7 @@
 #include "core/common/json.h"
 #include "core/common/pdf_document.h"
 #include "core/common/version.h"
+#include "core/report/repeatability.h"
 #include "core/report/result_fields.h"
 
 namespace fabricqa {
@@ -408,6 +409,60 @@ void WriteSummaryReport(const std::string& path, const std::vector<ResultRow>& r
   std::vector<std::vector<std::string>> counts;
   for (const auto& [grade, n] : grade_counts) counts.push_back({grade, std::to_string(n)});
   L.Table({"Grade", "Specimens"}, counts, {0.5, 0.5});
+  L.Signatures();
+  pdf.Save(path);
+}
+
+void WriteRepeatabilityReport(const std::string& path, const RepeatabilityStudy& study,
+                              const std::vector<ResultRow>& rows, const ReportOptions& options) {
+  options.Check();
+  if (rows.empty()) ThrowBadInput("no repetitions to report on for '" + path + "'");
+  const ResultRow& first = rows.front();
+  PdfDocument pdf("FabricQA repeatability study " + study.specimen_code);
+  const std::string number =
+      options.report_number.empty() ? DefaultNumber(rows) + "-repeatability" : options.report_number;
+  Layout L(pdf, options, "Repeatability Study (gauge R&R, repeatability part)", number);
+  L.Heading("Study");
+  L.Fields({{"Report number", number},
+            {"Report date", UtcNowIso8601().substr(0, 10)},
+            {"Specimen ID", first.specimen.code},
+            {"Study", study.study},
+            {"Test method", first.specimen.test_method},
+            {"Repetitions", std::to_string(study.repetitions)},
+            {"Lot", first.specimen.lot},
+            {"Operator", first.specimen.operator_name}});
+  L.Text("The same specimen was captured and graded once per repetition and placed on the table again "
+         "between repetitions. sd: sample standard deviation (n - 1), the repeatability standard deviation of "
+         "the instrument on this specimen; R/d2: the range-based estimate of the same (AIAG MSA); r = 2.8 sd: "
+         "the repeatability limit (ISO 5725-2).");
+  L.Heading("Repetitions");
+  std::vector<std::vector<std::string>> reps;
+  int index = 1;
+  for (const ResultRow& row : rows) {
+    const GradeView s = GradeOf(row, kSmoothnessStandard);
+    std::string pilling = "-";
+    for (const GradeRecord& g : row.measurement.grades) {
+      if (g.standard != kSmoothnessStandard) pilling = GradeText(GradeOf(row, g.standard).effective);
+    }
+    reps.push_back({std::to_string(index++), row.capture.captured_utc.substr(0, 19),
+                    s.present ? GradeText(s.effective) : "-", s.score ? Fmt(*s.score, 2) : "-", pilling,
+                    Fmt(row.measurement.valid_fraction, 3)});
+  }
+  L.Table({"#", "Captured (UTC)", "SA grade", "SA score", "Pilling", "Valid fraction"}, reps,
+          {0.06, 0.3, 0.14, 0.14, 0.14, 0.22});
+  auto table = [&](const std::vector<SpreadStats>& stats) {
+    std::vector<std::vector<std::string>> out;
+    for (const SpreadStats& s : stats) {
+      out.push_back({s.name, std::to_string(s.n), Fmt(s.mean, 4), Fmt(s.sd, 4), Fmt(s.range, 4),
+                     Fmt(s.cv_percent, 1), Fmt(s.sd_from_range, 4), Fmt(s.repeatability_limit, 4)});
+    }
+    L.Table({"Quantity", "n", "Mean", "sd", "Range", "CV %", "R/d2", "r"}, out,
+            {0.32, 0.05, 0.1, 0.1, 0.1, 0.08, 0.1, 0.15}, 7.5);
+  };
+  L.Heading("Grades");
+  table(study.grades);
+  L.Heading("Features");
+  table(study.features);
   L.Signatures();
   pdf.Save(path);
 }

@@ -2,6 +2,7 @@
 
 #include "core/grade/grade_scale.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -63,6 +64,36 @@ double ReportedTestGrade(const std::string& standard, const std::vector<double>&
     return std::round(10.0 * sum / static_cast<double>(specimen_grades.size())) / 10.0;
   }
   return AverageTriplicate(GradeScale::kAstmPilling, specimen_grades).reported;
+}
+
+std::vector<TestGradeView> TestGradesOf(const std::vector<ResultRow>& rows) {
+  std::vector<std::string> standards;
+  for (const ResultRow& row : rows) {
+    for (const GradeRecord& g : row.measurement.grades) {
+      if (std::find(standards.begin(), standards.end(), g.standard) == standards.end()) standards.push_back(g.standard);
+    }
+  }
+  std::stable_partition(standards.begin(), standards.end(),
+                        [](const std::string& s) { return s == kSmoothnessStandard; });
+  std::vector<TestGradeView> out;
+  for (const std::string& standard : standards) {
+    TestGradeView view;
+    view.standard = standard;
+    std::vector<double> values;
+    for (const ResultRow& row : rows) {
+      const GradeView g = GradeOf(row, standard);
+      if (!g.present) continue;
+      view.specimens.emplace_back(row.specimen.code, g.effective);
+      values.push_back(g.effective);
+    }
+    double sum = 0;
+    for (double v : values) sum += v;
+    view.mean = values.empty() ? std::nan("") : sum / static_cast<double>(values.size());
+    view.reported = ReportedTestGrade(standard, values);
+    view.complete = values.size() >= kSpecimensPerTest;
+    out.push_back(std::move(view));
+  }
+  return out;
 }
 
 }  // namespace fabricqa

@@ -33,4 +33,16 @@ inline constexpr const char* kPillingStandard = "ASTM D3512";
 // (AverageTriplicate).
 double ReportedTestGrade(const std::string& standard, const std::vector<double>& specimen_grades);
 
+// A triplicate test's grade under one standard: each specimen's effective grade (in the order of
+// `rows`, specimens without that grade left out) and the reported test grade.
+struct TestGradeView {
+  std::string standard;
+  std::vector<std::pair<std::string, double>> specimens;  // specimen ID, effective grade
+  double mean = 0;
+  double reported = 0;  // ReportedTestGrade; NaN without specimens
+  bool complete = false;  // all kSpecimensPerTest specimens graded
+};
+// One view per standard graded in `rows` (smoothness first).
+std::vector<TestGradeView> TestGradesOf(const std::vector<ResultRow>& rows);
+
 }  // namespace fabricqa
