@@ -224,4 +224,18 @@ std::string ModelRegistry::Activate(const std::string& scale, const std::string&
   return previous;
 }
 
+InstalledModel ModelRegistry::Adopt(const std::string& scale, const std::string& path,
+                                    const std::function<void(const std::string&)>& validate) {
+  for (InstalledModel m : Installed(scale)) {
+    if (m.version > 0 && SamePath(m.path, path)) {
+      Activate(scale, m.path, validate);
+      m.active = true;
+      return m;
+    }
+  }
+  if (!Exists(path)) ThrowBadInput("cannot activate '" + path + "': no such file");
+  if (validate) validate(path);
+  return Install(scale, NextVersion(scale), ReadFileBytes(path), validate);
+}
+
 }  // namespace fabricqa

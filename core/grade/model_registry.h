@@ -68,6 +68,11 @@ class ModelRegistry {
   // exist; `validate` as for Install. Returns the previously active path.
   std::string Activate(const std::string& scale, const std::string& path,
                        const std::function<void(const std::string& path)>& validate = {});
+  // Activates a model file from anywhere: an installed one (shipped or user) directly, any other
+  // file as a copy installed under the next version, so the active model cannot vanish with a
+  // scratch file. Returns the now active model.
+  InstalledModel Adopt(const std::string& scale, const std::string& path,
+                       const std::function<void(const std::string& path)>& validate = {});
 
  private:
   std::string RegisteredPath(const std::string& scale) const;  // "" when none

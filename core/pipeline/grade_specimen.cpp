@@ -12,6 +12,7 @@
 #include "core/common/paths.h"
 #include "core/common/stopwatch.h"
 #include "core/common/version.h"
+#include "core/grade/model_registry.h"
 #include "core/pilling/measure_pilling.h"
 #include "core/pipeline/report_images.h"
 #include "core/wrinkle/wrinkle_measure.h"
@@ -32,7 +33,7 @@ void GradeOptions::Describe(OptionSet& set) {
   wrinkle.Describe(set);
   pilling.Describe(set);
   set.Add("smoothness_model", &smoothness_model, "AATCC TM124 model file (empty: the active model)");
-  set.Add("pilling_model", &pilling_model, "pilling grade model file (empty: the shipped default)");
+  set.Add("pilling_model", &pilling_model, "pilling grade model file (empty: the active model)");
   set.Add("pilling_standard", &pilling_standard, "standard the pilling grade is reported under",
           {"ASTM D3512", "ASTM D4970", "ISO 12945"});
 }
@@ -41,9 +42,11 @@ std::string DefaultPillingModelPath() { return (fs::path(ResourcesDir()) / "mode
 
 GradeModels GradeModels::Load(const GradeOptions& options) {
   GradeModels m;
-  m.smoothness_path = options.smoothness_model.empty() ? ActiveSmoothnessModelPath() : options.smoothness_model;
+  // The lab's activated models unless the options name a file.
+  const ModelRegistry registry;
+  m.smoothness_path = options.smoothness_model.empty() ? registry.ActivePath("tm124") : options.smoothness_model;
   m.smoothness = ReadSmoothnessModel(m.smoothness_path);
-  m.pilling_path = options.pilling_model.empty() ? DefaultPillingModelPath() : options.pilling_model;
+  m.pilling_path = options.pilling_model.empty() ? registry.ActivePath("astm") : options.pilling_model;
   m.pilling = std::make_shared<const GradeModel>(GradeModel::Load(m.pilling_path));
   m.pilling_id = fs::path(m.pilling_path).stem().string();
   return m;

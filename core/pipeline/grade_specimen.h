@@ -29,8 +29,8 @@ struct GradeOptions {
   ReconstructOptions reconstruct;
   WrinkleOptions wrinkle;
   PillingOptions pilling;
-  std::string smoothness_model;  // empty: the active model (ActiveSmoothnessModelPath)
-  std::string pilling_model;     // empty: resources/models/pilling_astm_v1.json
+  std::string smoothness_model;  // empty: the active model (ModelRegistry, scale "tm124")
+  std::string pilling_model;     // empty: the active model (ModelRegistry, scale "astm")
   std::string pilling_standard = "ASTM D3512";  // the name result.json gives the pilling grade
 
   void Check() const;

@@ -104,6 +104,22 @@ TEST_F(ModelRegistryTest, ALegacyActivatedSmoothnessFileIsUsedUntilTheRegistryNa
   EXPECT_TRUE(fs::equivalent(r.ActivePath("tm124"), m.path));
 }
 
+TEST_F(ModelRegistryTest, AdoptCopiesOutsideFilesAndReactivatesInstalledOnes) {
+  ModelRegistry r = Registry();
+  const std::string shipped = r.ActivePath("astm");
+  Write(root_ / "scratch.json", "{\"scratch\": true}");
+  const InstalledModel copy = r.Adopt("astm", (root_ / "scratch.json").string());
+  EXPECT_EQ(copy.version, 2);
+  EXPECT_TRUE(copy.active);
+  fs::remove(root_ / "scratch.json");
+  EXPECT_TRUE(fs::equivalent(r.ActivePath("astm"), copy.path));
+  const InstalledModel back = r.Adopt("astm", shipped);
+  EXPECT_EQ(back.version, 1);
+  EXPECT_TRUE(back.shipped);
+  EXPECT_TRUE(fs::equivalent(r.ActivePath("astm"), shipped));
+  EXPECT_EQ(r.Installed("astm").size(), 2u);  // no second copy of the shipped file
+}
+
 TEST_F(ModelRegistryTest, AMissingActiveFileFallsBackToShipped) {
   ModelRegistry r = Registry();
   const InstalledModel m = r.Install("astm", 2, "{}");
