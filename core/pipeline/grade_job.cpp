@@ -129,7 +129,6 @@ void GradeJob::Store() {
   auto store = ResultsStore::Open(input_.db_path);
   SpecimenRecord specimen = input_.specimen;
   if (specimen.code.empty()) ThrowUsage("storing a result needs a specimen ID");
-  const std::int64_t specimen_id = store->AddSpecimen(specimen);
   const StereoCalibration& c = input_.calibration;
   if (!c.meta.id.empty()) {
     CalibrationRecord record;
@@ -145,18 +144,7 @@ void GradeJob::Store() {
     record.right_serial = c.meta.right_serial;
     store->AddCalibration(record);
   }
-  CaptureRecord capture;
-  capture.specimen_id = specimen_id;
-  capture.captured_utc = input_.captured_utc;
-  capture.left_path = fs::absolute(input_.left_path).string();
-  capture.right_path = fs::absolute(input_.right_path).string();
-  capture.left_sha256 = Sha256OfFile(input_.left_path);
-  capture.right_sha256 = Sha256OfFile(input_.right_path);
-  capture.calibration_id = c.meta.id;
-  capture.sidecar_json = input_.sidecar_json;
-  capture.complete = input_.pair_complete;
   MeasurementRecord measurement;
-  measurement.capture_id = store->AddCapture(capture);
   measurement.software_version = std::string(kVersion) + " (" + kGitRevision + ")";
   measurement.valid_fraction = output_.reconstruction.valid_fraction;
   measurement.result_json = output_.measurement.result.Dump();
@@ -167,10 +155,84 @@ void GradeJob::Store() {
                                 m.pilling_grade.confidence > 0 ? std::optional<double>(m.pilling_grade.confidence)
                                                                : std::nullopt,
                                 models_->pilling_id});
-  output_.measurement_id = store->AddMeasurement(measurement);
+  if (input_.regrade_capture_id > 0) {
+    measurement.capture_id = input_.regrade_capture_id;
+    output_.measurement_id = store->AddRegrade(measurement);
+  } else {
+    std::int64_t specimen_id = 0;
+    if (!input_.study.empty()) {
+      if (const auto existing = store->FindSpecimen(specimen.code)) specimen_id = existing->id;
+    }
+    if (specimen_id == 0) specimen_id = store->AddSpecimen(specimen);
+    if (!input_.test_code.empty()) {
+      const auto test = store->TestOfSpecimen(specimen_id);
+      if (!test || test->code != input_.test_code) store->AddSpecimenToTest(input_.test_code, specimen_id);
+    }
+    CaptureRecord capture;
+    capture.specimen_id = specimen_id;
+    capture.captured_utc = input_.captured_utc;
+    capture.left_path = fs::absolute(input_.left_path).string();
+    capture.right_path = fs::absolute(input_.right_path).string();
+    capture.left_sha256 = Sha256OfFile(input_.left_path);
+    capture.right_sha256 = Sha256OfFile(input_.right_path);
+    capture.calibration_id = c.meta.id;
+    capture.sidecar_json = input_.sidecar_json;
+    capture.complete = input_.pair_complete;
+    capture.study = input_.study;
+    measurement.capture_id = store->AddCapture(capture);
+    output_.measurement_id = store->AddMeasurement(measurement);
+  }
   output_.summary["db"] = input_.db_path;
   output_.summary["measurement_id"] = static_cast<long long>(output_.measurement_id);
   output_.summary["timings_ms"]["store"] = watch.ElapsedMs();
+}
+
+GradeJobInput RegradeJobInput(const std::string& db_path, std::int64_t capture_id, const std::string& out_dir) {
+  auto store = ResultsStore::Open(db_path, SqliteDb::Mode::kReadOnly);
+  const auto capture = store->GetCapture(capture_id);
+  if (!capture) ThrowBadInput("capture " + std::to_string(capture_id) + " is not in '" + db_path + "'");
+  const auto specimen = store->GetSpecimen(capture->specimen_id);
+  if (!specimen) ThrowBadInput("the specimen of capture " + std::to_string(capture_id) + " is missing in '" + db_path + "'");
+  for (const auto& [path, sha] : {std::pair{capture->left_path, capture->left_sha256},
+                                  std::pair{capture->right_path, capture->right_sha256}}) {
+    if (!fs::exists(path)) {
+      ThrowBadInput("the image '" + path + "' of specimen '" + specimen->code +
+                    "' is gone; it cannot be re-graded (restore the session folder)");
+    }
+    if (Sha256OfFile(path) != sha) {
+      ThrowBadInput("the image '" + path + "' of specimen '" + specimen->code +
+                    "' changed since it was captured (SHA-256 differs); it is not re-graded");
+    }
+  }
+  GradeJobInput input;
+  input.left_path = capture->left_path;
+  input.right_path = capture->right_path;
+  input.out_dir = out_dir;
+  input.db_path = db_path;
+  input.specimen = *specimen;
+  input.captured_utc = capture->captured_utc;
+  input.sidecar_json = capture->sidecar_json;
+  input.pair_complete = capture->complete;
+  input.regrade_capture_id = capture_id;
+  input.study = capture->study;
+  std::optional<CalibrationRecord> calibration;
+  if (!capture->calibration_id.empty()) calibration = store->GetCalibration(capture->calibration_id);
+  const fs::path beside = fs::path(capture->left_path).parent_path() / "calib.yaml";
+  if (calibration && !calibration->file_path.empty() && fs::exists(calibration->file_path)) {
+    input.calibration_path = calibration->file_path;
+  } else if (calibration && !calibration->yaml.empty()) {
+    fs::create_directories(out_dir);
+    input.calibration_path = (fs::path(out_dir) / "calib.yaml").string();
+    WriteFileAtomically(input.calibration_path, calibration->yaml);
+  } else if (fs::exists(beside)) {
+    input.calibration_path = beside.string();
+  } else {
+    ThrowBadInput("the calibration of specimen '" + specimen->code + "' (" +
+                  (capture->calibration_id.empty() ? std::string("none recorded") : capture->calibration_id) +
+                  ") is not stored and no calib.yaml is next to its images; it cannot be re-graded");
+  }
+  input.calibration = ReadCalibration(input.calibration_path);
+  return input;
 }
 
 void GradeJob::Report() {

@@ -27,7 +27,21 @@ struct GradeJobInput {
   bool pair_complete = true;
   std::string pdf_path, csv_path;     // the single-specimen report (needs db_path)
   ReportOptions report;
+  // Re-grading a stored capture: the new measurement is attached to it (ResultsStore::AddRegrade)
+  // and the specimen and capture are not stored again.
+  std::int64_t regrade_capture_id = 0;
+  // A repetition of a repeatability study: the specimen may be stored already (it is the same
+  // piece of fabric every time); the capture is marked with the study.
+  std::string study;
+  // The triplicate test the specimen is captured into (it must exist); empty = none.
+  std::string test_code;
 };
+
+// The input that re-grades stored capture `capture_id` of `db_path`: its pair (checked against the
+// stored SHA-256, so a changed file is refused rather than graded as the old capture), its
+// calibration (the file recorded, else the stored calib.yaml written into out_dir) and its
+// specimen. Error(kBadInput) naming what is missing.
+GradeJobInput RegradeJobInput(const std::string& db_path, std::int64_t capture_id, const std::string& out_dir);
 
 struct GradeJobOutput {
   Reconstruction reconstruction;
