@@ -12,15 +12,15 @@
 #include "core/common/pfm.h"
 #include "core/grade/feature_table.h"
 #include "core/grade/grade_model.h"
+#include "core/grade/model_registry.h"
 #include "core/pilling/measure_pilling.h"
 #include "core/surface/height_map.h"
 
 namespace fabricqa::cli {
 namespace {
 
-std::string DefaultModelPath() {
-  return (std::filesystem::path(ResourcesDir()) / "models" / "pilling_astm_v1.json").string();
-}
+// The lab's activated ASTM model (falls back to the shipped one).
+std::string DefaultModelPath() { return ModelRegistry().ActivePath("astm"); }
 
 int RunPilling(CliArgs& args) {
   const std::string height_path = args.Required("height");

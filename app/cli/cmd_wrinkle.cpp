@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/log.h"
+#include "core/grade/model_registry.h"
 #include "core/surface/height_map.h"
 #include "core/wrinkle/smoothness_model.h"
 #include "core/wrinkle/wrinkle_measure.h"
@@ -26,6 +27,17 @@ std::vector<std::string> SplitList(const std::string& text) {
   return out;
 }
 
+std::string ActiveModelPath() { return ModelRegistry().ActivePath("tm124"); }
+
+// Through the registry: the model becomes a new versioned file in the user's models folder (or an
+// installed one is re-activated); the previously active file stays. Returns the previous path.
+std::string ActivateModelFile(const std::string& path) {
+  ModelRegistry registry;
+  const std::string previous = registry.ActivePath("tm124");
+  registry.Adopt("tm124", path, [](const std::string& p) { ReadSmoothnessModel(p); });
+  return previous;
+}
+
 int RunWrinkle(CliArgs& args) {
   const std::string height_path = args.Required("height");
   const std::string json_path = args.Required("height-json");
@@ -39,7 +51,7 @@ int RunWrinkle(CliArgs& args) {
   options.Check();
 
   // The model first: a bad model file should fail before a long measurement.
-  const std::string used_model_path = model_path.empty() ? ActiveSmoothnessModelPath() : model_path;
+  const std::string used_model_path = model_path.empty() ? ActiveModelPath() : model_path;
   const SmoothnessModel model = ReadSmoothnessModel(used_model_path);
   const HeightMap map = ReadHeightMap(height_path, json_path);
   const WrinkleResult result = MeasureWrinkles(map, options, [](double f, const std::string& stage) {
@@ -87,13 +99,14 @@ int RunWrinkleModel(CliArgs& args) {
   const bool activate = args.Flag("activate");
   if (fit == show) ThrowUsage("'wrinkle-model' needs exactly one of --fit or --show (see --help)");
   if (show) {
-    const std::string path = args.Optional("model", ActiveSmoothnessModelPath());
+    const std::string path = args.Optional("model", ActiveModelPath());
     args.RejectUnknown();
     const SmoothnessModel model = ReadSmoothnessModel(path);
     Json summary = SmoothnessFitJson(model);
     summary["file"] = path;
-    if (activate) summary["kept_previous"] = ActivateSmoothnessModel(model);
-    summary["active"] = activate || std::filesystem::path(path) == std::filesystem::path(ActiveSmoothnessModelPath());
+    if (activate) summary["kept_previous"] = ActivateModelFile(path);
+    summary["active_file"] = ActiveModelPath();
+    summary["active"] = activate || std::filesystem::path(path) == std::filesystem::path(ActiveModelPath());
     PrintSummary(summary);
     return 0;
   }
@@ -119,7 +132,10 @@ int RunWrinkleModel(CliArgs& args) {
     summary["warning"] = std::to_string(not_three) +
                          " specimen(s) do not have the three observer ratings TM124 asks for";
   }
-  if (activate) summary["kept_previous"] = ActivateSmoothnessModel(model);
+  if (activate) {
+    summary["kept_previous"] = ActivateModelFile(out);
+    summary["active_file"] = ActiveModelPath();
+  }
   summary["active"] = activate;
   PrintSummary(summary);
   return 0;
@@ -156,8 +172,9 @@ FABRICQA_CLI_COMMAND(
     "three; their mean is the specimen's rating; '#' lines are comments). Prints R^2 (combined and per\n"
     "feature) and the leave-one-out error in grade units, writes the model file. The model is NOT\n"
     "used until activated: check the printed error, then run again with --activate (or --show\n"
-    "--model model.json --activate). Activation copies it to the user's config folder\n"
-    "(models/smoothness_tm124.json); the previously active file is kept there with a timestamp.\n"
+    "--model model.json --activate). Activation installs it as a new versioned file in the user's\n"
+    "data folder (models/smoothness_tm124_v<N>.json, registry.json names the active one); earlier\n"
+    "models stay and can be activated again (--show --model FILE --activate).\n"
     "--show: the fit statistics of a model file (default: the active one).\n"
     "The shipped default is reproduced by\n"
     "    fabricqa-cli wrinkle-model --fit --specimens resources/models/thesis_table_5_1.csv \\\n"
