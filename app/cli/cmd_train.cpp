@@ -64,7 +64,7 @@ TrainingFlags ReadTrainingFlags(CliArgs& args, const std::string& projection_def
   f.cv.repeats = ParseCount("repeats", args.Optional("repeats", "10"));
   f.features_text = args.Optional("use-features", "");
   std::string defaults;
-  for (const auto& n : DefaultPillingModelFeatures()) defaults += (defaults.empty() ? "" : ",") + n;
+  for (const auto& n : DefaultModelFeatures(f.train.scale)) defaults += (defaults.empty() ? "" : ",") + n;
   if (f.features_text.empty()) f.features_text = defaults;
   f.table = ReadFeatureTable(csv).Select(SplitNames(f.features_text));
   f.cv.Check();
@@ -145,8 +145,9 @@ const char* kSharedFlags =
     "  --scale astm|fuzz      ASTM D3512 / D4970 / ISO 12945 pilling 5..1 in half grades (default), or\n"
     "                         Cotton Incorporated fuzzing F1..F6\n"
     "  --whole-grades         ASTM scale with whole grades 5, 4, 3, 2, 1 only\n"
-    "  --use-features a,b,..  feature columns to use (default Rq_mm,Sk,tp,pills_per_cm2,Sa_percent,\n"
-    "                         pill_mean_height_mm)\n"
+    "  --use-features a,b,..  feature columns to use (default astm: Rq_mm,Sk,tp,pills_per_cm2,Sa_percent,\n"
+    "                         pill_mean_height_mm; fuzz: fuzz_coverage_percent,fuzz_per_cm2,\n"
+    "                         fuzz_mean_height_mm,fuzz_p90_height_mm,pills_per_cm2,pill_mean_height_mm)\n"
     "  --seed N               seeds the fold splits and libsvm (default 1): same inputs, same model\n"
     "  --folds K --repeats R  repeated stratified K-fold cross-validation (default 3 and 10, the thesis')\n";
 
@@ -166,7 +167,11 @@ FABRICQA_CLI_COMMAND(
                 "The shipped resources/models/pilling_astm_v1.json is reproduced by\n"
                 "    fabricqa-bench-pilling --features-out resources/models/pilling_astm_v1_features.csv\n"
                 "    fabricqa-cli train-pilling --features resources/models/pilling_astm_v1_features.csv \\\n"
-                "      --out resources/models/pilling_astm_v1.json --scale astm\n\n"
+                "      --out resources/models/pilling_astm_v1.json --scale astm\n"
+                "and resources/models/fuzzing_cotton_v1.json (Cotton Incorporated F1..F6) by\n"
+                "    fabricqa-bench-pilling --scale fuzz --features-out resources/models/fuzzing_cotton_v1_features.csv\n"
+                "    fabricqa-cli train-pilling --features resources/models/fuzzing_cotton_v1_features.csv \\\n"
+                "      --out resources/models/fuzzing_cotton_v1.json --scale fuzz\n\n"
                 "options:\n") +
         kSharedFlags + "  --out model.json       the model file (written atomically)\n",
     RunTrain);

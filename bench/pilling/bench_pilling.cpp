@@ -5,6 +5,8 @@
 //   3. a pill-free specimen with 5 mm drape: clusters and the leveling residual;
 //   4. wall time of the analysis of a 2000 x 1400 height map on 2 threads.
 // --features-out CSV writes the feature table the default model is trained from.
+// --scale fuzz runs the Cotton Incorporated fuzzing series instead (F1..F6 x 3 textures): fuzz
+// features, repeated CV of the fuzzing model, fuzz coverage vs truth.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +33,7 @@ struct Args {
   int per_texture = 3;          // specimens per grade and texture
   double spacing_mm = 0.1;
   std::string features_out;
+  std::string scale = "astm";
   bool quick = false;
 };
 
@@ -46,10 +49,13 @@ Args ParseArgs(int argc, char** argv) {
     else if (s == "--spacing-mm") a.spacing_mm = std::atof(next().c_str());
     else if (s == "--features-out") a.features_out = next();
     else if (s == "--quick") a.quick = true;
+    else if (s == "--scale") a.scale = next();
     else if (s == "--help") {
       std::cout << "fabricqa-bench-pilling [--per-texture N (3)] [--spacing-mm S (0.1)] [--features-out CSV] [--quick]\n"
+                   "       [--scale astm|fuzz]\n"
                    "Simulated specimens of every ASTM grade (5..1, half grades) over plain_weave, twill and knit;\n"
-                   "prints the acceptance tables of issue 7 as markdown.\n";
+                   "prints the acceptance tables of issue 7 as markdown. --scale fuzz: the fuzzing series\n"
+                   "(Cotton Incorporated F1..F6, core/sim fuzz_level) and its model's cross-validation.\n";
       std::exit(0);
     } else {
       ThrowUsage("unknown option " + s + " (see --help)");
@@ -136,9 +142,102 @@ void PrintCv(const CrossValidationReport& r) {
   std::printf("\n");
 }
 
+// The pilling grade a fuzzing level's specimens carry: F1 is "fuzz with severe pilling", F2 fuzz
+// with some pills, F3..F6 fuzz only (the simulator's reading of the scale, docs/pilling.md §8).
+double PillingGradeOfFuzzLevel(int level) { return level == 1 ? 2.0 : level == 2 ? 3.5 : 5.0; }
+
+// Truth fuzz coverage: share of the analysed region where the truth fuzz term stands higher than
+// the texture's relief amplitude (what can poke through a reference plane at the yarn crests).
+double TruthFuzzCoverage(const sim::Specimen& specimen, const HeightMap& map) {
+  const int margin = static_cast<int>(std::lround(PillingOptions{}.edge_margin_mm / map.spacing_mm));
+  long long n = 0, covered = 0;
+  for (int row = margin; row < map.rows() - margin; row += 2) {
+    for (int col = margin; col < map.cols() - margin; col += 2) {
+      const cv::Point2d p = map.PlanePoint(col, row);
+      ++n;
+      covered += specimen.FuzzHeight(p.x, p.y) > specimen.relief_amplitude_mm() ? 1 : 0;
+    }
+  }
+  return n > 0 ? 100.0 * covered / n : 0.0;
+}
+
+int RunFuzzing(const Args& args) {
+  const std::vector<std::string> textures = {"plain_weave", "twill", "knit"};
+  const auto& levels = GetScale(GradeScale::kCottonFuzzing).grades;
+  FeatureTable table;
+  table.feature_names = PillingFeatureNames();
+  table.source = "simulated fuzzing specimens (fabricqa-bench-pilling --scale fuzz)";
+  std::vector<double> times_ms;
+  struct LevelStats { double truth = 0, measured = 0, fuzz_per_cm2 = 0, height = 0; int n = 0; };
+  std::vector<LevelStats> per_level(levels.size());
+  Stopwatch total;
+  for (std::size_t t = 0; t < textures.size(); ++t) {
+    for (std::size_t g = 0; g < levels.size(); ++g) {
+      for (int k = 0; k < args.per_texture; ++k) {
+        sim::SpecimenSpec spec;
+        spec.texture = textures[t];
+        spec.fuzz_level = static_cast<int>(std::lround(levels[g]));
+        spec.pilling_grade = PillingGradeOfFuzzLevel(spec.fuzz_level);
+        spec.seed = 17000 + 1000 * t + 20 * g + static_cast<std::uint64_t>(k);
+        spec.drape_mm = 1.0 + 4.0 * ((spec.seed * 2654435761u) % 1000) / 1000.0;
+        spec.tilt_deg = 2.0 * ((spec.seed * 40503u) % 1000) / 1000.0;
+        if (args.quick) spec.size_mm = {120, 90};
+        const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+        const HeightMap map = sim::SampleHeightMap(specimen, args.spacing_mm);
+        Stopwatch sw;
+        const PillingResult r = MeasurePilling(map, PillingOptions{});
+        times_ms.push_back(sw.ElapsedMs());
+        const std::string label = FormatGrade(GradeScale::kCottonFuzzing, levels[g]);
+        const std::string id = textures[t] + "_" + label + "_" + std::to_string(k);
+        table.specimen_ids.push_back(id);
+        table.grade_labels.push_back(label);
+        table.textures.push_back(textures[t]);
+        table.values.push_back(PillingFeatureVector(r.features, table.feature_names));
+        LevelStats& ls = per_level[g];
+        ls.truth += TruthFuzzCoverage(specimen, map);
+        ls.measured += r.features.fuzz_coverage_percent;
+        ls.fuzz_per_cm2 += r.features.fuzz_per_cm2;
+        ls.height += r.features.fuzz_mean_height_mm;
+        ++ls.n;
+        std::fprintf(stderr, "%-20s tufts %5zu pills %3d fuzz %5d cover %.2f %% (truth %.2f) h %.3f p90 %.3f  %.0f ms\n",
+                     id.c_str(), specimen.fuzz().size(), r.features.pill_count, r.features.fuzz_count,
+                     r.features.fuzz_coverage_percent, TruthFuzzCoverage(specimen, map), r.features.fuzz_mean_height_mm,
+                     r.features.fuzz_p90_height_mm, times_ms.back());
+      }
+    }
+  }
+  if (!args.features_out.empty()) WriteFeatureTable(args.features_out, table);
+
+  std::printf("## Fuzzing (Cotton Incorporated F1..F6)\n\n");
+  std::printf("%d specimens: 6 levels x 3 textures x %d, core/sim fuzz_level at %.2f mm, drape 1-5 mm, tilt 0-2 deg; "
+              "%.0f s in total.\n\n",
+              static_cast<int>(table.size()), args.per_texture, args.spacing_mm, total.ElapsedMs() / 1000);
+  std::printf("| level | truth fuzz coverage %% | measured fuzz coverage %% | fuzz clusters per cm2 | fuzz mean height mm |\n"
+              "|---|---:|---:|---:|---:|\n");
+  for (std::size_t g = 0; g < levels.size(); ++g) {
+    const LevelStats& ls = per_level[g];
+    const double n = std::max(1, ls.n);
+    std::printf("| %s | %.2f | %.2f | %.3f | %.3f |\n", FormatGrade(GradeScale::kCottonFuzzing, levels[g]).c_str(),
+                ls.truth / n, ls.measured / n, ls.fuzz_per_cm2 / n, ls.height / n);
+  }
+  std::printf("\n### Fuzzing classifier: 3-fold CV repeated 10 times\n\n");
+  const FeatureTable model_table = table.Select(DefaultFuzzingModelFeatures());
+  for (ProjectionMethod m : {ProjectionMethod::kLda, ProjectionMethod::kPca, ProjectionMethod::kKernelPca}) {
+    GradeTrainOptions train;
+    train.scale = GradeScale::kCottonFuzzing;
+    train.projection.method = m;
+    std::printf("%s:\n", ProjectionMethodName(m));
+    PrintCv(EvaluateRepeatedCrossValidation(model_table, train, CrossValidationOptions{}));
+  }
+  std::printf("Measurement time per specimen: median %.0f ms.\n", Percentile(times_ms, 50));
+  return 0;
+}
+
 int Run(int argc, char** argv) {
   const Args args = ParseArgs(argc, argv);
   cv::setNumThreads(2);
+  if (args.scale == "fuzz") return RunFuzzing(args);
+  if (args.scale != "astm") ThrowUsage("--scale must be astm or fuzz, got '" + args.scale + "'");
   const std::vector<std::string> textures = {"plain_weave", "twill", "knit"};
   const auto& grades = GetScale(GradeScale::kAstmPilling).grades;
   FeatureTable table;

@@ -34,6 +34,16 @@ const std::vector<std::string>& DefaultPillingModelFeatures() {
   return names;
 }
 
+const std::vector<std::string>& DefaultFuzzingModelFeatures() {
+  static const std::vector<std::string> names = {"fuzz_coverage_percent", "fuzz_per_cm2", "fuzz_mean_height_mm",
+                                                  "fuzz_p90_height_mm", "pills_per_cm2", "pill_mean_height_mm"};
+  return names;
+}
+
+const std::vector<std::string>& DefaultModelFeatures(GradeScale scale) {
+  return scale == GradeScale::kCottonFuzzing ? DefaultFuzzingModelFeatures() : DefaultPillingModelFeatures();
+}
+
 void GradeTrainOptions::Check() const {
   projection.Check();
   grid.Check();

@@ -25,6 +25,12 @@ inline constexpr int kGradeModelFormatVersion = 1;
 // sizes, and the count and mean height taken over pills only: low fuzz clusters poking through the
 // reference plane vary a lot between specimens of one grade (benchmarked: docs/benchmarks.md).
 const std::vector<std::string>& DefaultPillingModelFeatures();
+// The features the default fuzzing (Cotton Incorporated F1..F6) model uses: how much of the
+// surface the fuzz covers, how dense and how high it stands, and the pills that the worst two
+// levels add (docs/pilling.md §8).
+const std::vector<std::string>& DefaultFuzzingModelFeatures();
+// The default features of a scale's model.
+const std::vector<std::string>& DefaultModelFeatures(GradeScale scale);
 
 struct GradeTrainOptions {
   GradeScale scale = GradeScale::kAstmPilling;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
@@ -298,7 +300,8 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   f.tp = MaterialRatio(result.leveled_mm, stats.mean_mm, options.bearing_height_mm);
   f.Smr = MaterialRatio(result.leveled_mm, stats.mean_mm, options.smr_height_mm);
   f.Np = static_cast<int>(result.clusters.size());
-  double height_sum = 0, pill_height_sum = 0, pill_area_sum = 0;
+  double height_sum = 0, pill_height_sum = 0, pill_area_sum = 0, fuzz_area_sum = 0;
+  std::vector<double> fuzz_heights;
   for (const auto& c : result.clusters) {
     f.Sa_mm2 += c.area_mm2;
     height_sum += c.height_above_reference_mm;
@@ -308,8 +311,18 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
       pill_area_sum += c.area_mm2;
     } else {
       ++f.fuzz_count;
+      fuzz_area_sum += c.area_mm2;
+      fuzz_heights.push_back(c.height_mm);
     }
   }
+  if (!fuzz_heights.empty()) {
+    f.fuzz_mean_height_mm = std::accumulate(fuzz_heights.begin(), fuzz_heights.end(), 0.0) / fuzz_heights.size();
+    const auto p90 = fuzz_heights.begin() + static_cast<std::ptrdiff_t>(0.9 * (fuzz_heights.size() - 1));
+    std::nth_element(fuzz_heights.begin(), p90, fuzz_heights.end());
+    f.fuzz_p90_height_mm = *p90;
+    f.fuzz_mean_area_mm2 = fuzz_area_sum / fuzz_heights.size();
+  }
+  f.fuzz_coverage_percent = 100.0 * fuzz_area_sum / (result.analysed_area_cm2 * 100.0);
   f.Ha_mm = f.Np > 0 ? height_sum / f.Np : 0.0;
   f.Np_per_cm2 = f.Np / result.analysed_area_cm2;
   f.Sa_percent = 100.0 * f.Sa_mm2 / (result.analysed_area_cm2 * 100.0);

@@ -34,6 +34,10 @@ const std::vector<FeatureField>& FeatureFields() {
       {"fuzz_per_cm2", [](const PillingFeatures& f) { return f.fuzz_per_cm2; }},
       {"pill_mean_height_mm", [](const PillingFeatures& f) { return f.pill_mean_height_mm; }},
       {"pill_mean_area_mm2", [](const PillingFeatures& f) { return f.pill_mean_area_mm2; }},
+      {"fuzz_coverage_percent", [](const PillingFeatures& f) { return f.fuzz_coverage_percent; }},
+      {"fuzz_mean_height_mm", [](const PillingFeatures& f) { return f.fuzz_mean_height_mm; }},
+      {"fuzz_p90_height_mm", [](const PillingFeatures& f) { return f.fuzz_p90_height_mm; }},
+      {"fuzz_mean_area_mm2", [](const PillingFeatures& f) { return f.fuzz_mean_area_mm2; }},
   };
   return fields;
 }
@@ -86,6 +90,10 @@ Json PillingFeaturesJson(const PillingResult& result) {
   j["fuzz_per_cm2"] = f.fuzz_per_cm2;
   j["pill_mean_height_mm"] = f.pill_mean_height_mm;
   j["pill_mean_area_mm2"] = f.pill_mean_area_mm2;
+  j["fuzz_coverage_percent"] = f.fuzz_coverage_percent;
+  j["fuzz_mean_height_mm"] = f.fuzz_mean_height_mm;
+  j["fuzz_p90_height_mm"] = f.fuzz_p90_height_mm;
+  j["fuzz_mean_area_mm2"] = f.fuzz_mean_area_mm2;
   Json& iso = j["iso25178"];
   iso = Json::MakeObject();
   iso["Sq_mm"] = f.Sq_mm;
@@ -109,6 +117,18 @@ Json PillingFeaturesJson(const PillingResult& result) {
   lev["fit_rms_mm"] = result.leveling.fit_rms_mm;
   lev["downweighted_fraction"] = result.leveling.downweighted_fraction;
   if (!result.warnings.empty()) j["warnings"] = result.warnings;
+  return j;
+}
+
+Json FuzzingFeaturesJson(const PillingResult& result) {
+  const PillingFeatures& f = result.features;
+  Json j = Json::MakeObject();
+  j["coverage_percent"] = f.fuzz_coverage_percent;
+  j["clusters"] = f.fuzz_count;
+  j["clusters_per_cm2"] = f.fuzz_per_cm2;
+  j["mean_height_mm"] = f.fuzz_mean_height_mm;
+  j["p90_height_mm"] = f.fuzz_p90_height_mm;
+  j["mean_area_mm2"] = f.fuzz_mean_area_mm2;
   return j;
 }
 

@@ -42,6 +42,10 @@ struct PillingFeatures {
   int pill_count = 0, fuzz_count = 0;
   double pills_per_cm2 = 0, fuzz_per_cm2 = 0;
   double pill_mean_height_mm = 0, pill_mean_area_mm2 = 0;
+  // Fuzz (the clusters too low or too small to be pills), for the Cotton Incorporated fuzzing
+  // scale: the share of the analysed area they cover, and their heights above the fabric level.
+  double fuzz_coverage_percent = 0;
+  double fuzz_mean_height_mm = 0, fuzz_p90_height_mm = 0, fuzz_mean_area_mm2 = 0;
 };
 
 // Feature names usable in grade models and feature tables, and their values.
@@ -78,6 +82,9 @@ struct PillingResult {
 // The "pilling" object of result.json (CONTRACTS.md: Rq_mm, Sk, tp, Np, Sa_mm2, Ha_mm; the
 // caller adds "grade") with the extra features and the reference plane.
 Json PillingFeaturesJson(const PillingResult& result);
+// The "fuzzing" object of result.json: coverage_percent, clusters_per_cm2, mean_height_mm,
+// p90_height_mm, mean_area_mm2 (fuzz clusters only); the caller adds "grade".
+Json FuzzingFeaturesJson(const PillingResult& result);
 // Clusters as JSON objects (pills only unless include_fuzz): map_px, center_mm, left_camera_mm,
 // area_mm2, height_mm, height_above_reference_mm, kind. The pipeline adds left_px.
 Json ClustersJson(const PillingResult& result, bool include_fuzz);

@@ -9,6 +9,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/log.h"
 #include "core/common/paths.h"
 #include "core/common/stopwatch.h"
 #include "core/common/version.h"
@@ -36,6 +37,8 @@ void GradeOptions::Describe(OptionSet& set) {
   set.Add("pilling_model", &pilling_model, "pilling grade model file (empty: the active model)");
   set.Add("pilling_standard", &pilling_standard, "standard the pilling grade is reported under",
           {"ASTM D3512", "ASTM D4970", "ISO 12945"});
+  set.Add("fuzzing_model", &fuzzing_model,
+          "Cotton Inc. fuzzing model file (empty: the active one if installed; none: no fuzzing grade)");
 }
 
 std::string DefaultPillingModelPath() { return (fs::path(ResourcesDir()) / "models" / "pilling_astm_v1.json").string(); }
@@ -49,6 +52,26 @@ GradeModels GradeModels::Load(const GradeOptions& options) {
   m.pilling_path = options.pilling_model.empty() ? registry.ActivePath("astm") : options.pilling_model;
   m.pilling = std::make_shared<const GradeModel>(GradeModel::Load(m.pilling_path));
   m.pilling_id = fs::path(m.pilling_path).stem().string();
+  if (options.fuzzing_model != "none") {
+    if (!options.fuzzing_model.empty()) {
+      m.fuzzing_path = options.fuzzing_model;
+    } else {
+      // Optional: an installation without a fuzzing model grades pilling only.
+      try {
+        m.fuzzing_path = registry.ActivePath("fuzz");
+      } catch (const Error& e) {
+        FQA_LOG_INFO << "no fuzzing grade: " << e.what();
+      }
+    }
+    if (!m.fuzzing_path.empty()) {
+      m.fuzzing = std::make_shared<const GradeModel>(GradeModel::Load(m.fuzzing_path));
+      if (m.fuzzing->scale() != GradeScale::kCottonFuzzing) {
+        ThrowBadInput("fuzzing model '" + m.fuzzing_path + "' is a model of the " + GetScale(m.fuzzing->scale()).key +
+                      " scale, not the Cotton Incorporated fuzzing scale (train one with train-pilling --scale fuzz)");
+      }
+      m.fuzzing_id = fs::path(m.fuzzing_path).stem().string();
+    }
+  }
   return m;
 }
 
@@ -131,6 +154,18 @@ void GradeAndAssemble(const HeightMap& height, const StereoCalibration& calibrat
   pilling["grade"]["scale"] = GetScale(models.pilling->scale()).key;
   pilling["grade"]["model"] = models.pilling_id;
   r["pilling"] = pilling;
+  if (models.fuzzing) {
+    // Not in CONTRACTS.md's minimum; an extra top-level object (docs/pilling.md §8).
+    m.fuzzing_grade = models.fuzzing->Predict(PillingFeatureVector(m.pilling.features, models.fuzzing->feature_names()));
+    r["fuzzing"] = FuzzingFeaturesJson(m.pilling);
+    Json& grade = r["fuzzing"]["grade"];
+    grade["standard"] = GetScale(GradeScale::kCottonFuzzing).standard;
+    grade["value"] = m.fuzzing_grade.grade;
+    grade["label"] = m.fuzzing_grade.label;
+    grade["confidence"] = m.fuzzing_grade.confidence;
+    grade["scale"] = GetScale(GradeScale::kCottonFuzzing).key;
+    grade["model"] = models.fuzzing_id;
+  }
 
   // Pills at the ORIGINAL left pixel grid: their 3D centres projected through the left camera.
   const StereoCalibration calibration = calibration_in.ForImageSize(left_size);
@@ -171,6 +206,7 @@ void GradeAndAssemble(const HeightMap& height, const StereoCalibration& calibrat
   r["software"] = std::string("FabricQA ") + kVersion + " (" + kGitRevision + ")";
   r["models"]["smoothness"] = models.smoothness_path;
   r["models"]["pilling"] = models.pilling_path;
+  if (models.fuzzing) r["models"]["fuzzing"] = models.fuzzing_path;
   Json& timings = r["timings_ms"];
   timings = Json::MakeObject();
   for (const auto& [k, v] : m.wrinkles.timings_ms) timings["wrinkles." + k] = v;

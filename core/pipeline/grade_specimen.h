@@ -32,6 +32,9 @@ struct GradeOptions {
   std::string smoothness_model;  // empty: the active model (ModelRegistry, scale "tm124")
   std::string pilling_model;     // empty: the active model (ModelRegistry, scale "astm")
   std::string pilling_standard = "ASTM D3512";  // the name result.json gives the pilling grade
+  // Cotton Incorporated fuzzing F1..F6. Empty: the active model (ModelRegistry, scale "fuzz"), and
+  // no fuzzing grade when none is installed; "none": no fuzzing grade.
+  std::string fuzzing_model;
 
   void Check() const;
   void Describe(OptionSet& set);
@@ -46,6 +49,9 @@ struct GradeModels {
   std::shared_ptr<const GradeModel> pilling;
   std::string pilling_path;
   std::string pilling_id;  // file stem, e.g. "pilling_astm_v1"
+  std::shared_ptr<const GradeModel> fuzzing;  // null: no fuzzing grade (none installed or "none")
+  std::string fuzzing_path;
+  std::string fuzzing_id;
 
   // Throws Error(kBadInput) naming the file for a missing, corrupt or other-version model.
   static GradeModels Load(const GradeOptions& options);
@@ -56,6 +62,7 @@ struct SpecimenMeasurement {
   SmoothnessGrade smoothness;
   PillingResult pilling;
   GradePrediction pilling_grade;
+  GradePrediction fuzzing_grade;  // class_index -1 when there is no fuzzing model
   Json result;    // result.json
   Json overlays;  // overlays.json: wrinkle polylines, pill outlines, reference plane, leveling grid
   std::vector<std::pair<std::string, double>> timings_ms;

@@ -57,6 +57,8 @@ void SpecimenSpec::Check() const {
   CheckOption(pilling_grade >= 1 && pilling_grade <= 5, "pilling_grade", "in [1, 5] (5 none, 1 very severe)");
   CheckOption(std::abs(pilling_grade * 2 - std::round(pilling_grade * 2)) < 1e-9, "pilling_grade",
               "a whole or half grade (1, 1.5, ..., 5)");
+  CheckOption(fuzz_level >= 0 && fuzz_level <= 6, "fuzz_level",
+              "0 (fuzz follows the pilling grade) or a fuzzing level 1 (severe) .. 6 (control)");
   CheckOption(std::abs(tilt_deg) <= 30, "tilt_deg", "in [-30, 30] degrees");
   CheckOption(drape_mm >= 0 && drape_mm <= 30, "drape_mm", "in [0, 30] mm");
   CheckOption(size_mm.width >= 20 && size_mm.width <= 400, "width_mm", "in [20, 400] mm");
@@ -67,6 +69,8 @@ void SpecimenSpec::Describe(OptionSet& set) {
   set.Add("texture", &texture, "fabric texture", TextureNames());
   set.Add("wrinkle_severity", &wrinkle_severity, "wrinkling, 0 smooth (SA-5) .. 1 very wrinkled (SA-1)", 0, 1);
   set.Add("pilling_grade", &pilling_grade, "pilling grade, 5 none .. 1 very severe (half grades)", 1, 5);
+  set.Add("fuzz_level", &fuzz_level,
+          "fuzzing level F1 (severe) .. F6 (control) as fine fibre tufts; 0 = fuzz follows the pilling grade", 0, 6);
   set.Add("tilt_deg", &tilt_deg, "specimen tilt about its top edge (deg)", -30, 30);
   set.Add("drape_mm", &drape_mm, "peak-to-peak smooth lift of the specimen (mm)", 0, 30);
   set.Add("width_mm", &size_mm.width, "specimen width along x (mm)", 20, 400);
@@ -378,14 +382,35 @@ Specimen GenerateSpecimen(const SpecimenSpec& spec) {
         break;
       }
     }
-    // Fuzz: wide, low fibre haze that grows as pilling gets worse (the F-scale's fuzz).
-    const int fuzz_count = static_cast<int>(std::lround((2 + 18 * severity) * area_factor));
+    // Fuzz: wide, low fibre haze that grows as pilling gets worse (unless fuzz_level sets it).
+    const int fuzz_count = spec.fuzz_level > 0 ? 0 : static_cast<int>(std::lround((2 + 18 * severity) * area_factor));
     for (int i = 0; i < fuzz_count; ++i) {
       TruthFuzz f;
       f.radius_mm = pill_rng.Uniform(3, 10);
       f.height_mm = pill_rng.Uniform(0.03, 0.08) * (0.5 + severity);
       f.center_mm = {pill_rng.Uniform(-0.5 * W + f.radius_mm, 0.5 * W - f.radius_mm),
                      pill_rng.Uniform(-0.5 * H + f.radius_mm, 0.5 * H - f.radius_mm)};
+      s.fuzz_.push_back(f);
+    }
+  }
+
+  // Fuzzing level: raised fibre ends as fine, low tufts (0.3-1.2 mm radius, 0.06-0.16 mm high,
+  // a little higher at worse levels), scattered independently so they may overlap into hazy
+  // patches. Their footprint coverage rises from 0 (F6, control) to ~30 % (F1); the count is
+  // coverage x area / mean tuft footprint. A separate stream keeps pills and wrinkles unchanged.
+  if (spec.fuzz_level > 0) {
+    static constexpr double kCoverage[7] = {0, 0.30, 0.21, 0.14, 0.08, 0.035, 0};
+    const double coverage = kCoverage[spec.fuzz_level];
+    const double worse = (6.0 - spec.fuzz_level) / 5.0;  // 0 control .. 1 F1
+    SimRng fuzz_rng(SplitMix64(spec.seed ^ 0xF022F022ull));
+    const double mean_footprint = kPi * (0.75 * 0.75 + 0.45 * 0.45 / 3.0);  // E[pi r^2], r ~ U(0.3, 1.2)
+    const int tufts = static_cast<int>(std::lround(coverage * W * H / mean_footprint));
+    for (int i = 0; i < tufts; ++i) {
+      TruthFuzz f;
+      f.radius_mm = fuzz_rng.Uniform(0.3, 1.2);
+      f.height_mm = fuzz_rng.Uniform(0.06, 0.12) * (1.0 + 0.35 * worse);
+      f.center_mm = {fuzz_rng.Uniform(-0.5 * W + f.radius_mm, 0.5 * W - f.radius_mm),
+                     fuzz_rng.Uniform(-0.5 * H + f.radius_mm, 0.5 * H - f.radius_mm)};
       s.fuzz_.push_back(f);
     }
   }

@@ -13,7 +13,8 @@
 // wrinkles circular-arc ridges/valleys, profile +-A cos(pi d / W)^p, fading over the last
 //          quarter of their length at both ends
 // pills    non-overlapping bumps H (1 - (r/R)^2)^2, H > relief amplitude
-// fuzz     wide low bumps of the same shape (fibre haze, the fuzzing F-scale)
+// fuzz     low bumps of the same shape: wide patches (fuzz_level 0) or fine fibre tufts whose
+//          coverage rises with the fuzzing level (fuzz_level 1..6)
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,6 +33,10 @@ struct SpecimenSpec {
   std::string texture = "plain_weave";  // plain_weave twill knit denim print solid_dark
   double wrinkle_severity = 0;          // 0 smooth .. 1 very wrinkled (AATCC SA-5 .. SA-1)
   double pilling_grade = 5;             // 5 none .. 1 very severe, half grades allowed
+  // Cotton Incorporated fuzzing level: 0 = fuzz follows pilling_grade (a few wide, low patches);
+  // 1 (fuzz with severe pilling) .. 6 (control) = fine fibre tufts whose coverage rises as the
+  // level falls (docs/simulator.md). Pills still come from pilling_grade.
+  int fuzz_level = 0;
   double tilt_deg = 0;                  // specimen tilted about its top edge (y = -height/2)
   double drape_mm = 0;                  // peak-to-peak of the smooth low-frequency lift
   cv::Size2d size_mm{254, 170};

@@ -238,6 +238,53 @@ TEST(MeasurePilling, SeparatesFuzzFromPills) {
   EXPECT_EQ(ClustersJson(r, true).size(), 3u);
 }
 
+// Fuzz features: the low tufts' share of the area, their count per cm2 and their heights (the
+// fuzzing scale's inputs), from the fuzz clusters only; the pill does not enter them.
+TEST(MeasurePilling, FuzzFeaturesDescribeTheFuzzClustersOnly) {
+  SyntheticSurface s;
+  s.pills = {{{20, 20}, 0.6, 1.5}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 6; ++i) {
+      if (i == 0 && j == 0) continue;  // the pill's cell
+      s.pills.push_back({{10 + 11.0 * i + 2 * u(rng), 8 + 12.0 * j + 2 * u(rng)}, 0.10 + 0.08 * u(rng), 0.8});
+    }
+  }
+  const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+  EXPECT_EQ(r.features.pill_count, 1);
+  ASSERT_EQ(r.features.fuzz_count, 23);
+  double area = 0, truth_area = 0, truth_height = 0, max_height = 0;
+  for (const auto& c : r.clusters) {
+    if (c.kind == ClusterKind::kFuzz) area += c.area_mm2;
+  }
+  for (std::size_t k = 1; k < s.pills.size(); ++k) {
+    truth_area += s.pills[k].AreaAbove(r.overlay.reference_height_mm);
+    truth_height += s.pills[k].height_mm / 23.0;
+    max_height = std::max(max_height, s.pills[k].height_mm);
+  }
+  EXPECT_NEAR(r.features.fuzz_coverage_percent, 100.0 * area / (r.analysed_area_cm2 * 100.0), 1e-9);
+  EXPECT_NEAR(area, truth_area, 0.25 * truth_area);
+  EXPECT_NEAR(r.features.fuzz_mean_height_mm, truth_height, 0.02);
+  EXPECT_GT(r.features.fuzz_p90_height_mm, r.features.fuzz_mean_height_mm);
+  EXPECT_LE(r.features.fuzz_p90_height_mm, max_height + 0.02);
+  EXPECT_NEAR(r.features.fuzz_mean_area_mm2, area / 23.0, 1e-9);
+  const Json j = FuzzingFeaturesJson(r);
+  EXPECT_NEAR(j.At("coverage_percent").AsDouble(), r.features.fuzz_coverage_percent, 1e-12);
+  EXPECT_EQ(j.At("clusters").AsInt(), 23);
+  for (const char* key : {"clusters_per_cm2", "mean_height_mm", "p90_height_mm", "mean_area_mm2"})
+    EXPECT_TRUE(j.Contains(key)) << key;
+
+  // Without fuzz every fuzz feature is zero, not NaN.
+  SyntheticSurface clean;
+  clean.pills = {{{20, 20}, 0.6, 1.5}};
+  const PillingFeatures f = MeasurePilling(clean.Build(), PillingOptions{}).features;
+  EXPECT_EQ(f.fuzz_count, 0);
+  EXPECT_EQ(f.fuzz_coverage_percent, 0.0);
+  EXPECT_EQ(f.fuzz_mean_height_mm, 0.0);
+  EXPECT_EQ(f.fuzz_p90_height_mm, 0.0);
+}
+
 TEST(MeasurePilling, JsonHasContractFields) {
   SyntheticSurface s;
   s.pills = {{{20, 20}, 0.6, 1.5}};
