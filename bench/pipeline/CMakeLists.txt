@@ -1,3 +1,3 @@
 add_executable(fabricqa-bench-pipeline bench_pipeline.cpp)
 fabricqa_target_defaults(fabricqa-bench-pipeline)
-target_link_libraries(fabricqa-bench-pipeline PRIVATE fabricqa::pipeline opencv_calib3d opencv_imgproc)
+target_link_libraries(fabricqa-bench-pipeline PRIVATE fabricqa::pipeline opencv_calib3d opencv_imgcodecs opencv_imgproc)

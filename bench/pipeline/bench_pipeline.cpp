@@ -5,6 +5,7 @@
 // - Capture & Grade: wall time from the trigger to the stored grade.
 // Prints markdown tables (docs/benchmarks.md "End to end").
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -12,8 +13,10 @@
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/common/pfm.h"
 #include "core/common/stopwatch.h"
 #include "core/pipeline/capture_and_grade.h"
 #include "core/pipeline/reconstruct.h"
@@ -36,7 +39,8 @@ struct SurfaceScore {
 // height function there. Pixels count when the truth says both cameras see the specimen there,
 // away from the specimen's rim.
 SurfaceScore Score(const cv::Mat& xyz, const cv::Mat& truth_xyz, const sim::Specimen& specimen,
-                   const sim::VirtualRig& rig) {
+                   const sim::VirtualRig& rig, cv::Mat* error_map = nullptr) {
+  if (error_map) error_map->create(xyz.size(), CV_32F), error_map->setTo(NAN);
   const cv::Matx33d Rt = rig.world_to_left_R().t();
   const cv::Vec3d t = rig.world_to_left_t();
   const double rim = specimen.edge_zone_mm() + 3.0;
@@ -53,10 +57,14 @@ SurfaceScore Score(const cv::Mat& xyz, const cv::Mat& truth_xyz, const sim::Spec
       if (pr.x < 8 || pr.y < 8 || pr.x > rig.image_size().width - 9 || pr.y > rig.image_size().height - 9) continue;
       ++considered;
       const cv::Vec3f p = xyz.at<cv::Vec3f>(r, c);
-      if (!std::isfinite(p[2])) continue;
+      if (!std::isfinite(p[2])) {
+        if (error_map) error_map->at<float>(r, c) = INFINITY;  // a hole on the specimen
+        continue;
+      }
       ++valid;
       const cv::Vec3d w = Rt * (cv::Vec3d(p) - t);
       errors.push_back(-w[2] - specimen.Height(w[0], w[1]));
+      if (error_map) error_map->at<float>(r, c) = static_cast<float>(errors.back());
     }
   }
   SurfaceScore s;
@@ -75,16 +83,21 @@ SurfaceScore Score(const cv::Mat& xyz, const cv::Mat& truth_xyz, const sim::Spec
   return s;
 }
 
-cv::Mat SgbmDisparity(const cv::Mat& left, const cv::Mat& right, int dmin, int dmax, double* ms) {
+// Process CPU time (all threads): the machine is shared, so wall time alone says little.
+double CpuMs() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+cv::Mat SgbmDisparity(const cv::Mat& left, const cv::Mat& right, int dmin, int dmax, double* ms, double* cpu_ms) {
   cv::Mat gl, gr;
   cv::cvtColor(left, gl, cv::COLOR_BGR2GRAY);
   cv::cvtColor(right, gr, cv::COLOR_BGR2GRAY);
   const int range = ((dmax - dmin + 15) / 16) * 16;
   auto sgbm = cv::StereoSGBM::create(dmin, range, 5, 8 * 25, 32 * 25, 1, 63, 10, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
   Stopwatch w;
+  const double cpu0 = CpuMs();
   cv::Mat d16;
   sgbm->compute(gl, gr, d16);
   *ms = w.ElapsedMs();
+  *cpu_ms = CpuMs() - cpu0;
   cv::Mat d;
   d16.convertTo(d, CV_32F, 1.0 / 16);
   // SGBM marks unmatched pixels with (minDisparity - 1) * 16.
@@ -92,12 +105,38 @@ cv::Mat SgbmDisparity(const cv::Mat& left, const cv::Mat& right, int dmin, int d
   return d;
 }
 
+// Error map for looking at where the error is: PFM (mm; NaN = not scored, +inf = hole) and a
+// PNG (grey = |error| / 0.2 mm, red = hole, black = not scored).
+void DumpErrorMap(const std::string& dir, const std::string& name, const cv::Mat& error) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  WritePfm((fs::path(dir) / (name + ".pfm")).string(), error);
+  cv::Mat png(error.size(), CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int r = 0; r < error.rows; ++r) {
+    for (int c = 0; c < error.cols; ++c) {
+      const float e = error.at<float>(r, c);
+      if (std::isnan(e)) continue;
+      if (std::isinf(e)) {
+        png.at<cv::Vec3b>(r, c) = cv::Vec3b(0, 0, 255);
+        continue;
+      }
+      const auto g = static_cast<uchar>(std::min(255.0f, 40.0f + std::abs(e) / 0.2f * 215.0f));
+      png.at<cv::Vec3b>(r, c) = cv::Vec3b(g, g, g);
+    }
+  }
+  cv::imwrite((fs::path(dir) / (name + ".png")).string(), png);
+}
+
 }  // namespace
 
+// Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1 [DUMP_DIR]]]; CASE_INDEX -1 = all,
+// DUMP_DIR: error maps of every case there; capture-and-grade timing only when all cases run.
 int main(int argc, char** argv) {
   const double scale = argc > 1 ? std::atof(argv[1]) : 0.5;
+  const int only_case = argc > 2 ? std::atoi(argv[2]) : -1;
+  const std::string dump_dir = argc > 3 ? argv[3] : "";
   std::printf("## End to end (simulated rig, scale %.3g)\n\n", scale);
-  std::printf("| specimen | method | valid | height RMS mm | median abs mm | p95 abs mm | match ms |\n|---|---|---|---|---|---|---|\n");
+  std::printf("| specimen | method | valid | height RMS mm | median abs mm | p95 abs mm | match ms (wall / CPU) |\n|---|---|---|---|---|---|---|\n");
   struct Case {
     std::string name, texture;
     double severity, grade;
@@ -106,7 +145,9 @@ int main(int argc, char** argv) {
                         {"pilled grade 2, knit", "knit", 0.0, 2},
                         {"wrinkled + pilled, print", "print", 0.4, 3},
                         {"smooth, denim", "denim", 0.0, 5}};
-  for (const Case& c : cases) {
+  for (int case_index = 0; case_index < 4; ++case_index) {
+    if (only_case >= 0 && case_index != only_case) continue;
+    const Case& c = cases[case_index];
     sim::SimulationSpec spec;
     spec.scene = "wrinkle";
     spec.rig.scale = scale;
@@ -124,21 +165,31 @@ int main(int argc, char** argv) {
     cv::Mat right_rect;
     ReconstructRectify(pair.left.image, pair.right.image, rig.Calibration(), options, rec, right_rect);
     Stopwatch w;
+    const double cpu0 = CpuMs();
     ReconstructMatch(right_rect, options, rec, {}, nullptr);
-    const double ours_ms = w.ElapsedMs();
+    const double ours_ms = w.ElapsedMs(), ours_cpu = CpuMs() - cpu0;
     ReconstructSurface(rig.Calibration(), options, rec);
-    const SurfaceScore ours = Score(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
-    std::printf("| %s | proposed | %.3f | %.4f | %.4f | %.4f | %.0f |\n", c.name.c_str(), ours.valid, ours.rms_mm,
-                ours.median_abs_mm, ours.p95_abs_mm, ours_ms);
-    double sgbm_ms = 0;
+    cv::Mat error_map;
+    const SurfaceScore ours = Score(rec.xyz_left, pair.left.xyz, scene->specimen(), rig, &error_map);
+    if (!dump_dir.empty()) {
+      DumpErrorMap(dump_dir, "case" + std::to_string(case_index) + "_proposed", error_map);
+      WritePfm(dump_dir + "/case" + std::to_string(case_index) + "_disparity.pfm", rec.disparity);
+      cv::imwrite(dump_dir + "/case" + std::to_string(case_index) + "_left_rect.png", rec.left_rectified);
+      cv::imwrite(dump_dir + "/case" + std::to_string(case_index) + "_right_rect.png", right_rect);
+    }
+    std::printf("| %s | proposed | %.3f | %.4f | %.4f | %.4f | %.0f / %.0f |\n", c.name.c_str(), ours.valid,
+                ours.rms_mm, ours.median_abs_mm, ours.p95_abs_mm, ours_ms, ours_cpu);
+    double sgbm_ms = 0, sgbm_cpu = 0;
     Reconstruction peer = rec;
-    peer.disparity = SgbmDisparity(rec.left_rectified, right_rect, rec.min_disparity, rec.max_disparity, &sgbm_ms);
+    peer.disparity =
+        SgbmDisparity(rec.left_rectified, right_rect, rec.min_disparity, rec.max_disparity, &sgbm_ms, &sgbm_cpu);
     ReconstructSurface(rig.Calibration(), options, peer);
     const SurfaceScore theirs = Score(peer.xyz_left, pair.left.xyz, scene->specimen(), rig);
-    std::printf("| %s | OpenCV SGBM 3-way | %.3f | %.4f | %.4f | %.4f | %.0f |\n", c.name.c_str(), theirs.valid,
-                theirs.rms_mm, theirs.median_abs_mm, theirs.p95_abs_mm, sgbm_ms);
+    std::printf("| %s | OpenCV SGBM 3-way | %.3f | %.4f | %.4f | %.4f | %.0f / %.0f |\n", c.name.c_str(),
+                theirs.valid, theirs.rms_mm, theirs.median_abs_mm, theirs.p95_abs_mm, sgbm_ms, sgbm_cpu);
     std::fflush(stdout);
   }
+  if (only_case >= 0) return 0;
 
   // Capture & Grade timing: trigger to stored grade, on the simulated rig with its renders
   // cached (a real camera delivers the files; rendering is not part of the measured path).

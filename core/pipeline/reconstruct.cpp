@@ -21,6 +21,8 @@ void ReconstructOptions::Check() const {
   height.Check();
   CheckOption(min_depth_mm > 10 && min_depth_mm < max_depth_mm, "min_depth_mm", "above 10 and below max_depth_mm");
   CheckOption(max_depth_mm < 100000, "max_depth_mm", "below 100 m");
+  CheckOption(max_relief_mm >= 0 && max_relief_mm < (max_depth_mm + min_depth_mm) / 2, "max_relief_mm",
+              ">= 0 (0 = off) and below the working distance");
   CheckOption(rectify_alpha >= -1 && rectify_alpha <= 1, "rectify_alpha", "-1 (automatic) or in [0, 1]");
   CheckOption(mesh_step >= 1 && mesh_step <= 64, "mesh_step", "in [1, 64]");
 }
@@ -31,6 +33,7 @@ void ReconstructOptions::Describe(OptionSet& set) {
   height.Describe(set);
   set.Add("min_depth_mm", &min_depth_mm, "nearest surface searched, from the left camera (mm)", 10, 100000);
   set.Add("max_depth_mm", &max_depth_mm, "farthest surface searched, from the left camera (mm)", 10, 100000);
+  set.Add("max_relief_mm", &max_relief_mm, "the specimen stays within this of one plane (mm, 0 = off)", 0, 1000);
   set.Add("rectify_alpha", &rectify_alpha, "rectification free scaling (0 = valid pixels only)", -1, 1);
   set.Add("mesh_step", &mesh_step, "surface.ply keeps every n-th height-map cell", 1, 64);
 }
@@ -53,6 +56,13 @@ cv::Mat ToEightBit(const cv::Mat& image, const std::string& which) {
     return out;
   }
   ThrowBadInput("the " + which + " image must be 8- or 16-bit");
+}
+
+// Disparity span of max_relief_mm at the middle of the depth range.
+double ReliefPx(const cv::Matx44d& Q, const ReconstructOptions& o) {
+  const double mid = 0.5 * (o.min_depth_mm + o.max_depth_mm);
+  const auto disparity = [&](double depth) { return (Q(2, 3) / depth - Q(3, 3)) / Q(3, 2); };
+  return std::abs(disparity(mid - o.max_relief_mm) - disparity(mid));
 }
 
 RectifiedGeometry GeometryOf(const Rectification& r, const StereoCalibration& c) {
@@ -96,8 +106,12 @@ void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const S
 void ReconstructMatch(const cv::Mat& right_rectified, const ReconstructOptions& options, Reconstruction& rec,
                       const StageProgress& progress, const CancellationToken* cancel) {
   Stopwatch watch;
+  stereo::MatchOptions match_options = options.match;
+  if (options.max_relief_mm > 0 && match_options.plane_relief_px <= 0) {
+    match_options.plane_relief_px = ReliefPx(rec.rectification.Q, options);
+  }
   const stereo::MatchResult match =
-      stereo::Match(rec.left_rectified, right_rectified, rec.min_disparity, rec.max_disparity, options.match,
+      stereo::Match(rec.left_rectified, right_rectified, rec.min_disparity, rec.max_disparity, match_options,
                     progress ? stereo::MatchProgress(progress) : stereo::MatchProgress(), cancel);
   rec.disparity = match.disparity;
   rec.confidence = match.confidence;

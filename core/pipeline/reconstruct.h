@@ -29,6 +29,10 @@ struct ReconstructOptions {
   // the rectified geometry. The reference rig works at ~350 mm.
   double min_depth_mm = 250;
   double max_depth_mm = 480;
+  // The specimen lies on the table: its surface stays within this of one plane (wrinkles, pills,
+  // drape and tilt included). Becomes MatchOptions::plane_relief_px at the middle of the depth
+  // range. 0 = off.
+  double max_relief_mm = 10;
   double rectify_alpha = 0;  // cv::stereoRectify alpha: 0 keeps only valid pixels
   int mesh_step = 2;         // surface.ply: every n-th height-map cell
 

@@ -48,6 +48,7 @@ void MatchOptions::Check() const {
   CheckOption(min_valid_fraction >= 0.0 && min_valid_fraction <= 1.0, "min_valid_fraction",
               "in [0, 1]");
   CheckOption(threads >= 0, "threads", ">= 0 (0 = all cores)");
+  CheckOption(plane_relief_px >= 0.0, "plane_relief_px", ">= 0 (0 = off)");
 }
 
 void MatchOptions::Describe(OptionSet& set) {
@@ -74,6 +75,8 @@ void MatchOptions::Describe(OptionSet& set) {
   set.Add("min_valid_fraction", &min_valid_fraction,
           "fail with 'no texture' below this valid fraction", 0.0, 1.0);
   set.Add("threads", &threads, "worker threads (0 = all cores)", 0, 256);
+  set.Add("plane_relief_px", &plane_relief_px,
+          "keep the disparity within this of a plane fitted to the coarse matches (px, 0 = off)", 0.0, 10000.0);
 }
 
 }  // namespace fabricqa::stereo

@@ -43,6 +43,11 @@ struct MatchOptions {
   int support_radius_px = 8;        // a pixel is valid only with a good match this close (full res)
   double min_valid_fraction = 0.01; // below this the pair has no usable texture (measurement error)
   int threads = 0;                  // 0 = all cores
+  // Beyond the thesis: the flat set-up prior (core/stereo/plane_prior.h). > 0: the disparity
+  // stays within +/- this many full-resolution px of one plane fitted robustly to the coarse
+  // matches (a specimen on a table). 0 = off (the thesis; scenes that are not a flat set-up).
+  // ReconstructOptions sets it from max_relief_mm.
+  double plane_relief_px = 0.0;
 
   SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
   void Check() const;

@@ -15,6 +15,7 @@
 #include "core/stereo/grey.h"
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
+#include "core/stereo/plane_prior.h"
 #include "core/stereo/refine.h"
 #include "core/stereo/warp.h"
 
@@ -361,6 +362,25 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
                        "saturated, and that the disparity range is right",
                        0.0);
   }
+  // The flat set-up prior: a plane through the coarse matches, then the search again within the
+  // relief of it (a false match off the plane can no longer win).
+  DisparityPlane plane;
+  bool use_plane = false;
+  if (opt.plane_relief_px > 0.0) {
+    const double relief = opt.plane_relief_px / scale;
+    double share = 0.0;
+    use_plane = FitDisparityPlane(p1.model.mu, p1.good, std::max(relief, 1.0), 0.3, plane, &share);
+    if (use_plane) {
+      p1 = MatchFullRange(pl[coarse], ls, pr[coarse], d_lo, d_hi, opt, result.method, &plane,
+                          relief + 1.0);
+      FQA_LOG_INFO << "stereo: flat set-up prior, plane through " << share * 100.0
+                   << " % of the coarse matches, good after the prior search " << p1.good_fraction;
+    } else {
+      FQA_LOG_INFO << "stereo: no plane holds the coarse matches (best " << share * 100.0
+                   << " %); matching without the flat set-up prior";
+    }
+    if (p1.good_fraction <= 0.0) use_plane = false;
+  }
   FillScanlines(p1.disparity, p1.good);
   clock.Lap("level" + std::to_string(coarse) + "_phase1");
   check_cancel();
@@ -388,6 +408,9 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     control *= 2.0;
     cv::Mat d_up;
     BsplineEvaluate(control, d_up);
+    const DisparityPlane level_plane = plane.Scaled(static_cast<double>(1 << (coarse - l)));
+    const double level_relief = opt.plane_relief_px / (1 << l);
+    if (use_plane) ClampToPlaneBand(level_plane, level_relief, d_up, cv::Mat());
     if (!vertical.empty()) {
       cv::Mat v;
       cv::resize(vertical, v, size, 0, 0, cv::INTER_LINEAR);
@@ -413,6 +436,11 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     // integer shifts.
     RefitModel(pl[l], ls, pr[l], d_up, vertical, band.good, band.rho_centre, band.best_shift,
                static_cast<float>(opt.refit_step_px), opt, band.model, band.init);
+    if (use_plane) {
+      // A band winner off the plane is a false match: not in M, the estimate clamped.
+      ClampToPlaneBand(level_plane, level_relief, band.init, band.good);
+      band.model.rho0.setTo(0.0f, band.good == 0);
+    }
     d_up.release();
     clock.Lap("level" + std::to_string(l) + "_phase1");
     control = band.init;

@@ -46,7 +46,8 @@ float SubpixelOffset(SubpixelMethod method, float rm, float r0, float rp) {
 }
 
 Phase1Result MatchFullRange(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
-                            int d_lo, int d_hi, const MatchOptions& opt, SubpixelMethod method) {
+                            int d_lo, int d_hi, const MatchOptions& opt, SubpixelMethod method,
+                            const DisparityPlane* prior, double prior_half_width) {
   const int w = left.cols, h = left.rows;
   const WindowStats rs = ComputeWindowStats(right, opt.window_px);
   ShiftTracker track;
@@ -58,6 +59,7 @@ Phase1Result MatchFullRange(const cv::Mat& left, const WindowStats& ls, const cv
   cv::Mat rho, product, box;
   for (int d = d_lo; d <= d_hi; ++d) {
     NccAtShift(left, ls, right, rs, d, 0, opt.window_px, rho, product, box);
+    if (prior) MaskOutsidePlaneBand(*prior, prior_half_width, d, rho);
     track.Add(d, rho);
     const int x0 = std::clamp(d, 0, w), x1 = std::clamp(w + d, 0, w);
     ParallelRows(h, [&](int y0, int y1) {

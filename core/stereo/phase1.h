@@ -5,6 +5,7 @@
 
 #include "core/stereo/match_options.h"
 #include "core/stereo/ncc.h"
+#include "core/stereo/plane_prior.h"
 #include "core/stereo/refine.h"
 
 namespace fabricqa::stereo {
@@ -32,10 +33,12 @@ struct Phase1Result {
 };
 
 // Full search over integer disparities [d_lo, d_hi] with fronto-parallel windows; peaks on the
-// range ends are not good matches (their neighbours were not measured).
+// range ends are not good matches (their neighbours were not measured). With `prior`, each pixel
+// searches only the disparities within prior_half_width_px of the plane.
 Phase1Result MatchFullRange(const cv::Mat& left, const WindowStats& left_stats,
                             const cv::Mat& right, int d_lo, int d_hi, const MatchOptions& options,
-                            SubpixelMethod method);
+                            SubpixelMethod method, const DisparityPlane* prior = nullptr,
+                            double prior_half_width_px = 0.0);
 
 // Linear interpolation along each row between the nearest good matches left and right; row ends
 // take the nearest good value; rows without any good match take the nearest row that has one.
