@@ -1,5 +1,7 @@
 #include "core/pipeline/simulated_rig.h"
 
+#include <algorithm>
+
 #include "core/common/error.h"
 #include "core/common/log.h"
 
@@ -12,6 +14,20 @@ sim::RigSpec PreviewSpec(sim::RigSpec spec, double scale) {
 }
 
 }  // namespace
+
+sim::SimTargetSpec ToSimTarget(const TargetSpec& spec) {
+  const std::string name = TargetTypeName(spec.type);
+  const auto& names = sim::SimTargetNames();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    ThrowUsage("the simulated rig cannot show a " + name + " target; choose chessboard, circles, acircles or "
+               "twoplane-circles");
+  }
+  sim::SimTargetSpec out = sim::SimTargetSpec::DefaultFor(name);
+  out.cols = spec.cols, out.rows = spec.rows, out.spacing = spec.spacing, out.diameter = spec.diameter;
+  out.fold_offset = spec.fold_offset;
+  out.Check();
+  return out;
+}
 
 void SimulatedRigOptions::Check() const {
   rig.Check();
@@ -34,9 +50,50 @@ void SimulatedRig::Place(const sim::SpecimenSpec& specimen) {
   specimen.Check();
   std::lock_guard lock(mutex_);
   spec_ = specimen;
+  target_.reset();
+  target_poses_.clear();
+  target_pose_ = -1;
   ++generation_;
   capture_cache_ = {};
   preview_cache_ = {};
+}
+
+void SimulatedRig::PlaceTarget(const sim::SimTargetSpec& target, std::vector<sim::TargetPose> poses) {
+  target.Check();
+  if (poses.empty()) ThrowUsage("the simulated rig needs at least one pose to hold the calibration target at");
+  std::lock_guard lock(mutex_);
+  target_ = target;
+  target_poses_ = std::move(poses);
+  target_pose_ = 0;
+  ++generation_;
+  capture_cache_ = {};
+  preview_cache_ = {};
+}
+
+std::vector<sim::TargetPose> SimulatedRig::TargetPoseSequence(const sim::SimTargetSpec& target, int views,
+                                                              std::uint64_t seed) const {
+  // Poses are chosen on the capture rig; the preview rig is the same geometry at another scale.
+  return sim::RandomTargetPoses(capture_rig_, target, views, seed);
+}
+
+int SimulatedRig::NextTargetPose() {
+  std::lock_guard lock(mutex_);
+  if (!target_) return -1;
+  target_pose_ = (target_pose_ + 1) % static_cast<int>(target_poses_.size());
+  ++generation_;
+  capture_cache_ = {};
+  preview_cache_ = {};
+  return target_pose_;
+}
+
+bool SimulatedRig::targetPlaced() const {
+  std::lock_guard lock(mutex_);
+  return target_.has_value();
+}
+
+int SimulatedRig::targetPoseIndex() const {
+  std::lock_guard lock(mutex_);
+  return target_pose_;
 }
 
 sim::SpecimenSpec SimulatedRig::placed() const {
@@ -65,12 +122,14 @@ std::shared_ptr<CameraDevice> SimulatedRig::Device(int camera) {
 }
 
 cv::Mat SimulatedRig::Radiance(int camera, const sim::Renderer& renderer, Cache& cache) {
-  std::shared_ptr<const sim::SpecimenScene> scene;
+  std::shared_ptr<const sim::Scene> scene;
   std::uint64_t generation = 0;
   {
     std::lock_guard lock(mutex_);
     if (cache.radiance[camera]) return *cache.radiance[camera];
-    if (!cache.scene) {
+    if (!cache.scene && target_) {
+      cache.scene = std::make_shared<const sim::TargetScene>(*target_, target_poses_[target_pose_], options_.rig.seed);
+    } else if (!cache.scene) {
       auto specimen = std::make_shared<const sim::Specimen>(sim::GenerateSpecimen(spec_));
       cache.scene = std::make_shared<const sim::SpecimenScene>(specimen, options_.height_grid_mm);
     }

@@ -8,13 +8,16 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/calib/stereo_calibration.h"
+#include "core/calib/targets.h"
 #include "core/camera/simulated_camera_device.h"
 #include "core/sim/renderer.h"
 #include "core/sim/specimen.h"
+#include "core/sim/target_scene.h"
 #include "core/sim/virtual_rig.h"
 
 namespace fabricqa {
@@ -28,6 +31,10 @@ struct SimulatedRigOptions {
   void Check() const;
 };
 
+// The simulator's description of a calibration target. Throws Error(kUsage) for a target the
+// simulator cannot draw (ChArUco).
+sim::SimTargetSpec ToSimTarget(const TargetSpec& spec);
+
 class SimulatedRig {
  public:
   explicit SimulatedRig(SimulatedRigOptions options = {});
@@ -35,6 +42,18 @@ class SimulatedRig {
   // Puts a new specimen on the table (the next frames and captures show it).
   void Place(const sim::SpecimenSpec& specimen);
   sim::SpecimenSpec placed() const;
+
+  // Calibration: instead of the specimen, a target held at the first of a scripted sequence of
+  // poses (the hand of the operator); NextTargetPose() moves it to the next one, wrapping around.
+  // The frames are rendered images of the target: detection and calibration run on them as on
+  // real views. Place() puts the specimen back. Throws Error(kUsage) for an empty sequence.
+  void PlaceTarget(const sim::SimTargetSpec& target, std::vector<sim::TargetPose> poses);
+  // A sequence of `views` poses that keeps the whole target inside both images (seeded).
+  std::vector<sim::TargetPose> TargetPoseSequence(const sim::SimTargetSpec& target, int views,
+                                                  std::uint64_t seed) const;
+  int NextTargetPose();            // returns the new pose's index; -1 when no target is placed
+  bool targetPlaced() const;
+  int targetPoseIndex() const;     // -1 when no target is placed
   // The rig's exact calibration at the capture resolution.
   StereoCalibration Calibration() const;
   const SimulatedRigOptions& options() const { return options_; }
@@ -48,7 +67,7 @@ class SimulatedRig {
 
  private:
   struct Cache {
-    std::shared_ptr<const sim::SpecimenScene> scene;
+    std::shared_ptr<const sim::Scene> scene;
     std::optional<cv::Mat> radiance[2];
   };
   std::shared_ptr<CameraDevice> Device(int camera);
@@ -59,6 +78,9 @@ class SimulatedRig {
   sim::Renderer capture_renderer_, preview_renderer_;
   mutable std::mutex mutex_;
   sim::SpecimenSpec spec_;
+  std::optional<sim::SimTargetSpec> target_;  // set: the target is shown instead of the specimen
+  std::vector<sim::TargetPose> target_poses_;
+  int target_pose_ = -1;
   std::uint64_t generation_ = 0;
   Cache capture_cache_, preview_cache_;
   std::mutex render_mutex_[2];  // one render per camera at a time
