@@ -1,4 +1,4 @@
-// 3D viewer benchmark: load time (mesh build + first frame) and frames per second while the
+// 3D viewer benchmark: load time (specimen folder to first frame) and frames per second while the
 // camera turns, for a reference-size height map (2500 x 1700 samples, what a 3888 x 2592
 // stereo pair gives at 0.1 mm) and half of it. Needs an X server with GLX: xvfb-run -a.
 //
@@ -9,16 +9,20 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <QApplication>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QSignalSpy>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <opencv2/core.hpp>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "core/surface/height_map.h"
 #include "tests/ui/viewer/viewer_test_scenes.h"
 #include "ui/viewer/surface_viewer.h"
 #include "ui/viewer/vtk_opengl_widget.h"
@@ -83,14 +87,24 @@ Rates Rotate(SurfaceViewer& viewer, int frames) {
 int main(int argc, char** argv) {
   int frames = 90;
   QSize view_size(1024, 768);
+  bool still_frames = true;
+  ViewerOptions options;
+  std::vector<cv::Size> sizes = {cv::Size(2500, 1700), cv::Size(1250, 850)};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
       frames = std::max(10, std::atoi(argv[++i]));
     } else if (!std::strcmp(argv[i], "--view") && i + 1 < argc) {
       int w = 0, h = 0;
       if (std::sscanf(argv[++i], "%dx%d", &w, &h) == 2 && w > 0 && h > 0) view_size = QSize(w, h);
+    } else if (!std::strcmp(argv[i], "--map") && i + 1 < argc) {
+      int w = 0, h = 0;
+      if (std::sscanf(argv[++i], "%dx%d", &w, &h) == 2 && w > 1 && h > 1) sizes = {cv::Size(w, h)};
+    } else if (!std::strcmp(argv[i], "--moving-triangles") && i + 1 < argc) {
+      options.max_interactive_triangles = std::max(2LL, std::atoll(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--no-still")) {
+      still_frames = false;
     } else {
-      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH]\n");
+      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH] [--map WxH] [--moving-triangles N] [--no-still]\n");
       return 2;
     }
   }
@@ -104,17 +118,17 @@ int main(int argc, char** argv) {
   const char* renderer_name = nullptr;
 
   std::printf("## 3D viewer\n\n");
-  std::printf("| height map | still mesh (stride) | moving mesh (stride) | load s (wall / cpu) | "
-              "memory MiB | moving fps (cpu ms/frame) | still fps (cpu ms/frame) |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
-  for (const cv::Size size : {cv::Size(2500, 1700), cv::Size(1250, 850)}) {
+  std::printf("| height map | still mesh (stride) | moving mesh (stride) | first image s (wall / cpu) | "
+              "full detail s (wall / cpu) | memory MiB | moving fps (cpu ms/frame) | still fps (cpu ms/frame) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (const cv::Size size : sizes) {
     HeightMap map = testing::FabricSurface(size.width, size.height, 0.1 * 2500 / size.width);
     // Yarn-scale texture so the surface is not smoother than a real one.
     cv::Mat noise(map.height_mm.size(), CV_32FC1);
     cv::RNG(8).fill(noise, cv::RNG::NORMAL, 0.0, 0.02);
     map.height_mm += noise;
 
-    SurfaceViewer viewer;
+    SurfaceViewer viewer(nullptr, options);
     viewer.resize(view_size + QSize(0, 80));
     viewer.show();
     if (!QTest::qWaitForWindowExposed(&viewer)) {
@@ -129,29 +143,38 @@ int main(int argc, char** argv) {
           viewer.view()->context()->functions()->glGetString(GL_RENDERER));
       renderer_name = renderer_name ? strdup(renderer_name) : "unknown";
     }
+    // The user's path: a specimen folder as the pipeline writes it, read and meshed on the
+    // viewer's loader thread; the first image shows the moving mesh, the full one follows.
+    QTemporaryDir folder;
+    WriteHeightMap(folder.filePath("height.pfm").toStdString(), folder.filePath("height.json").toStdString(), map);
     const double rss_before = ResidentMiB();
     const double wall = WallSeconds(), cpu = CpuSeconds();
-    viewer.setHeightMap(map);
+    QSignalSpy loaded(&viewer, &SurfaceViewer::specimenLoaded);
+    viewer.openSpecimenFolder(folder.path());
+    while (loaded.isEmpty()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
     Frame(viewer);
-    const double load_wall = WallSeconds() - wall, load_cpu = CpuSeconds() - cpu;
+    const double first_wall = WallSeconds() - wall, first_cpu = CpuSeconds() - cpu;
+    viewer.scene().setInteractive(false);
+    Frame(viewer);
+    const double full_wall = WallSeconds() - wall, full_cpu = CpuSeconds() - cpu;
     const double memory = ResidentMiB() - rss_before;
 
     viewer.beginInteraction();
     const Rates moving = Rotate(viewer, frames);
     viewer.scene().setInteractive(false);
-    const Rates still = Rotate(viewer, std::max(10, frames / 6));
-    std::printf("| %d x %d | %lld tri (%d) | %lld tri (%d) | %.2f / %.2f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
+    const Rates still = still_frames ? Rotate(viewer, std::max(10, frames / 6)) : Rates{};
+    std::printf("| %d x %d | %lld tri (%d) | %lld tri (%d) | %.2f / %.2f | %.2f / %.2f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
                 size.width, size.height, static_cast<long long>(viewer.scene().stillTriangles()),
-                viewer.scene().stillStride(),
-                static_cast<long long>(2LL * ((size.width - 2) / viewer.scene().interactiveStride() + 1) *
-                                       ((size.height - 2) / viewer.scene().interactiveStride() + 1)),
-                viewer.scene().interactiveStride(), load_wall, load_cpu, memory, moving.wall_fps,
-                moving.cpu_ms_per_frame, still.wall_fps, still.cpu_ms_per_frame);
+                viewer.scene().stillStride(), static_cast<long long>(viewer.scene().interactiveTriangles()),
+                viewer.scene().interactiveStride(), first_wall, first_cpu, full_wall, full_cpu, memory,
+                moving.wall_fps, moving.cpu_ms_per_frame, still.wall_fps, still.cpu_ms_per_frame);
     std::fflush(stdout);
   }
   std::printf("\nView %d x %d px, %d frames of %.1f deg azimuth steps, each rendered, shown and "
-              "read back; renderer: %s. Load = mesh build from the height map + first frame. "
-              "Memory = resident-set growth while loading.\n",
+              "read back; renderer: %s. First image = from openSpecimenFolder (height.pfm + height.json "
+              "read and both meshes built on the loader thread) to the first frame on screen (moving mesh); "
+              "full detail = until the still mesh is on screen too. CPU = the process's CPU time, "
+              "llvmpipe's and the loader's threads included. Memory = resident-set growth while loading.\n",
               view_size.width(), view_size.height(), frames, 360.0 / frames, renderer_name);
   return 0;
 }

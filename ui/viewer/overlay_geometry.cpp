@@ -1,5 +1,6 @@
 #include "ui/viewer/overlay_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -11,6 +12,37 @@
 #include "ui/viewer/surface_probe.h"
 
 namespace fabricqa::ui {
+
+namespace {
+
+// Bilinear over the known corners only: outlines traced along the edge of the known region
+// (the specimen boundary, a pill at the border) run on samples whose outer neighbours are
+// unknown, and plain bilinear sampling would drop them.
+double DrapeHeight(const HeightMap& map, double col, double row) {
+  const double h = SampleHeight(map, col, row);
+  if (std::isfinite(h) || map.empty() || !(col >= 0.0) || !(row >= 0.0) || col > map.cols() - 1 ||
+      row > map.rows() - 1) {
+    return h;
+  }
+  const int c0 = std::min(static_cast<int>(col), map.cols() - 1);
+  const int r0 = std::min(static_cast<int>(row), map.rows() - 1);
+  const double fc = col - c0, fr = row - r0;
+  double sum = 0.0, weight = 0.0;
+  for (int dr = 0; dr < 2; ++dr) {
+    for (int dc = 0; dc < 2; ++dc) {
+      const double w = (dr ? fr : 1 - fr) * (dc ? fc : 1 - fc);
+      const int r = std::min(r0 + dr, map.rows() - 1), c = std::min(c0 + dc, map.cols() - 1);
+      const float v = map.height_mm.at<float>(r, c);
+      if (w > 1e-9 && std::isfinite(v)) {
+        sum += w * v;
+        weight += w;
+      }
+    }
+  }
+  return weight > 0.25 ? sum / weight : std::nan("");
+}
+
+}  // namespace
 
 vtkSmartPointer<vtkPolyData> BuildDrapedLines(const HeightMap& map,
                                               const std::vector<PixelPolyline>& lines,
@@ -25,7 +57,7 @@ vtkSmartPointer<vtkPolyData> BuildDrapedLines(const HeightMap& map,
     run.clear();
   };
   auto add = [&](double col, double row) {
-    const double h = SampleHeight(map, col, row);
+    const double h = DrapeHeight(map, col, row);
     if (!std::isfinite(h)) {
       flush();
       return;

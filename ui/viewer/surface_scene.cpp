@@ -170,26 +170,45 @@ std::int64_t SurfaceScene::stillTriangles() const {
   return mesh != nullptr ? mesh->GetNumberOfPolys() : 0;
 }
 
-void SurfaceScene::setHeightMap(HeightMap map) {
+PreparedSurface PrepareSurface(HeightMap map, const ViewerOptions& options) {
+  options.Check();
   if (map.empty() || map.height_mm.type() != CV_32FC1) {
     ThrowBadInput("3D viewer: the height map is empty or not CV_32FC1 (height.pfm)");
   }
-  const HeightRange range = ComputeHeightRange(map);
-  if (!range.valid) {
+  PreparedSurface prepared;
+  prepared.range = ComputeHeightRange(map);
+  if (!prepared.range.valid) {
     ThrowBadInput("3D viewer: the height map has no known heights; reconstruct the surface again");
   }
+  prepared.colour_range = ComputeHeightQuantiles(map, 0.01, 0.99);
+  prepared.still_stride = StrideForTriangleBudget(map, options.max_still_triangles);
+  prepared.interactive_stride =
+      std::max(prepared.still_stride, StrideForTriangleBudget(map, options.max_interactive_triangles));
+  prepared.still = BuildSurfaceMesh(map, prepared.still_stride, true);
+  prepared.interactive = prepared.interactive_stride == prepared.still_stride
+                             ? prepared.still
+                             : BuildSurfaceMesh(map, prepared.interactive_stride, true);
+  prepared.map = std::move(map);
+  return prepared;
+}
+
+void SurfaceScene::setHeightMap(HeightMap map) { setSurface(PrepareSurface(std::move(map), options_)); }
+
+void SurfaceScene::setSurface(PreparedSurface prepared) {
+  if (prepared.map.empty() || !prepared.still || !prepared.interactive) {
+    ThrowUsage("3D viewer: setSurface needs the result of PrepareSurface");
+  }
   const bool first = map_.empty();
-  map_ = std::move(map);
-  range_ = range;
-  still_stride_ = StrideForTriangleBudget(map_, options_.max_still_triangles);
-  interactive_stride_ =
-      std::max(still_stride_, StrideForTriangleBudget(map_, options_.max_interactive_triangles));
-  vtkSmartPointer<vtkPolyData> still = BuildSurfaceMesh(map_, still_stride_, true);
-  still_mapper_->SetInputData(still);
-  interactive_mapper_->SetInputData(
-      interactive_stride_ == still_stride_ ? still : BuildSurfaceMesh(map_, interactive_stride_, true));
+  map_ = std::move(prepared.map);
+  range_ = prepared.range;
+  still_stride_ = prepared.still_stride;
+  interactive_stride_ = prepared.interactive_stride;
+  still_mapper_->SetInputData(prepared.still);
+  interactive_mapper_->SetInputData(prepared.interactive);
   hovered_pill_ = -1;
-  autoColorRange();
+  if (prepared.colour_range.valid) {
+    setColorRange(prepared.colour_range.min_mm, prepared.colour_range.max_mm);
+  }
   setInteractive(interactive_);
   updateWorldBounds();
   rebuildOverlays();
@@ -197,6 +216,15 @@ void SurfaceScene::setHeightMap(HeightMap map) {
   if (first) {
     applyPreset(CameraPreset::kOblique);
   }
+}
+
+vtkBillboardTextActor3D* SurfaceScene::pillLabel() const { return pill_label_; }
+
+vtkActor* SurfaceScene::surfaceActor() const { return interactive_ ? interactive_actor_ : still_actor_; }
+
+std::int64_t SurfaceScene::interactiveTriangles() const {
+  vtkPolyData* mesh = interactive_mapper_->GetInput();
+  return mesh != nullptr ? mesh->GetNumberOfPolys() : 0;
 }
 
 void SurfaceScene::setTexture(const QImage& image) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <QImage>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -19,7 +20,6 @@ class vtkActor;
 class vtkBillboardTextActor3D;
 class vtkCubeAxesActor;
 class vtkLookupTable;
-class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkProperty;
 class vtkScalarBarActor;
@@ -33,12 +33,26 @@ struct ViewerOptions {
   // software rasterizer, while a viewport shows ~1000 pixels across; measurements (pick,
   // profile) always use the full-resolution map.
   std::int64_t max_still_triangles = 2'500'000;
-  // The mesh shown while the camera moves. Mesa's llvmpipe shades vertices on one thread at
-  // ~0.1 us per triangle: 80 k triangles (a 1.1 mm grid on the reference specimen) leave time
-  // for the fragments of a 1024 x 768 view within 33 ms.
-  std::int64_t max_interactive_triangles = 80'000;
+  // The mesh shown while the camera moves. On Mesa's llvmpipe a 1024 x 768 frame costs ~8 ms
+  // of CPU plus ~0.3 us per triangle (bench/viewer): 40 k triangles (a 1.5 mm grid on the
+  // reference specimen) keep a frame near 20 ms of CPU, under the 33 ms of 30 fps.
+  std::int64_t max_interactive_triangles = 40'000;
   void Check() const;
 };
+
+// Everything a height map needs before it can be shown, computed without touching a renderer
+// or an OpenGL context, so a loader thread can build the meshes (millions of triangles) while
+// the GUI keeps running. Hand it to SurfaceScene::setSurface on the GUI thread.
+struct PreparedSurface {
+  HeightMap map;
+  HeightRange range;
+  HeightRange colour_range;  // 1 %..99 % height quantiles
+  int still_stride = 1;
+  int interactive_stride = 1;
+  vtkSmartPointer<vtkPolyData> still, interactive;
+};
+// Throws fabricqa::Error(kBadInput) for an empty, non-float or all-unknown map.
+PreparedSurface PrepareSurface(HeightMap map, const ViewerOptions& options);
 
 enum class CameraPreset { kTop, kOblique, kSide };
 enum class MeshFormat { kPly, kStl, kObj };
@@ -55,12 +69,14 @@ class SurfaceScene {
 
   // Builds both meshes; the colour range becomes the 1 %..99 % height quantiles.
   void setHeightMap(HeightMap map);
+  void setSurface(PreparedSurface prepared);
   const HeightMap& heightMap() const { return map_; }
   bool hasSurface() const { return !map_.empty(); }
   const HeightRange& heightRange() const { return range_; }
   int stillStride() const { return still_stride_; }
   int interactiveStride() const { return interactive_stride_; }
   std::int64_t stillTriangles() const;
+  std::int64_t interactiveTriangles() const;
 
   // A photo covering exactly the height map's grid (any resolution with the same aspect).
   void setTexture(const QImage& image);
@@ -84,6 +100,12 @@ class SurfaceScene {
   // -1: none. Shows that pill's outline highlighted with its height label.
   void setHoveredPill(int index);
   int hoveredPill() const { return hovered_pill_; }
+  // The actor drawing an overlay (hidden while it has no geometry or is switched off), and the
+  // hovered pill's label; for tests and embedding code that styles them.
+  vtkActor* overlayActor(OverlayKind kind) const;
+  vtkBillboardTextActor3D* pillLabel() const;
+  // The surface actor on screen now (the moving or the still mesh).
+  vtkActor* surfaceActor() const;
 
   void setCrossSection(const cv::Point2d& start_uv_mm, const cv::Point2d& end_uv_mm);
   void clearCrossSection();
@@ -111,7 +133,6 @@ class SurfaceScene {
   void applyColoring();
   void updatePillHighlight();
   double overlayLift() const;
-  vtkActor* overlayActor(OverlayKind kind) const;
 
   ViewerOptions options_;
   HeightMap map_;

@@ -11,6 +11,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QProgressBar>
 #include <QRegularExpression>
 #include <QSlider>
 #include <QSplitter>
@@ -31,6 +32,7 @@
 #include "core/common/error.h"
 #include "ui/viewer/overlay_geometry.h"
 #include "ui/viewer/profile_chart.h"
+#include "ui/viewer/specimen_folder.h"
 #include "ui/viewer/vtk_opengl_widget.h"
 
 namespace fabricqa::ui {
@@ -42,6 +44,9 @@ double ExaggerationForSlider(int position) { return std::pow(10.0, position / 50
 int SliderForExaggeration(double factor) {
   return std::clamp(static_cast<int>(std::lround(50.0 * std::log10(std::max(factor, 1.0)))), 0, 100);
 }
+
+// Thrown through LoadSpecimenFolder by its progress callback when a load is abandoned.
+struct LoadCancelled {};
 
 }  // namespace
 
@@ -80,7 +85,14 @@ SurfaceViewer::SurfaceViewer(QWidget* parent, ViewerOptions options)
   layout->setSpacing(2);
   layout->addWidget(tool_bar_);
   layout->addWidget(splitter, 1);
-  layout->addWidget(status_);
+  load_progress_ = new QProgressBar(this);
+  load_progress_->setRange(0, 100);
+  load_progress_->setTextVisible(true);
+  load_progress_->hide();
+  auto* status_row = new QHBoxLayout;
+  status_row->addWidget(status_, 1);
+  status_row->addWidget(load_progress_);
+  layout->addLayout(status_row);
 
   vtkInteractorStyle* style =
       vtkInteractorStyle::SafeDownCast(view_->interactor()->GetInteractorStyle());
@@ -92,6 +104,7 @@ SurfaceViewer::SurfaceViewer(QWidget* parent, ViewerOptions options)
 }
 
 SurfaceViewer::~SurfaceViewer() {
+  stopLoader();
   for (const QPointer<SurfaceViewer>& other : linked_) {
     if (other) {
       other->linked_.removeAll(QPointer<SurfaceViewer>(this));
@@ -211,8 +224,77 @@ void SurfaceViewer::render() {
   view_->scheduleRender();
 }
 
-void SurfaceViewer::setHeightMap(HeightMap map) {
-  scene_->setHeightMap(std::move(map));
+void SurfaceViewer::setHeightMap(HeightMap map) { setSurface(PrepareSurface(std::move(map), scene_->options())); }
+
+void SurfaceViewer::stopLoader() {
+  if (cancel_load_) {
+    cancel_load_->store(true);
+  }
+  if (loader_.joinable()) {
+    loader_.join();
+  }
+  loading_ = false;
+}
+
+void SurfaceViewer::openSpecimenFolder(const QString& folder) {
+  stopLoader();
+  cancel_load_ = std::make_shared<std::atomic<bool>>(false);
+  loading_ = true;
+  load_progress_->setValue(0);
+  load_progress_->setFormat(tr("Loading %p%"));
+  load_progress_->show();
+  status_->setText(tr("Loading %1 ...").arg(folder));
+  // The worker posts to this object only: the destructor joins it first (stopLoader), so the
+  // pointer outlives every post, and posted calls still queued then die with the object.
+  loader_ = std::thread([this, folder, cancel = cancel_load_, options = scene_->options()] {
+    const auto progress = [this, cancel](double fraction, const std::string&) {
+      if (cancel->load()) throw LoadCancelled{};
+      QMetaObject::invokeMethod(this, [this, fraction] {
+        load_progress_->setValue(static_cast<int>(std::lround(100.0 * fraction)));
+        emit loadProgress(fraction);
+      }, Qt::QueuedConnection);
+    };
+    try {
+      auto loaded = std::make_shared<LoadedSpecimen>(LoadSpecimenFolder(folder.toStdString(), options, progress));
+      if (cancel->load()) return;
+      QMetaObject::invokeMethod(this, [this, folder, loaded, cancel] {
+        if (cancel->load()) return;
+        loading_ = false;
+        load_progress_->hide();
+        try {
+          setSurface(std::move(loaded->surface));
+          setOverlays(loaded->overlays);
+          if (!loaded->texture.isNull()) {
+            setTexture(loaded->texture);
+          }
+        } catch (const std::exception& e) {
+          status_->setText(QString::fromUtf8(e.what()));
+          emit loadFailed(QString::fromUtf8(e.what()));
+          return;
+        }
+        if (!loaded->missing.empty()) {
+          QStringList missing;
+          for (const std::string& m : loaded->missing) missing << QString::fromStdString(m);
+          status_->setText(status_->text() + QStringLiteral("  ") + tr("(not in the folder: %1)").arg(missing.join(QStringLiteral(", "))));
+        }
+        emit specimenLoaded(folder);
+      }, Qt::QueuedConnection);
+    } catch (const LoadCancelled&) {
+    } catch (const std::exception& e) {
+      const QString message = QString::fromUtf8(e.what());
+      QMetaObject::invokeMethod(this, [this, message, cancel] {
+        if (cancel->load()) return;
+        loading_ = false;
+        load_progress_->hide();
+        status_->setText(message);
+        emit loadFailed(message);
+      }, Qt::QueuedConnection);
+    }
+  });
+}
+
+void SurfaceViewer::setSurface(PreparedSurface surface) {
+  scene_->setSurface(std::move(surface));
   profile_ = {};
   chart_->clearProfile();
   scene_->clearCrossSection();
@@ -229,6 +311,13 @@ void SurfaceViewer::setHeightMap(HeightMap map) {
                        .arg(scene_->heightMap().spacing_mm, 0, 'f', 3)
                        .arg(scene_->stillStride())
                        .arg(scene_->interactiveStride()));
+  // Level of detail on loading too: the coarse mesh reaches the screen at once, the full one
+  // (whose upload into the driver costs ~1 s of CPU on llvmpipe for the reference size) with
+  // the still render that follows.
+  if (scene_->interactiveStride() != scene_->stillStride()) {
+    scene_->setInteractive(true);
+    still_timer_->start();
+  }
   syncControls();
   render();
 }
@@ -454,6 +543,11 @@ QImage SurfaceViewer::renderImage(const QSize& size) {
     ThrowUsage("3D viewer: show the viewer before taking a screenshot (it needs its OpenGL context)");
   }
   const QSize target(std::clamp(size.width(), 16, 16384), std::clamp(size.height(), 16, 16384));
+  // Pictures for reports show the full-detail mesh, even right after loading.
+  if (scene_->interactive()) {
+    still_timer_->stop();
+    scene_->setInteractive(false);
+  }
   scene_->renderer()->ResetCameraClippingRange();
   QImage image = view_->renderToImage(target);
   if (image.isNull()) {

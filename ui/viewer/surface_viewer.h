@@ -6,8 +6,10 @@
 // Embedding: create it (after QSurfaceFormat::setDefaultFormat(VtkOpenGLWidget::
 // defaultSurfaceFormat()) ran before the QApplication), put it in a layout or dock, then
 // setHeightMap(ReadHeightMap(...)), optionally setOverlays(...) and setTexture(photo).
+#include <atomic>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include <QPointer>
 #include <QWidget>
@@ -21,6 +23,7 @@ class QAction;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QProgressBar;
 class QSlider;
 class QTimer;
 class QToolBar;
@@ -41,6 +44,13 @@ class SurfaceViewer : public QWidget {
   // Throws fabricqa::Error(kBadInput) for an empty or all-unknown map. The first map sets the
   // oblique view; later ones keep the camera (compare runs of the same specimen).
   void setHeightMap(HeightMap map);
+  // As setHeightMap, from PrepareSurface's result (built on another thread).
+  void setSurface(PreparedSurface surface);
+  // Loads a graded specimen's folder (height map, overlays.json, result.json, the surface
+  // photo; specimen_folder.h) on a worker thread with a progress bar, then shows it:
+  // specimenLoaded or loadFailed follows. A newer call or the viewer's destruction cancels it.
+  void openSpecimenFolder(const QString& folder);
+  bool isLoading() const { return loader_.joinable() && loading_; }
   void setOverlays(const SurfaceOverlays& overlays);
   // The rectified photo covering the height map's grid; a null image removes it.
   void setTexture(const QImage& photo);
@@ -99,6 +109,9 @@ class SurfaceViewer : public QWidget {
   void surfaceLeft();
   void profileChanged();
   void cameraChanged();
+  void loadProgress(double fraction);
+  void specimenLoaded(const QString& folder);
+  void loadFailed(const QString& message);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -113,6 +126,7 @@ class SurfaceViewer : public QWidget {
   void finishCrossSection();
   void askScreenshot();
   void askExport();
+  void stopLoader();
 
   std::unique_ptr<SurfaceScene> scene_;
   VtkOpenGLWidget* view_ = nullptr;
@@ -127,6 +141,10 @@ class SurfaceViewer : public QWidget {
   QAction* orthographic_action_ = nullptr;
   QAction* section_action_ = nullptr;
   QTimer* still_timer_ = nullptr;
+  QProgressBar* load_progress_ = nullptr;
+  std::thread loader_;
+  std::shared_ptr<std::atomic<bool>> cancel_load_;
+  bool loading_ = false;
 
   bool cross_section_mode_ = false;
   bool section_dragging_ = false;

@@ -6,10 +6,14 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QMouseEvent>
+#include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+#include <vtkMapper.h>
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
 #include <vtkOBJReader.h>
@@ -21,9 +25,13 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json.h"
+#include "core/surface/height_map.h"
 #include "tests/ui/viewer/viewer_test_scenes.h"
 #include "ui/viewer/profile_chart.h"
+#include "ui/viewer/specimen_folder.h"
 #include "ui/viewer/surface_mesh.h"
 #include "ui/viewer/surface_probe.h"
 #include "ui/viewer/surface_viewer.h"
@@ -119,13 +127,98 @@ void Hover(QWidget* widget, QPointF at) {
   QApplication::sendEvent(widget, &move);
 }
 
+
+vtkIdType CellsOf(vtkActor* actor) {
+  auto* mesh = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+  return mesh != nullptr ? mesh->GetNumberOfPolys() + mesh->GetNumberOfLines() : 0;
+}
+
+// A graded specimen's folder as core/pipeline writes it, reduced to what the viewer reads: a
+// flat 200 x 150 map at 0.2 mm with one ridge along row 30 and one 1 mm pill around (100, 100).
+constexpr float kPillHeightMm = 0.8f;
+HeightMap SyntheticResultMap() {
+  HeightMap map;
+  map.spacing_mm = 0.2;
+  map.origin_mm = {10.0, 5.0};
+  map.height_mm = cv::Mat(150, 200, CV_32FC1, cv::Scalar(0.0f));
+  map.height_mm(cv::Rect(95, 95, 11, 11)).setTo(kPillHeightMm);
+  map.height_mm(cv::Rect(0, 28, 200, 5)).setTo(0.3f);
+  map.height_mm(cv::Rect(0, 140, 200, 10)).setTo(std::nanf(""));  // unknown strip: boundary at row 139
+  return map;
+}
+
+Json PointJson(double x, double y) { return Json(std::vector<double>{x, y}); }
+
+void WriteSyntheticResultFolder(const QString& dir, bool pills_with_heights) {
+  const HeightMap map = SyntheticResultMap();
+  WriteHeightMap((dir + "/height.pfm").toStdString(), (dir + "/height.json").toStdString(), map);
+  Json overlays = Json::MakeObject();
+  overlays["height_map"]["size"] = std::vector<int>{200, 150};
+  Json ridge = Json::MakeObject();
+  ridge["type"] = "ridge";
+  Json points = Json::MakeArray();
+  for (int c = 20; c <= 180; c += 40) points.PushBack(Json(std::vector<double>{double(c), 30.0, 0.3}));
+  ridge["points"] = points;
+  Json lines = Json::MakeArray();
+  lines.PushBack(ridge);
+  overlays["wrinkles"]["polylines"] = lines;
+  Json square = Json::MakeArray();
+  for (const auto& [x, y] : {std::pair{94.5, 94.5}, {105.5, 94.5}, {105.5, 105.5}, {94.5, 105.5}}) {
+    square.PushBack(PointJson(x, y));
+  }
+  Json fuzz_outline = Json::MakeArray();
+  for (const auto& [x, y] : {std::pair{10.0, 60.0}, {14.0, 60.0}, {14.0, 64.0}}) fuzz_outline.PushBack(PointJson(x, y));
+  Json outlines = Json::MakeArray();
+  Json fuzz = Json::MakeObject();
+  fuzz["kind"] = "fuzz";
+  fuzz["polygon_px"] = fuzz_outline;
+  outlines.PushBack(fuzz);
+  Json pill_outline = Json::MakeObject();
+  pill_outline["kind"] = "pill";
+  pill_outline["polygon_px"] = square;
+  outlines.PushBack(pill_outline);
+  overlays["pilling"]["outlines"] = outlines;
+  overlays["pilling"]["reference_height_mm"] = 0.25;
+  Json grid_rows = Json::MakeArray();
+  for (int r = 0; r < 4; ++r) grid_rows.PushBack(Json(std::vector<double>{0.0, 0.0, 0.0, 0.0, 0.0}));
+  overlays["pilling"]["leveling_grid"]["step_px"] = 49.75;
+  overlays["pilling"]["leveling_grid"]["rows"] = 4;
+  overlays["pilling"]["leveling_grid"]["cols"] = 5;
+  overlays["pilling"]["leveling_grid"]["height_mm"] = grid_rows;
+  Json result = Json::MakeObject();
+  Json listed = Json::MakeObject();
+  listed["map_px"] = std::vector<double>{100.0, 100.0};
+  listed["height_mm"] = kPillHeightMm;
+  Json pills = Json::MakeArray();
+  pills.PushBack(listed);
+  result["pills"] = pills;
+  if (pills_with_heights) {
+    Json pill = Json::MakeObject();
+    pill["id"] = 1;
+    pill["map_px"] = std::vector<double>{100.0, 100.0};
+    pill["height_mm"] = kPillHeightMm;
+    pill["outline_px"] = square;
+    Json viewer_pills = Json::MakeArray();
+    viewer_pills.PushBack(pill);
+    overlays["pills"] = viewer_pills;
+    Json boundary = Json::MakeArray();
+    for (const auto& [x, y] : {std::pair{0.0, 0.0}, {199.0, 0.0}, {199.0, 139.0}, {0.0, 139.0}}) boundary.PushBack(PointJson(x, y));
+    overlays["specimen"]["boundary_px"] = boundary;
+  }
+  WriteFileAtomically((dir + "/overlays.json").toStdString(), overlays.Dump());
+  WriteFileAtomically((dir + "/result.json").toStdString(), result.Dump());
+  QDir(dir).mkpath("images");
+  cv::Mat photo(150, 200, CV_8UC3, cv::Scalar(40, 160, 220));
+  WriteImageAtomically((dir + "/images/surface_photo.jpg").toStdString(), photo);
+}
+
 }  // namespace
 
 class TestViewer : public QObject {
   Q_OBJECT
 
  private:
-  std::unique_ptr<SurfaceViewer> makeViewer(HeightMap map) {
+  std::unique_ptr<SurfaceViewer> makeViewer(HeightMap map, bool settle = true) {
     auto viewer = std::make_unique<SurfaceViewer>();
     viewer->profileChart()->hide();
     viewer->resize(kViewSize + QSize(0, 80));
@@ -135,7 +228,7 @@ class TestViewer : public QObject {
     }
     viewer->view()->setFixedSize(kViewSize);
     viewer->setHeightMap(std::move(map));
-    QTest::qWait(50);
+    if (settle) QTest::qWait(50);
     return viewer;
   }
 
@@ -392,6 +485,120 @@ class TestViewer : public QObject {
     QCOMPARE(viewer->scene().hoveredPill(), 1);
     Hover(viewer->view(), viewer->viewPosition({map.PlanePoint(10, 390).x, map.PlanePoint(10, 390).y, 0.0}));
     QCOMPARE(viewer->scene().hoveredPill(), -1);
+  }
+
+  // Level of detail: right after loading and while the camera turns the coarse mesh is on
+  // screen, at rest the full one; both cover the same surface.
+  void levelOfDetailShowsTheCoarseMeshOnlyWhileMoving() {
+    const HeightMap map = testing::FabricSurface(600, 400, 0.2);
+    auto viewer = makeViewer(map, false);
+    SurfaceScene& scene = viewer->scene();
+    QCOMPARE(scene.stillStride(), 1);
+    QCOMPARE(scene.stillTriangles(), std::int64_t{BuildSurfaceMesh(map, 1, false)->GetNumberOfPolys()});
+    QVERIFY2(scene.interactiveTriangles() * 4 < scene.stillTriangles(),
+             qPrintable(QString("%1 vs %2").arg(scene.interactiveTriangles()).arg(scene.stillTriangles())));
+    QVERIFY(scene.interactiveTriangles() <= scene.options().max_interactive_triangles);
+    QVERIFY2(scene.interactive(), "the first frame after loading shows the coarse mesh");
+    QCOMPARE(CellsOf(scene.surfaceActor()), vtkIdType{scene.interactiveTriangles()});
+    QTRY_VERIFY_WITH_TIMEOUT(!scene.interactive(), 2000);
+    QVERIFY(scene.surfaceActor()->GetVisibility());
+    QCOMPARE(CellsOf(scene.surfaceActor()), vtkIdType{scene.stillTriangles()});
+    QSignalSpy rendered(viewer->view(), &VtkOpenGLWidget::frameRendered);
+    viewer->beginInteraction();
+    viewer->render();
+    QVERIFY(rendered.wait(2000));
+    QCOMPARE(CellsOf(scene.surfaceActor()), vtkIdType{scene.interactiveTriangles()});
+    double coarse[6], full[6];
+    scene.surfaceActor()->GetBounds(coarse);
+    viewer->endInteraction();
+    QTRY_VERIFY_WITH_TIMEOUT(!scene.interactive(), 2000);
+    scene.surfaceActor()->GetBounds(full);
+    for (int k = 0; k < 4; ++k) QVERIFY(std::abs(coarse[k] - full[k]) < 1e-3);
+    // A screenshot never shows the coarse mesh.
+    viewer->beginInteraction();
+    viewer->renderImage(QSize(200, 150));
+    QVERIFY(!scene.interactive());
+  }
+
+  // Opening a graded specimen's folder: overlays at the coordinates the result gives, the pill
+  // labelled with its height on hover, the photo as texture, loaded off the GUI thread.
+  void overlaysComeFromTheResultFolder() {
+    for (const bool pills_with_heights : {true, false}) {
+      QTemporaryDir dir;
+      WriteSyntheticResultFolder(dir.path(), pills_with_heights);
+      auto viewer = makeViewer(testing::FabricSurface(60, 40, 0.5));
+      QSignalSpy loaded(viewer.get(), &SurfaceViewer::specimenLoaded);
+      QSignalSpy failed(viewer.get(), &SurfaceViewer::loadFailed);
+      viewer->openSpecimenFolder(dir.path());
+      QVERIFY(viewer->isLoading());
+      QVERIFY(loaded.wait(10000));
+      QCOMPARE(failed.count(), 0);
+      const SurfaceScene& scene = viewer->scene();
+      const HeightMap& map = scene.heightMap();
+      QCOMPARE(map.cols(), 200);
+      QVERIFY(std::abs(map.origin_mm.x - 10.0) < 1e-9);
+
+      const SurfaceOverlays& overlays = scene.overlays();
+      QCOMPARE(overlays.wrinkle_lines.size(), size_t{1});
+      QVERIFY(overlays.wrinkle_lines[0].type == WrinkleLineType::kRidge);
+      vtkActor* ridges = scene.overlayActor(OverlayKind::kRidges);
+      QVERIFY(ridges->GetVisibility());
+      QVERIFY(!scene.overlayActor(OverlayKind::kValleys)->GetVisibility());
+      double b[6];
+      ridges->GetBounds(b);
+      QVERIFY2(std::abs(b[0] - WorldX(map, 20)) < 0.05 && std::abs(b[1] - WorldX(map, 180)) < 0.05,
+               qPrintable(QString("ridge x %1..%2").arg(b[0]).arg(b[1])));
+      QVERIFY2(std::abs(b[2] - WorldY(map, 30)) < 0.05 && std::abs(b[3] - WorldY(map, 30)) < 0.05,
+               qPrintable(QString("ridge y %1..%2").arg(b[2]).arg(b[3])));
+      QVERIFY(b[4] / scene.exaggeration() > 0.3 - 1e-3);  // draped on the ridge, lifted above it
+
+      QCOMPARE(overlays.pills.size(), size_t{1});  // the fuzz outline is not a pill
+      QVERIFY(std::abs(overlays.pills[0].height_mm - kPillHeightMm) < 1e-6);
+      vtkActor* pills = scene.overlayActor(OverlayKind::kPills);
+      QVERIFY(pills->GetVisibility());
+      pills->GetBounds(b);
+      QVERIFY(std::abs(b[0] - WorldX(map, 94.5)) < 0.05 && std::abs(b[1] - WorldX(map, 105.5)) < 0.05);
+      QVERIFY(std::abs(b[3] - WorldY(map, 94.5)) < 0.05 && std::abs(b[2] - WorldY(map, 105.5)) < 0.05);
+
+      QVERIFY(overlays.reference_plane.has_value());
+      QVERIFY(overlays.reference_plane->above_leveling);
+      QVERIFY(std::abs(overlays.reference_plane->height_mm - 0.25) < 1e-9);
+      vtkActor* plane = scene.overlayActor(OverlayKind::kReferencePlane);
+      QVERIFY(plane->GetVisibility());
+      plane->GetBounds(b);
+      QVERIFY2(std::abs(b[4] / scene.exaggeration() - 0.25) < 1e-3 && std::abs(b[5] / scene.exaggeration() - 0.25) < 1e-3,
+               qPrintable(QString("plane z %1..%2").arg(b[4]).arg(b[5])));
+      QVERIFY(scene.overlayActor(OverlayKind::kLeveling)->GetVisibility());
+
+      // Written by the pipeline, or (older folders) traced from the known heights: both end
+      // at the unknown strip below row 139.
+      QVERIFY(overlays.boundary_px.size() >= 4);
+      vtkActor* boundary = scene.overlayActor(OverlayKind::kBoundary);
+      QVERIFY(boundary->GetVisibility());
+      boundary->GetBounds(b);
+      QVERIFY2(std::abs(b[2] - WorldY(map, 139)) < 0.05 && std::abs(b[3] - WorldY(map, 0)) < 0.05,
+               qPrintable(QString("boundary y %1..%2").arg(b[2]).arg(b[3])));
+
+      QVERIFY(scene.hasTexture());
+      QVERIFY(scene.textured());
+
+      viewer->applyPreset(CameraPreset::kTop);
+      const cv::Point2d centre = map.PlanePoint(100, 100);
+      Hover(viewer->view(), viewer->viewPosition({centre.x, centre.y, kPillHeightMm}));
+      QCOMPARE(scene.hoveredPill(), 0);
+      QVERIFY(scene.pillLabel()->GetVisibility());
+      QVERIFY2(QString(scene.pillLabel()->GetInput()).contains("0.80 mm"), scene.pillLabel()->GetInput());
+    }
+  }
+
+  void aFolderWithoutAHeightMapFailsVisibly() {
+    QTemporaryDir dir;
+    auto viewer = makeViewer(testing::FabricSurface(60, 40, 0.5));
+    QSignalSpy failed(viewer.get(), &SurfaceViewer::loadFailed);
+    viewer->openSpecimenFolder(dir.path());
+    QVERIFY(failed.wait(10000));
+    QVERIFY2(failed.at(0).at(0).toString().contains("height.pfm"), qPrintable(failed.at(0).at(0).toString()));
+    QCOMPARE(viewer->scene().heightMap().cols(), 60);  // the surface shown before stays
   }
 };
 
