@@ -101,6 +101,27 @@ Json FromWrinkleHistogram(const WrinkleHistogram& h) {
   return j;
 }
 
+// The outline of the largest connected region of known heights, simplified to half a sample:
+// where the viewer draws the specimen's edge.
+Json SpecimenBoundaryJson(const HeightMap& height) {
+  Json points = Json::MakeArray();
+  if (height.empty()) return points;
+  cv::Mat known = (height.height_mm == height.height_mm);  // NaN != NaN
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(known, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  const std::vector<cv::Point>* largest = nullptr;
+  double largest_area = 0;
+  for (const auto& c : contours) {
+    const double area = cv::contourArea(c);
+    if (area > largest_area) largest_area = area, largest = &c;
+  }
+  if (!largest) return points;
+  std::vector<cv::Point> simplified;
+  cv::approxPolyDP(*largest, simplified, 0.5, true);
+  for (const cv::Point& p : simplified) points.PushBack(std::vector<double>{double(p.x), double(p.y)});
+  return points;
+}
+
 }  // namespace
 
 SpecimenMeasurement MeasureSpecimen(const HeightMap& height, const StereoCalibration& calibration_in,
@@ -218,6 +239,21 @@ void GradeAndAssemble(const HeightMap& height, const StereoCalibration& calibrat
   m.overlays["height_map"]["spacing_mm"] = height.spacing_mm;
   m.overlays["wrinkles"] = WrinkleOverlayJson(m.wrinkles);
   m.overlays["pilling"] = PillingOverlayJson(m.pilling);
+  // The viewer labels each pill with the height result.json reports; the outlines above are
+  // every cluster (fuzz too) without heights, so pair them here rather than by list order.
+  Json viewer_pills = Json::MakeArray();
+  for (std::size_t i = 0; i < pills.size(); ++i) {
+    Json p = Json::MakeObject();
+    p["id"] = static_cast<int>(i + 1);
+    p["map_px"] = std::vector<double>{pills[i]->center_px.x, pills[i]->center_px.y};
+    p["height_mm"] = pills[i]->height_mm;
+    Json outline = Json::MakeArray();
+    for (const cv::Point2f& q : pills[i]->outline_px) outline.PushBack(std::vector<double>{q.x, q.y});
+    p["outline_px"] = std::move(outline);
+    viewer_pills.PushBack(std::move(p));
+  }
+  m.overlays["pills"] = std::move(viewer_pills);
+  m.overlays["specimen"]["boundary_px"] = SpecimenBoundaryJson(height);
 }
 
 void WriteReportImages(const std::string& dir, const cv::Mat& left_image, const HeightMap& height,

@@ -64,7 +64,8 @@ struct SpecimenMeasurement {
   GradePrediction pilling_grade;
   GradePrediction fuzzing_grade;  // class_index -1 when there is no fuzzing model
   Json result;    // result.json
-  Json overlays;  // overlays.json: wrinkle polylines, pill outlines, reference plane, leveling grid
+  Json overlays;  // overlays.json: wrinkle polylines, pill outlines (with heights), reference plane,
+                  // leveling grid, specimen boundary
   std::vector<std::pair<std::string, double>> timings_ms;
 };
 
