@@ -3,12 +3,9 @@
 set(FABRICQA_UI_SOURCES
   about/about_dialog.cpp
   about/gui_library_versions.cpp
-  capture/camera_settings_panel.cpp
   capture/capture_panel.cpp
   capture/capture_session.cpp
   capture/live_preview.cpp
-  capture/preview_canvas.cpp
-  capture/preview_overlays.cpp
   i18n/language_manager.cpp
   jobs/job_cancel_delegate.cpp
   jobs/job_event_bridge.cpp
@@ -41,9 +38,6 @@ add_subdirectory(viewer)
 # Tools > Grade Models.
 add_subdirectory(models)
 target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_models)
-# Tools > Calibrate the rig (the calibration wizard).
-add_subdirectory(calib)
-target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_calib)
 # The results panel's "Open in 3D" exists only when the viewer is built.
 if(TARGET fabricqa_ui_viewer)
   target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_viewer)
