@@ -1,5 +1,5 @@
 if(TARGET fabricqa_sim AND TARGET fabricqa_wrinkle)
   add_executable(bench_wrinkle bench_wrinkle.cpp)
   fabricqa_target_defaults(bench_wrinkle)
-  target_link_libraries(bench_wrinkle PRIVATE fabricqa::wrinkle fabricqa::sim)
+  target_link_libraries(bench_wrinkle PRIVATE fabricqa::wrinkle fabricqa::sim opencv_imgcodecs opencv_imgproc)
 endif()

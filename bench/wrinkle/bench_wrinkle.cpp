@@ -6,7 +6,7 @@
 //   - the same specimen in white plain weave and in print: same grade,
 //   - analysis time of a 2000 x 1400 height map.
 // Height maps are the simulator's truth surface sampled on the grid (no stereo error), so the
-// numbers are the measurement's own. Usage: bench_wrinkle [--quick | --timing] [--seed N]
+// numbers are the measurement's own. Usage: bench_wrinkle [--quick | --timing] [--seed N] | --dump DIR
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +20,8 @@
 #include <vector>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/common/paths.h"
 #include "core/common/stopwatch.h"
@@ -80,6 +82,7 @@ struct SpecimenRun {
   SmoothnessGrade grade;
   PolylineMatch match;          // against the whole truth polylines
   PolylineMatch match_visible;  // against the parts whose local amplitude is >= 0.1 mm
+  ObjectMatch objects;          // wrinkles as objects (half their length within 2 mm), whole truth
   std::vector<double> amplitude_errors;  // relative, wrinkles of >= 0.5 mm
   int truth_count = 0;
   double ms = 0;
@@ -131,6 +134,7 @@ SpecimenRun RunSpecimen(const std::string& texture, double severity, uint64_t se
   }
   run.match = MatchWrinkles(run.result.wrinkles, truth, 2.0);
   run.match_visible = MatchWrinkles(run.result.wrinkles, visible, 2.0);
+  run.objects = MatchWrinkleObjects(run.result.wrinkles, truth, 2.0, 0.5);
   // Precision against the whole truth (a detection on a faint tip is still a true wrinkle).
   run.match_visible.precision = run.match.precision;
 
@@ -176,7 +180,58 @@ double Percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+// --dump DIR: the height map of one specimen (plain weave, severity 1) in grey with the truth
+// polylines (ridges green, valleys blue; faint where the local height is < 0.1 mm) and the
+// detected wrinkles (ridges red, valleys magenta), to see where wrinkles are missed.
+void DumpSpecimen(const std::string& dir, uint64_t seed, double severity) {
+  sim::SpecimenSpec spec;
+  spec.wrinkle_severity = severity;
+  spec.seed = seed;
+  const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+  const HeightMap map = sim::SampleHeightMap(specimen, 0.125);
+  const WrinkleResult result = MeasureWrinkles(map, WrinkleOptions{});
+  cv::Mat grey;
+  cv::Mat h = map.height_mm.clone();
+  cv::patchNaNs(h, 0);
+  cv::normalize(h, grey, 0, 255, cv::NORM_MINMAX, CV_8U);
+  cv::Mat img;
+  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  auto to_px = [&](cv::Point2d mm) {
+    // Plane (u, v) -> map pixel: invert PlanePoint, which is affine in (col, row).
+    const cv::Point2d o = map.PlanePoint(0, 0), dx = map.PlanePoint(1, 0) - o, dy = map.PlanePoint(0, 1) - o;
+    const double det = dx.x * dy.y - dx.y * dy.x;
+    const cv::Point2d d = mm - o;
+    return cv::Point(static_cast<int>(std::lround((d.x * dy.y - d.y * dy.x) / det)),
+                     static_cast<int>(std::lround((dx.x * d.y - dx.y * d.x) / det)));
+  };
+  const auto& tw = specimen.wrinkles();
+  for (std::size_t i = 0; i < tw.size(); ++i) {
+    const bool ridge = tw[i].type == sim::WrinkleType::kRidge;
+    for (std::size_t k = 1; k < tw[i].polyline_mm.size(); ++k) {
+      const cv::Point2d a = tw[i].polyline_mm[k - 1], b = tw[i].polyline_mm[k];
+      const bool visible = std::abs(specimen.SingleWrinkleHeight(i, a.x, a.y)) >= 0.1;
+      const cv::Scalar colour = ridge ? cv::Scalar(0, visible ? 200 : 90, 0) : cv::Scalar(visible ? 255 : 110, 0, 0);
+      cv::line(img, to_px(a), to_px(b), colour, 9);
+    }
+  }
+  for (const Wrinkle& w : result.wrinkles) {
+    const cv::Scalar colour = w.type == WrinkleType::kRidge ? cv::Scalar(0, 0, 255) : cv::Scalar(255, 0, 255);
+    for (std::size_t k = 1; k < w.points_px.size(); ++k) {
+      cv::line(img, cv::Point(w.points_px[k - 1]), cv::Point(w.points_px[k]), colour, 3);
+    }
+  }
+  const std::string path = dir + "/wrinkles_s" + std::to_string(static_cast<int>(severity * 10)) + ".png";
+  cv::imwrite(path, img);
+  std::printf("wrote %s (%zu truth, %zu detected)\n", path.c_str(), tw.size(), result.wrinkles.size());
+}
+
 int main(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--dump") == 0) {
+      for (double severity : {0.4, 1.0}) DumpSpecimen(argv[i + 1], 11, severity);
+      return 0;
+    }
+  }
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   // (--seed N after the mode flag picks another set of specimens)
   const bool timing_only = argc > 1 && std::strcmp(argv[1], "--timing") == 0;
@@ -201,17 +256,23 @@ int main(int argc, char** argv) {
   std::printf("## severity series (%zu textures x %zu severities, seed %llu, spacing %.3f mm)\n\n", textures.size(),
               severities.size(), static_cast<unsigned long long>(seed), spacing);
   std::printf("| texture | severity | truth wrinkles | found | density mm/cm2 | amplitude mm | sharpness | score | grade | "
-              "precision | recall | recall (visible) | ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "precision | recall | recall (visible) | object precision | object recall | ms |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> sev_all, score_all, grade_all, amp_errors;
   std::map<double, std::map<std::string, double>> grade_by;
   double det_len = 0, det_tp = 0, truth_len = 0, truth_tp = 0, vis_len = 0, vis_tp = 0;
+  long long obj_det = 0, obj_det_true = 0, obj_truth = 0, obj_found = 0;
   for (const auto& texture : textures) {
     for (double sev : severities) {
       const SpecimenRun r = RunSpecimen(texture, sev, seed, spacing, model);
-      std::printf("| %s | %.1f | %d | %zu | %.2f | %.3f | %.3f | %.2f | %.1f | %.3f | %.3f | %.3f | %.0f |\n",
+      std::printf("| %s | %.1f | %d | %zu | %.2f | %.3f | %.3f | %.2f | %.1f | %.3f | %.3f | %.3f | %.3f | %.3f | %.0f |\n",
                   texture.c_str(), sev, r.truth_count, r.result.wrinkles.size(), r.result.density_mm_per_cm2,
                   r.result.amplitude_mm, r.result.sharpness, r.grade.score, r.grade.grade, r.match.precision,
-                  r.match.recall, r.match_visible.recall, r.ms);
+                  r.match.recall, r.match_visible.recall, r.objects.precision, r.objects.recall, r.ms);
+      obj_det += r.objects.detected;
+      obj_det_true += r.objects.detected_true;
+      obj_truth += r.objects.truth;
+      obj_found += r.objects.truth_found;
       std::fflush(stdout);
       sev_all.push_back(sev);
       score_all.push_back(r.grade.score);
@@ -234,6 +295,10 @@ int main(int argc, char** argv) {
               "amplitude >= 0.1 mm); match within 2 mm, same type\n",
               det_len > 0 ? det_tp / det_len : 0.0, truth_len > 0 ? truth_tp / truth_len : 0.0,
               vis_len > 0 ? vis_tp / vis_len : 0.0);
+  std::printf("objects (a wrinkle matches when >= 50 %% of its length is within 2 mm of the other set, same type; "
+              "whole truth polylines): precision %.3f (%lld of %lld detected), recall %.3f (%lld of %lld truth)\n",
+              obj_det > 0 ? double(obj_det_true) / obj_det : 1.0, obj_det_true, obj_det,
+              obj_truth > 0 ? double(obj_found) / obj_truth : 1.0, obj_found, obj_truth);
   std::vector<double> abs_err;
   int within = 0;
   for (double e : amp_errors) {

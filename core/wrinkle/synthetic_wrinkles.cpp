@@ -185,4 +185,35 @@ PolylineMatch MatchWrinkles(const std::vector<Wrinkle>& detected, const std::vec
   return total;
 }
 
+ObjectMatch MatchWrinkleObjects(const std::vector<Wrinkle>& detected, const std::vector<TruthWrinkle>& truth,
+                                double tolerance_mm, double min_fraction) {
+  ObjectMatch m;
+  auto lines_of = [](const auto& items, WrinkleType type, auto points) {
+    std::vector<std::vector<cv::Point2d>> out;
+    for (const auto& w : items) if (w.type == type) out.push_back(points(w));
+    return out;
+  };
+  const auto det_points = [](const Wrinkle& w) { return w.points_mm; };
+  const auto truth_points = [](const TruthWrinkle& w) { return w.points_mm; };
+  for (WrinkleType type : {WrinkleType::kRidge, WrinkleType::kValley}) {
+    const auto d = lines_of(detected, type, det_points);
+    const auto t = lines_of(truth, type, truth_points);
+    for (const auto& line : d) {
+      double length = 0;
+      const double covered = Covered({line}, t, tolerance_mm, 0.25, length);
+      ++m.detected;
+      m.detected_true += length > 0 && covered >= min_fraction * length ? 1 : 0;
+    }
+    for (const auto& line : t) {
+      double length = 0;
+      const double covered = Covered({line}, d, tolerance_mm, 0.25, length);
+      ++m.truth;
+      m.truth_found += length > 0 && covered >= min_fraction * length ? 1 : 0;
+    }
+  }
+  m.precision = m.detected > 0 ? static_cast<double>(m.detected_true) / m.detected : 1.0;
+  m.recall = m.truth > 0 ? static_cast<double>(m.truth_found) / m.truth : 1.0;
+  return m;
+}
+
 }  // namespace fabricqa

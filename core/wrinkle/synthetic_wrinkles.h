@@ -76,4 +76,16 @@ PolylineMatch MatchPolylines(const std::vector<std::vector<cv::Point2d>>& detect
 PolylineMatch MatchWrinkles(const std::vector<Wrinkle>& detected, const std::vector<TruthWrinkle>& truth,
                             double tolerance_mm);
 
+// Wrinkles as objects, the way a grader counts them: a truth wrinkle is found when at least
+// min_fraction of its length lies within tolerance_mm of detected wrinkles of its type; a
+// detected wrinkle is true when at least min_fraction of its length lies within tolerance_mm of
+// truth wrinkles of its type. precision = true detections / detections, recall = found truth /
+// truth (1 when the set is empty).
+struct ObjectMatch {
+  int detected = 0, detected_true = 0, truth = 0, truth_found = 0;
+  double precision = 1, recall = 1;
+};
+ObjectMatch MatchWrinkleObjects(const std::vector<Wrinkle>& detected, const std::vector<TruthWrinkle>& truth,
+                                double tolerance_mm, double min_fraction = 0.5);
+
 }  // namespace fabricqa

@@ -308,6 +308,37 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
     out.noise_mm = noise_samples[noise_samples.size() / 2];
   }
 
+  // Fabric level: the median of blocks of baseline_block_mm, interpolated bilinearly between the
+  // block centres. The median ignores the wrinkles as long as they cover less than half a block.
+  // Between two close parallel ridges the surface is at fabric level but lower than both sides
+  // (a "valley" only by contrast, no wrinkle), likewise between two valleys: a true ridge stands
+  // above the fabric level, a true valley lies below it.
+  cv::Mat baseline;
+  if (options.min_level_fraction > 0) {
+    const int block = std::max(4, static_cast<int>(std::lround(options.baseline_block_mm / a)));
+    const int bx = std::max(1, (I.cols + block - 1) / block), by = std::max(1, (I.rows + block - 1) / block);
+    cv::Mat medians(by, bx, CV_32F, cv::Scalar(0)), known_block(by, bx, CV_8U, cv::Scalar(0));
+    std::vector<float> values;
+    for (int j = 0; j < by; ++j) {
+      for (int i = 0; i < bx; ++i) {
+        values.clear();
+        for (int r = j * block; r < std::min(I.rows, (j + 1) * block); ++r) {
+          for (int c = i * block; c < std::min(I.cols, (i + 1) * block); ++c) {
+            if (inner.at<unsigned char>(r, c)) values.push_back(I.at<float>(r, c));
+          }
+        }
+        if (values.empty()) continue;
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        medians.at<float>(j, i) = values[values.size() / 2];
+        known_block.at<unsigned char>(j, i) = 255;
+      }
+    }
+    if (cv::countNonZero(known_block) > 0) medians.setTo(cv::mean(medians, known_block), known_block == 0);
+    // Blocks without samples take the mean of the known ones (holes, rim).
+    cv::resize(medians, baseline, {bx * block, by * block}, 0, 0, cv::INTER_LINEAR);
+    baseline = baseline(cv::Rect(0, 0, I.cols, I.rows)).clone();
+  }
+
   // Candidates: a local extremum across the quantized direction whose gradient at the crest is
   // below the hysteresis high threshold, and prominent on both sides at wrinkle scale: a flat
   // area has zero gradient too, but neither side of it is lower (or higher) by more than the noise.
@@ -362,6 +393,11 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
         }
         const double threshold = std::max(options.min_prominence_mm,
                                           options.noise_factor * noise.at<float>(r, c));
+        if (!baseline.empty()) {
+          const double level = baseline.at<float>(r, c);
+          const double beyond = is_max ? centre - level : level - centre;
+          if (beyond < options.min_level_fraction * best) continue;
+        }
         if (best >= threshold && best > 0) {
           cp[c] = is_max ? kWrinkleMapRidge : kWrinkleMapValley;
           crest_gradient.at<float>(r, c) = g_crest;

@@ -22,6 +22,8 @@ void WrinkleOptions::Check() const {
   CheckOption(profile_samples >= 3 && profile_samples <= 1000, "profile_samples", "in 3..1000");
   CheckOption(min_prominence_mm >= 0, "min_prominence_mm", "non-negative (mm)");
   CheckOption(noise_factor >= 0, "noise_factor", "non-negative");
+  CheckOption(min_level_fraction >= 0 && min_level_fraction <= 1, "min_level_fraction", "in [0, 1]");
+  CheckOption(baseline_block_mm >= 2 && baseline_block_mm <= 1000, "baseline_block_mm", "in [2, 1000] mm");
   CheckOption(profile_smoothing_mm >= 0 && profile_smoothing_mm <= 5, "profile_smoothing_mm", "in [0, 5] mm");
 }
 
@@ -50,6 +52,10 @@ void WrinkleOptions::Describe(OptionSet& set) {
           "a ridge/valley must stand out of the surface on both sides by this much (mm)", 0.0, 100.0);
   set.Add("noise_factor", &noise_factor,
           "... and by this many times the local height noise", 0.0, 100.0);
+  set.Add("min_level_fraction", &min_level_fraction,
+          "a ridge (valley) must stand above (below) the fabric level by this fraction of its prominence "
+          "(0: off)", 0.0, 1.0);
+  set.Add("baseline_block_mm", &baseline_block_mm, "block size of the median fabric level (mm)", 2.0, 1000.0);
   set.Add("profile_smoothing_mm", &profile_smoothing_mm,
           "Gaussian sigma applied before reading profiles (mm)", 0.0, 5.0);
   set.Add("remove_tilt", &remove_tilt, "subtract the least-squares plane before measuring");

@@ -47,6 +47,12 @@ struct WrinkleOptions {
   // This is what keeps flat areas, whose gradient also vanishes, out of the wrinkle map.
   double min_prominence_mm = 0.05;
   double noise_factor = 4.0;
+  // ...and a ridge (valley) must stand above (below) the fabric level, taken as the median of
+  // blocks of baseline_block_mm, by at least min_level_fraction of that prominence: the crest
+  // between two close parallel valleys stands above both of them but not above the fabric, so it
+  // is no ridge (likewise the trough between two ridges). 0 switches the test off.
+  double min_level_fraction = 0.25;
+  double baseline_block_mm = 20.0;
   // Profiles are read from the full-resolution map smoothed by this Gaussian (sigma) so that
   // stereo noise does not inflate max - min.
   double profile_smoothing_mm = 0.15;

@@ -65,6 +65,42 @@ TEST(MeasureWrinkles, IsolatedRidgesAndValleysAreFoundWithTheirAmplitude) {
   }
 }
 
+// Two close parallel ridges: the trough between them is lower than both sides, but it lies at
+// the fabric level, not below it, so it is no valley (it was, before the fabric-level test).
+TEST(MeasureWrinkles, TroughBetweenTwoCloseRidgesIsNoValley) {
+  SyntheticSurfaceSpec spec;
+  spec.noise_mm = 0.02;
+  spec.wrinkles = {Ridge({15, 41}, {105, 41}, 0.8, 4.0), Ridge({15, 49}, {105, 49}, 0.8, 4.0)};
+  const SyntheticSurface s = MakeSyntheticSurface(spec);
+  const WrinkleResult r = MeasureWrinkles(s.map);
+  const ObjectMatch m = MatchWrinkleObjects(r.wrinkles, s.truth, 2.0);
+  EXPECT_EQ(r.valley_count, 0);
+  EXPECT_EQ(m.truth_found, 2);
+  EXPECT_EQ(m.precision, 1.0);
+
+  WrinkleOptions without;
+  without.min_level_fraction = 0;
+  const WrinkleResult ghost = MeasureWrinkles(s.map, without);
+  EXPECT_GE(ghost.valley_count, 1);  // what the test removes
+}
+
+TEST(WrinkleObjectMatch, CountsWrinklesHalfCoveredAsMatched) {
+  Wrinkle half, off;
+  half.type = off.type = WrinkleType::kRidge;
+  half.points_mm = {{0, 1}, {60, 1}};    // covers 60 % of the truth, within 1 mm
+  off.points_mm = {{0, 10}, {50, 10}};   // 9 mm away
+  const std::vector<TruthWrinkle> truth = {{WrinkleType::kRidge, {{0, 0}, {100, 0}}, 1.0},
+                                           {WrinkleType::kValley, {{0, 30}, {100, 30}}, 1.0}};
+  const ObjectMatch m = MatchWrinkleObjects({half, off}, truth, 2.0);
+  EXPECT_EQ(m.detected, 2);
+  EXPECT_EQ(m.detected_true, 1);
+  EXPECT_EQ(m.truth, 2);
+  EXPECT_EQ(m.truth_found, 1);  // the valley has no valley detection (types must agree)
+  EXPECT_DOUBLE_EQ(m.precision, 0.5);
+  EXPECT_DOUBLE_EQ(m.recall, 0.5);
+  EXPECT_EQ(MatchWrinkleObjects({}, {}, 2.0).recall, 1.0);
+}
+
 TEST(MeasureWrinkles, SinusoidalWavesGiveRidgesAndValleysAtCrestsAndTroughs) {
   for (double direction : {0.0, 30.0, 90.0, 135.0}) {
     SyntheticSurfaceSpec spec;
