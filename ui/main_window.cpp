@@ -19,6 +19,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/store/results_store.h"
+#include "ui/models/models_window.h"
 #include "ui/about/about_dialog.h"
 #include "ui/capture/capture_panel.h"
 #include "ui/capture/capture_session.h"
@@ -29,8 +30,10 @@
 #include "ui/jobs/jobs_dock.h"
 #include "ui/jobs/self_test_job.h"
 #include "ui/log/log_dock.h"
+#include "ui/results/database_check.h"
 #include "ui/results/history_panel.h"
 #include "ui/results/result_panel.h"
+#include "ui/results/workflow_links.h"
 #include "ui/settings/settings_dialog.h"
 #include "ui/welcome_panel.h"
 
@@ -108,6 +111,15 @@ void MainWindow::createWorkflow() {
   CaptureSessionOptions options;
   options.db_path = settings_.value(QStringLiteral("capture/db_path")).toString().toStdString();
   options.simulated_scale = settings_.value(QStringLiteral("capture/simulated_scale"), 0.5).toDouble();
+  // A read-only or damaged results database is said so before anything uses it.
+  const StartupDatabase database =
+      ResolveDatabaseAtStartup(options.db_path.empty() ? ResultsStore::DefaultPath() : options.db_path, this);
+  if (database.quit) {
+    QMetaObject::invokeMethod(qApp, &QCoreApplication::quit, Qt::QueuedConnection);
+    return;
+  }
+  options.db_path = database.path;
+  options.read_only_reason = database.read_only_reason;
   try {
     capture_session_ = new CaptureSession(queue_, *job_events_, options, this);
   } catch (const Error& e) {
@@ -143,6 +155,8 @@ void MainWindow::createWorkflow() {
     result_panel_->showRow(row, db_path);
     tabs_->setCurrentWidget(result_panel_);
   });
+  // Re-grades from the history, the manager's export, repeatability studies.
+  new WorkflowLinks(queue_, *job_events_, *capture_session_, *result_panel_, *history_panel_, this);
 }
 
 void MainWindow::showInstallation() { tabs_->setCurrentWidget(welcome_); }
@@ -159,6 +173,9 @@ void MainWindow::createActions() {
   self_test_action_ = new QAction(s->standardIcon(QStyle::SP_MediaPlay), QString(), this);
   self_test_action_->setObjectName(QStringLiteral("selfTestAction"));
   connect(self_test_action_, &QAction::triggered, this, [this] { runSelfTest(); });
+  grade_models_action_ = new QAction(this);
+  grade_models_action_->setObjectName(QStringLiteral("gradeModelsAction"));
+  connect(grade_models_action_, &QAction::triggered, this, [this] { showGradeModels(); });
   // No stock icon says "settings"; a text-only button reads better than a borrowed one.
   settings_action_ = new QAction(this);
   settings_action_->setShortcut(QKeySequence::Preferences);
@@ -205,6 +222,7 @@ void MainWindow::createMenus() {
   tools_menu_ = menuBar()->addMenu(QString());
   tools_menu_->setObjectName(QStringLiteral("toolsMenu"));
   tools_menu_->addAction(self_test_action_);
+  tools_menu_->addAction(grade_models_action_);
   tools_menu_->addSeparator();
   tools_menu_->addAction(settings_action_);
 
@@ -233,6 +251,19 @@ JobId MainWindow::runSelfTest() {
   jobs_dock_->show();
   jobs_dock_->raise();
   return id;
+}
+
+ModelsWindow* MainWindow::showGradeModels() {
+  if (!models_window_) {
+    const QString db = capture_session_ ? QString::fromStdString(capture_session_->dbPath())
+                                        : QString::fromStdString(ResultsStore::DefaultPath());
+    models_window_ = new ModelsWindow(queue_, db, this);
+    models_window_->setWindowFlag(Qt::Window);
+  }
+  models_window_->show();
+  models_window_->raise();
+  models_window_->activateWindow();
+  return models_window_;
 }
 
 void MainWindow::showSettings() {
@@ -319,6 +350,9 @@ void MainWindow::retranslateUi() {
   self_test_action_->setText(tr("&Self-test"));
   self_test_action_->setStatusTip(
       tr("Check the resources folder, the data folder and the image codecs in a short job"));
+  grade_models_action_->setText(tr("&Grade Models..."));
+  grade_models_action_->setStatusTip(
+      tr("Installed grade models, their fit, and refitting them from rated specimens"));
   settings_action_->setText(tr("S&ettings..."));
   settings_action_->setStatusTip(tr("Language, lab name, data folder, log level and job queue"));
   help_menu_->setTitle(tr("&Help"));

@@ -25,6 +25,7 @@ class JobTableModel;
 class JobsDock;
 class LanguageManager;
 class LogDock;
+class ModelsWindow;
 class ResultPanel;
 class WelcomePanel;
 
@@ -41,6 +42,8 @@ class MainWindow : public QMainWindow {
   JobId runSelfTest();
   void showSettings();
   void showAbout();
+  // Tools > Grade Models: created on first use, on the results store the capture session uses.
+  ModelsWindow* showGradeModels();
   void setLanguage(const QString& code);
 
   JobEventBridge* jobEvents() const { return job_events_; }
@@ -86,6 +89,7 @@ class MainWindow : public QMainWindow {
   CapturePanel* capture_panel_ = nullptr;
   ResultPanel* result_panel_ = nullptr;
   HistoryPanel* history_panel_ = nullptr;
+  ModelsWindow* models_window_ = nullptr;
   QToolBar* toolbar_;
   QLabel* jobs_status_;
 
@@ -97,6 +101,7 @@ class MainWindow : public QMainWindow {
   QAction* open_folder_action_ = nullptr;
   QAction* quit_action_ = nullptr;
   QAction* self_test_action_ = nullptr;
+  QAction* grade_models_action_ = nullptr;
   QAction* settings_action_ = nullptr;
   QAction* about_action_ = nullptr;
   QAction* installation_action_ = nullptr;

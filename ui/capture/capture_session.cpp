@@ -11,6 +11,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/common/paths.h"
+#include "core/grade/model_registry.h"
 #include "core/pipeline/grade_job.h"
 #include "core/pipeline/simulated_rig.h"
 #include "core/store/results_store.h"
@@ -56,9 +57,20 @@ struct CaptureSession::Shared {
 
   std::shared_ptr<const GradeModels> Models(const GradeOptions& options) {
     std::lock_guard lock(models_mutex);
-    // Loaded on the first grade and kept; a model that was missing is looked for again next time.
-    if (!models) models = std::make_shared<const GradeModels>(GradeModels::Load(options));
+    // Loaded on the first grade and kept until Tools > Grade Models activates another one; a model
+    // that was missing is looked for again next time.
+    if (!models || !StillActive(*models, options)) models = std::make_shared<const GradeModels>(GradeModels::Load(options));
     return models;
+  }
+
+  static bool StillActive(const GradeModels& loaded, const GradeOptions& options) {
+    try {
+      const ModelRegistry registry;
+      return (!options.smoothness_model.empty() || registry.ActivePath("tm124") == loaded.smoothness_path) &&
+             (!options.pilling_model.empty() || registry.ActivePath("astm") == loaded.pilling_path);
+    } catch (const Error&) {
+      return false;  // Load says what is wrong
+    }
   }
 };
 
