@@ -48,6 +48,9 @@ struct MatchOptions {
   // matches (a specimen on a table). 0 = off (the thesis; scenes that are not a flat set-up).
   // ReconstructOptions sets it from max_relief_mm.
   double plane_relief_px = 0.0;
+  // Beyond the thesis: a textured window (std > sigma_t) whose NCC at the final disparity is
+  // below this is invalid. -1 = off.
+  double verify_rho_t = 0.6;
 
   SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
   void Check() const;

@@ -464,6 +464,19 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   }
   if (proposed) BsplineEvaluate(control, disparity);
   control.release();
+  // Verification (beyond the thesis): a textured left window that does not correlate with the
+  // right view at its final disparity holds a wrong estimate, whatever its neighbours say. On the
+  // simulated rig these were the pixels beyond the right view's edge that the smoothing had
+  // carried in, 3-9 px off (most of the height RMS along that edge).
+  cv::Mat refuted;
+  if (proposed && opt.verify_rho_t > -1.0) {
+    cv::Mat warped, rho, product, box;
+    WarpRight(pr[0], disparity, vertical, warped);
+    const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
+    NccAtShift(pl[0], ls, warped, ws, 0, 0, opt.window_px, rho, product, box);
+    refuted = (ls.std > opt.sigma_t) & (rho < opt.verify_rho_t);
+    clock.Lap("verify");
+  }
   pl.clear();
   pr.clear();
 
@@ -490,12 +503,14 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       const float* mu = model.mu.ptr<float>(y);
       const float* ik = model.inv_k.ptr<float>(y);
       const float* r0 = model.rho0.ptr<float>(y);
+      const uchar* no = refuted.empty() ? nullptr : refuted.ptr<uchar>(y);
       for (int x = 0; x < w; ++x) {
         const float xr = static_cast<float>(x) - d[x];
         // Outside the searched range (give or take the sub-pixel margin) the estimate is an
         // extrapolation of the smoothing, not a measurement.
         const bool valid = std::isfinite(d[x]) && s[x] > 0.0f && xr >= 0.0f &&
-                           xr <= static_cast<float>(w - 1) && d[x] >= range_lo && d[x] <= range_hi;
+                           xr <= static_cast<float>(w - 1) && d[x] >= range_lo && d[x] <= range_hi &&
+                           !(no && no[x]);
         if (!valid) {
           d[x] = kInf;
           c[x] = 0.0f;
