@@ -10,6 +10,9 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <chrono>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/camera/camera_device.h"
@@ -84,6 +87,7 @@ void CalibPreviewView::paintEvent(QPaintEvent*) {
 struct CalibCapturePage::Worker {
   TargetSpec spec;
   int max_width_px = 800;
+  std::chrono::milliseconds interval{100};
   std::mutex mutex;
   std::condition_variable wake;
   bool stopping = false;
@@ -124,10 +128,11 @@ struct CalibCapturePage::Worker {
         FQA_LOG_WARNING << "calibration preview: detection failed: " << e.what();
         continue;
       }
-      std::lock_guard lock(mutex);
+      std::unique_lock lock(mutex);
       if (!page) return;
       in_flight = true;
       QMetaObject::invokeMethod(page, [p = page, result] { p->onLiveResult(result); }, Qt::QueuedConnection);
+      if (wake.wait_for(lock, interval, [&] { return stopping; })) return;
     }
   }
 };
@@ -247,6 +252,7 @@ void CalibCapturePage::startLive() {
   auto worker = std::make_shared<Worker>();
   worker->spec = wizard_.target();
   worker->max_width_px = wizard_.options().preview_detection_width_px;
+  worker->interval = std::chrono::milliseconds(std::max(0, wizard_.options().preview_detection_interval_ms));
   worker->page = this;
   worker->thread = std::thread([w = worker.get()] { w->Run(); });
   worker_ = worker;

@@ -37,6 +37,9 @@ class CalibTargetPage;
 struct CalibWizardOptions {
   std::string calibrations_dir;       // empty: DefaultCalibrationsDir()
   int preview_detection_width_px = 800;  // preview frames are shrunk to this width for detection
+  // Pause between two preview detections: guidance needs a few per second, not every frame, and
+  // the other core stays free for captures and the queue.
+  int preview_detection_interval_ms = 100;
   GuidanceOptions guidance;
   CalibrationOptions calibration;
   int simulated_poses = 16;           // the simulated rig's scripted sequence
