@@ -30,8 +30,10 @@
 #include "ui/jobs/jobs_dock.h"
 #include "ui/jobs/self_test_job.h"
 #include "ui/log/log_dock.h"
+#include "ui/results/database_check.h"
 #include "ui/results/history_panel.h"
 #include "ui/results/result_panel.h"
+#include "ui/results/workflow_links.h"
 #include "ui/settings/settings_dialog.h"
 #include "ui/welcome_panel.h"
 
@@ -109,6 +111,15 @@ void MainWindow::createWorkflow() {
   CaptureSessionOptions options;
   options.db_path = settings_.value(QStringLiteral("capture/db_path")).toString().toStdString();
   options.simulated_scale = settings_.value(QStringLiteral("capture/simulated_scale"), 0.5).toDouble();
+  // A read-only or damaged results database is said so before anything uses it.
+  const StartupDatabase database =
+      ResolveDatabaseAtStartup(options.db_path.empty() ? ResultsStore::DefaultPath() : options.db_path, this);
+  if (database.quit) {
+    QMetaObject::invokeMethod(qApp, &QCoreApplication::quit, Qt::QueuedConnection);
+    return;
+  }
+  options.db_path = database.path;
+  options.read_only_reason = database.read_only_reason;
   try {
     capture_session_ = new CaptureSession(queue_, *job_events_, options, this);
   } catch (const Error& e) {
@@ -144,6 +155,8 @@ void MainWindow::createWorkflow() {
     result_panel_->showRow(row, db_path);
     tabs_->setCurrentWidget(result_panel_);
   });
+  // Re-grades from the history, the manager's export, repeatability studies.
+  new WorkflowLinks(queue_, *job_events_, *capture_session_, *result_panel_, *history_panel_, this);
 }
 
 void MainWindow::showInstallation() { tabs_->setCurrentWidget(welcome_); }

@@ -100,6 +100,35 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
     sim_form->addRow(sim_note_);
   }
 
+  mode_box_ = new QGroupBox(this);
+  auto* mode_form = new QFormLayout(mode_box_);
+  mode_combo_ = new QComboBox(mode_box_);
+  mode_combo_->setObjectName(QStringLiteral("captureModeCombo"));
+  mode_combo_->addItems({QString(), QString(), QString()});
+  auto* test_row = new QHBoxLayout;
+  test_edit_ = new QLineEdit(mode_box_);
+  test_edit_->setObjectName(QStringLiteral("testIdEdit"));
+  test_button_ = new QPushButton(mode_box_);
+  test_button_->setObjectName(QStringLiteral("startTestButton"));
+  test_row->addWidget(test_edit_, 1);
+  test_row->addWidget(test_button_);
+  test_status_ = new QLabel(mode_box_);
+  test_status_->setObjectName(QStringLiteral("testStatus"));
+  test_status_->setWordWrap(true);
+  repetitions_spin_ = new QSpinBox(mode_box_);
+  repetitions_spin_->setObjectName(QStringLiteral("repetitionsSpin"));
+  repetitions_spin_->setRange(2, 30);
+  repetitions_spin_->setValue(5);
+  for (int i = 0; i < 3; ++i) mode_labels_[i] = new QLabel(mode_box_);
+  mode_form->addRow(mode_labels_[0], mode_combo_);
+  mode_form->addRow(mode_labels_[1], test_row);
+  mode_form->addRow(test_status_);
+  mode_form->addRow(mode_labels_[2], repetitions_spin_);
+
+  regrade_button_ = new QPushButton(this);
+  regrade_button_->setObjectName(QStringLiteral("regradeUsedButton"));
+  regrade_button_->hide();
+
   capture_button_ = new QPushButton(this);
   capture_button_->setObjectName(QStringLiteral("captureButton"));
   capture_button_->setMinimumHeight(64);
@@ -115,9 +144,11 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
 
   auto* left = new QVBoxLayout;
   left->addWidget(specimen_box_);
+  left->addWidget(mode_box_);
   if (sim_box_) left->addWidget(sim_box_);
   left->addWidget(capture_button_);
   left->addWidget(status_);
+  left->addWidget(regrade_button_);
   left->addStretch(1);
   auto* left_widget = new QWidget(this);
   left_widget->setLayout(left);
@@ -132,9 +163,82 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   connect(capture_button_, &QPushButton::clicked, this, [this] { captureAndGrade(); });
   // A barcode scanner types the ID and presses Enter.
   connect(id_edit_, &QLineEdit::returnPressed, this, [this] { captureAndGrade(); });
+  connect(mode_combo_, &QComboBox::currentIndexChanged, this, [this] { updateModeWidgets(); });
+  connect(test_button_, &QPushButton::clicked, this, [this] { startTest(test_edit_->text().trimmed()); });
+  connect(test_edit_, &QLineEdit::returnPressed, this, [this] { startTest(test_edit_->text().trimmed()); });
+  connect(regrade_button_, &QPushButton::clicked, this, [this] { regradeRefusedSpecimen(); });
   loadDefaults();
   retranslateUi();
+  updateModeWidgets();
+  if (!session_.readOnlyReason().isEmpty()) {
+    capture_button_->setEnabled(false);
+    test_button_->setEnabled(false);
+    showStatus(tr("Captures are disabled: %1").arg(session_.readOnlyReason()), true);
+  }
   id_edit_->setFocus();
+}
+
+void CapturePanel::setMode(Mode mode) { mode_combo_->setCurrentIndex(static_cast<int>(mode)); }
+CapturePanel::Mode CapturePanel::mode() const { return static_cast<Mode>(mode_combo_->currentIndex()); }
+void CapturePanel::setRepetitions(int n) { repetitions_spin_->setValue(n); }
+
+void CapturePanel::updateModeWidgets() {
+  const Mode m = mode();
+  test_edit_->setEnabled(m == Mode::kTriplicate);
+  test_button_->setEnabled(m == Mode::kTriplicate && session_.readOnlyReason().isEmpty());
+  test_status_->setVisible(m == Mode::kTriplicate);
+  repetitions_spin_->setEnabled(m == Mode::kRepeatability);
+  if (m != Mode::kTriplicate) return;
+  if (test_code_.isEmpty()) {
+    test_status_->setText(tr("Start a test (its ID), then capture its %n specimen(s).", nullptr,
+                             static_cast<int>(kSpecimensPerTest)));
+  } else if (test_specimens_ < static_cast<int>(kSpecimensPerTest)) {
+    test_status_->setText(tr("Test %1: specimen %2 of %3 next.")
+                              .arg(test_code_)
+                              .arg(test_specimens_ + 1)
+                              .arg(static_cast<int>(kSpecimensPerTest)));
+  } else {
+    test_status_->setText(tr("Test %1 has all %2 specimens; start the next test.")
+                              .arg(test_code_)
+                              .arg(static_cast<int>(kSpecimensPerTest)));
+  }
+}
+
+bool CapturePanel::startTest(const QString& code) {
+  const QString problem = session_.startTest(code.toStdString(), method_combo_->currentText().toStdString());
+  if (!problem.isEmpty()) {
+    showStatus(problem, true);
+    return false;
+  }
+  test_code_ = code;
+  test_specimens_ = 0;
+  showStatus(tr("Test %1 started (%2).").arg(code, method_combo_->currentText()), false);
+  updateModeWidgets();
+  id_edit_->setFocus();
+  return true;
+}
+
+bool CapturePanel::regradeRefusedSpecimen() {
+  const std::string code = refused_code_.toStdString();
+  const std::int64_t capture = session_.latestCapture(code);
+  if (capture == 0) {
+    showStatus(tr("Specimen %1 has no stored capture to re-grade.").arg(refused_code_), true);
+    return false;
+  }
+  try {
+    session_.regrade(capture, code);
+  } catch (const Error& e) {
+    showStatus(QString::fromUtf8(e.what()), true);
+    return false;
+  }
+  regrade_button_->hide();
+  showStatus(tr("Specimen %1: re-grading its stored capture with the current model (the old result is kept).")
+                 .arg(refused_code_),
+             false);
+  emit captureStarted(refused_code_);
+  id_edit_->clear();
+  id_edit_->setFocus();
+  return true;
 }
 
 SpecimenRecord CapturePanel::specimen() const {
@@ -165,23 +269,60 @@ std::optional<sim::SpecimenSpec> CapturePanel::simulatedSpecimen() const {
 
 bool CapturePanel::captureAndGrade() {
   const SpecimenRecord s = specimen();
+  regrade_button_->hide();
   const QString problem = session_.checkSpecimenCode(s.code);
   if (!problem.isEmpty()) {
     showStatus(problem, true);
+    if (session_.readOnlyReason().isEmpty() && !session_.busy(s.code) && session_.specimenStored(s.code)) {
+      refused_code_ = QString::fromStdString(s.code);
+      regrade_button_->setText(tr("Re-grade the stored capture of %1").arg(refused_code_));
+      regrade_button_->show();
+    }
     id_edit_->setFocus();
     id_edit_->selectAll();
     return false;
   }
+  const Mode m = mode();
+  if (m == Mode::kTriplicate && (test_code_.isEmpty() || test_specimens_ >= static_cast<int>(kSpecimensPerTest))) {
+    showStatus(test_code_.isEmpty() ? tr("Start a test first (Triplicate test: enter its ID, then Start test).")
+                                    : tr("Test %1 has all its specimens; start the next test.").arg(test_code_),
+               true);
+    test_edit_->setFocus();
+    return false;
+  }
   try {
-    session_.start(s, simulatedSpecimen());
+    if (m == Mode::kRepeatability) {
+      last_study_ = QString::fromStdString(session_.startRepeatability(s, simulatedSpecimen(), repetitions_spin_->value()));
+    } else {
+      CaptureTarget target;
+      if (m == Mode::kTriplicate) target.test_code = test_code_.toStdString();
+      session_.start(s, simulatedSpecimen(), target);
+    }
   } catch (const Error& e) {
     showStatus(QString::fromUtf8(e.what()), true);
     return false;
   }
   saveDefaults();
-  showStatus(tr("Specimen %1: capturing, then grading (see the Jobs dock). You can enter the next specimen now.")
-                 .arg(QString::fromStdString(s.code)),
-             false);
+  if (m == Mode::kRepeatability) {
+    showStatus(tr("Specimen %1: %2 repetitions queued (study %3); the spread is shown when all are graded.")
+                   .arg(QString::fromStdString(s.code))
+                   .arg(repetitions_spin_->value())
+                   .arg(last_study_),
+               false);
+  } else if (m == Mode::kTriplicate) {
+    ++test_specimens_;
+    showStatus(tr("Specimen %1 (%2 of %3 of test %4): capturing, then grading.")
+                   .arg(QString::fromStdString(s.code))
+                   .arg(test_specimens_)
+                   .arg(static_cast<int>(kSpecimensPerTest))
+                   .arg(test_code_),
+               false);
+    updateModeWidgets();
+  } else {
+    showStatus(tr("Specimen %1: capturing, then grading (see the Jobs dock). You can enter the next specimen now.")
+                   .arg(QString::fromStdString(s.code)),
+               false);
+  }
   emit captureStarted(QString::fromStdString(s.code));
   // Ready for the next scan; a simulated specimen gets a new seed so it is a new piece of fabric.
   id_edit_->clear();
@@ -256,6 +397,19 @@ void CapturePanel::retranslateUi() {
                            .arg(rig.scale));
   }
   capture_button_->setText(tr("Capture && Grade"));
+  mode_box_->setTitle(tr("Mode"));
+  mode_labels_[0]->setText(tr("Capture:"));
+  mode_labels_[1]->setText(tr("&Test ID:"));
+  mode_labels_[1]->setBuddy(test_edit_);
+  mode_labels_[2]->setText(tr("&Repetitions:"));
+  mode_labels_[2]->setBuddy(repetitions_spin_);
+  mode_combo_->setItemText(0, tr("Single specimen"));
+  mode_combo_->setItemText(1, tr("Triplicate test (3 specimens)"));
+  mode_combo_->setItemText(2, tr("Repeatability study (same specimen N times)"));
+  test_button_->setText(tr("Start test"));
+  test_edit_->setPlaceholderText(tr("e.g. T-2026-001"));
+  repetitions_spin_->setToolTip(tr("The specimen is placed on the table again before every repetition."));
+  updateModeWidgets();
 }
 
 }  // namespace fabricqa::ui

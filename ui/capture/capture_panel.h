@@ -40,6 +40,21 @@ class CapturePanel : public QWidget {
   // What the button does. Returns false (and says why in the panel) when nothing was started.
   bool captureAndGrade();
 
+  // What Capture & Grade captures: one specimen, the next specimen of a triplicate test, or the
+  // same specimen N times for a repeatability study.
+  enum class Mode { kSingle = 0, kTriplicate = 1, kRepeatability = 2 };
+  void setMode(Mode mode);
+  Mode mode() const;
+  // Triplicate mode: starts test `code` with the form's method; false (and why) when refused.
+  bool startTest(const QString& code);
+  QString currentTest() const { return test_code_; }
+  int testSpecimensQueued() const { return test_specimens_; }
+  void setRepetitions(int n);
+  QString lastStudy() const { return last_study_; }
+  // Re-grades the stored capture of the specimen whose ID was refused as used.
+  bool regradeRefusedSpecimen();
+  QPushButton* regradeButton() const { return regrade_button_; }
+
   static const QStringList& testMethods();
 
  signals:
@@ -53,6 +68,7 @@ class CapturePanel : public QWidget {
   void saveDefaults() const;
   void showStatus(const QString& text, bool error);
   void retranslateUi();
+  void updateModeWidgets();
 
   CaptureSession& session_;
   QSettings& settings_;
@@ -74,6 +90,18 @@ class CapturePanel : public QWidget {
   QDoubleSpinBox* wrinkle_spin_ = nullptr;
   QDoubleSpinBox* pilling_spin_ = nullptr;
   QSpinBox* seed_spin_ = nullptr;
+  QGroupBox* mode_box_;
+  QLabel* mode_labels_[3];
+  QComboBox* mode_combo_;
+  QLineEdit* test_edit_;
+  QPushButton* test_button_;
+  QLabel* test_status_;
+  QSpinBox* repetitions_spin_;
+  QString test_code_;
+  int test_specimens_ = 0;
+  QString last_study_;
+  QString refused_code_;
+  QPushButton* regrade_button_;
   QPushButton* capture_button_;
   QLabel* status_;
   LivePreview* preview_;

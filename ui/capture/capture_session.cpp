@@ -103,9 +103,48 @@ std::string CaptureSession::dbPath() const {
   return options_.db_path.empty() ? ResultsStore::DefaultPath() : options_.db_path;
 }
 
+QString RegradeJobName(const std::string& code) {
+  return CaptureSession::tr("Re-grade %1").arg(QString::fromStdString(code));
+}
+
+namespace {
+
+// The grade job of a pair already on disk, as the queue runs it: GradeJob's stages, the job
+// held by every stage, the outcome in the snapshot's result.
+void SubmitGradeJob(JobQueue& queue, std::shared_ptr<GradeJob> job, const std::string& name) {
+  JobSpec grade;
+  grade.name = name;
+  grade.priority = JobPriority::kAnalysis;
+  grade.stages = job->Stages();
+  // Every stage holds the job (its state lives there) until the queue drops the spec.
+  for (JobStage& stage : grade.stages) {
+    stage.run = [job, run = std::move(stage.run)](JobContext& ctx) { run(ctx); };
+  }
+  JobStage& last = grade.stages.back();
+  last.run = [job, run = std::move(last.run)](JobContext& ctx) {
+    run(ctx);
+    const GradeJobInput& in = job->input();
+    ctx.result() = GradeOutcome{in.specimen.code, in.out_dir, in.db_path, job->output().measurement_id};
+  };
+  queue.Submit(std::move(grade));
+}
+
+GradeOptions OptionsFor(const SpecimenRecord& specimen) {
+  GradeOptions options;
+  options.pilling_standard = specimen.test_method == "AATCC TM124" || specimen.test_method.empty()
+                                 ? std::string("ASTM D3512")
+                                 : specimen.test_method;
+  return options;
+}
+
+}  // namespace
+
 QString CaptureSession::checkSpecimenCode(const std::string& code) const {
   if (code.empty()) return tr("Enter or scan a specimen ID first.");
-  if (in_progress_.count(code)) {
+  if (!options_.read_only_reason.empty()) {
+    return tr("Captures are disabled: %1").arg(QString::fromStdString(options_.read_only_reason));
+  }
+  if (busy(code)) {
     return tr("Specimen ID \"%1\" is being captured or graded right now; use a new ID.")
         .arg(QString::fromStdString(code));
   }
@@ -115,7 +154,8 @@ QString CaptureSession::checkSpecimenCode(const std::string& code) const {
   try {
     auto store = ResultsStore::Open(db, SqliteDb::Mode::kReadOnly);
     if (store->FindSpecimen(code)) {
-      return tr("Specimen ID \"%1\" is already used in %2; every specimen needs its own ID.")
+      return tr("Specimen ID \"%1\" is already used in %2; every specimen needs its own ID. Scan or type a new "
+                "ID, or re-grade the stored capture of \"%1\" with the current model.")
           .arg(QString::fromStdString(code), QString::fromStdString(db));
     }
   } catch (const Error& e) {
@@ -124,19 +164,140 @@ QString CaptureSession::checkSpecimenCode(const std::string& code) const {
   return {};
 }
 
-JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::optional<sim::SpecimenSpec>& simulated) {
-  SpecimenRecord specimen = specimen_in;
+bool CaptureSession::specimenStored(const std::string& code) const { return latestCapture(code) > 0; }
+
+std::int64_t CaptureSession::latestCapture(const std::string& code) const {
+  std::error_code ec;
+  if (code.empty() || !fs::exists(dbPath(), ec)) return 0;
+  try {
+    auto store = ResultsStore::Open(dbPath(), SqliteDb::Mode::kReadOnly);
+    ResultQuery query;
+    query.specimen_code = code;
+    const auto rows = store->Query(query);
+    return rows.empty() ? 0 : rows.back().capture.id;
+  } catch (const Error&) {
+    return 0;
+  }
+}
+
+bool CaptureSession::busy(const std::string& code) const {
+  for (const auto& [key, names] : in_progress_) {
+    if (names.code == code) return true;
+  }
+  return false;
+}
+
+QString CaptureSession::startTest(const std::string& test_code, const std::string& test_method) {
+  if (test_code.empty()) return tr("Enter a test ID first.");
+  if (!options_.read_only_reason.empty()) {
+    return tr("Tests cannot be started: %1").arg(QString::fromStdString(options_.read_only_reason));
+  }
+  try {
+    auto store = ResultsStore::Open(dbPath());
+    if (store->GetTest(test_code)) {
+      return tr("Test ID \"%1\" is already used; give the new test its own ID.").arg(QString::fromStdString(test_code));
+    }
+    store->AddTest({0, test_code, test_method, "", {}});
+  } catch (const Error& e) {
+    return QString::fromUtf8(e.what());
+  }
+  FQA_LOG_INFO << "test " << test_code << " (" << test_method << ") started";
+  return {};
+}
+
+JobId CaptureSession::start(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
+                            const CaptureTarget& target) {
   const QString problem = checkSpecimenCode(specimen.code);
   if (!problem.isEmpty()) ThrowBadInput(problem.toStdString());
   if (simulated) simulated->Check();
+  const JobNames names{CaptureJobName(specimen.code).toStdString(), GradeJobName(specimen.code).toStdString(),
+                       specimen.code, ""};
+  return submitCapture(specimen, simulated, target, "", specimen.code, names);
+}
 
+sim::SpecimenSpec CaptureSession::Replaced(const sim::SpecimenSpec& base, int index) {
+  // Placing a specimen by hand never lands it twice the same way: a little tilt and drape, the
+  // fabric itself (the seed) unchanged. The first repetition is the specimen as entered.
+  static constexpr double kTiltDeg[] = {0, 0.6, -0.5, 0.3, -0.8, 0.9, -0.2};
+  static constexpr double kDrapeMm[] = {0, 0.25, 0.1, 0.4, 0.15, 0.3, 0.05};
+  constexpr int kPlacements = sizeof kTiltDeg / sizeof kTiltDeg[0];
+  sim::SpecimenSpec spec = base;
+  spec.tilt_deg = base.tilt_deg + kTiltDeg[index % kPlacements];
+  spec.drape_mm = base.drape_mm + kDrapeMm[index % kPlacements];
+  return spec;
+}
+
+std::string CaptureSession::startRepeatability(const SpecimenRecord& specimen,
+                                               const std::optional<sim::SpecimenSpec>& simulated, int repetitions) {
+  if (repetitions < 2) ThrowBadInput(tr("A repeatability study needs at least 2 repetitions.").toStdString());
+  const QString problem = checkSpecimenCode(specimen.code);
+  if (!problem.isEmpty()) ThrowBadInput(problem.toStdString());
+  if (simulated) simulated->Check();
+  std::string stamp = UtcNowIso8601().substr(0, 19);
+  stamp.erase(std::remove_if(stamp.begin(), stamp.end(), [](char c) { return c == '-' || c == ':'; }), stamp.end());
+  const std::string study = "RS-" + specimen.code + "-" + stamp;
+  studies_[study] = {repetitions, 0};
+  for (int i = 0; i < repetitions; ++i) {
+    const QString of = QStringLiteral(" (%1/%2)").arg(i + 1).arg(repetitions);
+    const JobNames names{(CaptureJobName(specimen.code) + of).toStdString(),
+                         (GradeJobName(specimen.code) + of).toStdString(), specimen.code, study};
+    std::optional<sim::SpecimenSpec> placed;
+    if (simulated) placed = Replaced(*simulated, i);
+    submitCapture(specimen, placed, {}, study, specimen.code + "#" + std::to_string(i + 1), names);
+  }
+  FQA_LOG_INFO << "repeatability study " << study << ": " << repetitions << " captures of " << specimen.code << " queued";
+  return study;
+}
+
+JobId CaptureSession::regrade(std::int64_t capture_id, const std::string& specimen_code) {
+  if (!options_.read_only_reason.empty()) {
+    ThrowBadInput(tr("Re-grading is disabled: %1").arg(QString::fromStdString(options_.read_only_reason)).toStdString());
+  }
+  if (busy(specimen_code)) {
+    ThrowBadInput(tr("Specimen \"%1\" is being graded right now; wait until it is done.")
+                      .arg(QString::fromStdString(specimen_code))
+                      .toStdString());
+  }
+  const std::string key = "regrade:" + std::to_string(capture_id);
+  const JobNames names{(tr("Prepare re-grade %1").arg(QString::fromStdString(specimen_code))).toStdString(),
+                       RegradeJobName(specimen_code).toStdString(), specimen_code, ""};
+  in_progress_[key] = names;
+  JobSpec prepare;
+  prepare.name = names.capture;
+  prepare.priority = JobPriority::kAnalysis;
+  const std::string db_path = dbPath();
+  prepare.stages.push_back({"read and check the pair", 1, [queue = &queue_, shared = shared_, db_path, capture_id,
+                                                           grade_name = names.grade](JobContext&) {
+                              std::string stamp = UtcNowIso8601().substr(0, 19);
+                              stamp.erase(std::remove_if(stamp.begin(), stamp.end(),
+                                                         [](char c) { return c == '-' || c == ':'; }),
+                                          stamp.end());
+                              // Beside the old result, never over it.
+                              auto store = ResultsStore::Open(db_path, SqliteDb::Mode::kReadOnly);
+                              const auto capture = store->GetCapture(capture_id);
+                              if (!capture) ThrowBadInput("capture " + std::to_string(capture_id) + " is gone");
+                              store.reset();
+                              const std::string out_dir =
+                                  (fs::path(capture->left_path).parent_path() / ("regrade-" + stamp)).string();
+                              GradeJobInput input = RegradeJobInput(db_path, capture_id, out_dir);
+                              const GradeOptions options = OptionsFor(input.specimen);
+                              auto job = std::make_shared<GradeJob>(std::move(input), options, shared->Models(options));
+                              SubmitGradeJob(*queue, std::move(job), grade_name);
+                            }});
+  return queue_.Submit(std::move(prepare));
+}
+
+JobId CaptureSession::submitCapture(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
+                                    const CaptureTarget& target, const std::string& study, const std::string& key,
+                                    const JobNames& names) {
   const std::string captured_utc = UtcNowIso8601();
   const auto [date, time] = DateAndTime(captured_utc);
   const std::string sessions = options_.sessions_dir.empty() ? SessionsDir() : options_.sessions_dir;
-  const std::string session_dir = (fs::path(sessions) / date / (FolderSafe(specimen.code) + "-" + time)).string();
+  std::string folder = FolderSafe(specimen.code) + "-" + time;
+  if (key != specimen.code) folder += "-" + FolderSafe(key.substr(key.find('#') + 1));
+  const std::string session_dir = (fs::path(sessions) / date / folder).string();
   const std::string db_path = dbPath();
-  const JobNames names{CaptureJobName(specimen.code).toStdString(), GradeJobName(specimen.code).toStdString()};
-  in_progress_[specimen.code] = names;
+  in_progress_[key] = names;
 
   JobSpec capture;
   capture.name = names.capture;
@@ -163,12 +324,9 @@ JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::option
                               WriteCalibration(step->calib, calibration);
                               FQA_LOG_INFO << "specimen " << specimen.code << ": pair saved in " << step->session_dir;
                             }});
-  capture.stages.push_back({"queue grading", 0.2, [queue = &queue_, shared = shared_, step, specimen, db_path, grade_name = names.grade](JobContext&) {
-                              GradeOptions options;
-                              options.pilling_standard =
-                                  specimen.test_method == "AATCC TM124" || specimen.test_method.empty()
-                                      ? std::string("ASTM D3512")
-                                      : specimen.test_method;
+  capture.stages.push_back({"queue grading", 0.2, [queue = &queue_, shared = shared_, step, specimen, db_path, target,
+                                                    study, grade_name = names.grade](JobContext&) {
+                              const GradeOptions options = OptionsFor(specimen);
                               std::shared_ptr<const GradeModels> models;
                               try {
                                 models = shared->Models(options);
@@ -187,41 +345,39 @@ JobId CaptureSession::start(const SpecimenRecord& specimen_in, const std::option
                               input.captured_utc = step->captured_utc;
                               input.sidecar_json = step->sidecar_json;
                               input.pair_complete = step->complete;
-                              auto job = std::make_shared<GradeJob>(std::move(input), options, models);
-                              JobSpec grade;
-                              grade.name = grade_name;
-                              grade.priority = JobPriority::kAnalysis;
-                              grade.stages = job->Stages();
-                              // Every stage holds the job (its state lives there) until the queue drops the spec.
-                              for (JobStage& stage : grade.stages) {
-                                stage.run = [job, run = std::move(stage.run)](JobContext& ctx) { run(ctx); };
-                              }
-                              JobStage& last = grade.stages.back();
-                              last.run = [job, run = std::move(last.run)](JobContext& ctx) {
-                                run(ctx);
-                                const GradeJobInput& in = job->input();
-                                ctx.result() = GradeOutcome{in.specimen.code, in.out_dir, in.db_path,
-                                                            job->output().measurement_id};
-                              };
-                              queue->Submit(std::move(grade));
+                              input.test_code = target.test_code;
+                              input.study = study;
+                              SubmitGradeJob(*queue, std::make_shared<GradeJob>(std::move(input), options, models),
+                                             grade_name);
                             }});
   const JobId id = queue_.Submit(std::move(capture));
   FQA_LOG_INFO << "specimen " << specimen.code << ": capture queued into " << session_dir;
   return id;
 }
 
+void CaptureSession::studyEnded(const std::string& study, bool failed) {
+  auto it = studies_.find(study);
+  if (it == studies_.end()) return;
+  if (failed) ++it->second.failed;
+  if (--it->second.remaining > 0) return;
+  const int failures = it->second.failed;
+  studies_.erase(it);
+  emit studyFinished(QString::fromStdString(study), QString::fromStdString(dbPath()), failures);
+}
+
 void CaptureSession::onJobChanged(const JobSnapshot& snapshot) {
   if (!IsFinished(snapshot.state)) return;
   for (auto it = in_progress_.begin(); it != in_progress_.end(); ++it) {
-    const std::string code = it->first;
-    const QString qcode = QString::fromStdString(code);
-    const bool is_capture = snapshot.name == it->second.capture;
-    const bool is_grade = snapshot.name == it->second.grade;
+    const JobNames names = it->second;
+    const QString qcode = QString::fromStdString(names.code);
+    const bool is_capture = snapshot.name == names.capture;
+    const bool is_grade = snapshot.name == names.grade;
     if (!is_capture && !is_grade) continue;
     if (snapshot.state != JobState::kDone) {
       in_progress_.erase(it);
       const QString why = snapshot.state == JobState::kCancelled ? tr("cancelled") : QString::fromStdString(snapshot.error);
       emit gradeFailed(qcode, is_capture ? tr("Capture failed: %1").arg(why) : tr("Grading failed: %1").arg(why));
+      if (!names.study.empty()) studyEnded(names.study, true);
       return;
     }
     if (is_capture) {
@@ -236,6 +392,7 @@ void CaptureSession::onJobChanged(const JobSnapshot& snapshot) {
       }
     }
     emit gradeFinished(qcode, db);
+    if (!names.study.empty()) studyEnded(names.study, false);
     return;
   }
 }

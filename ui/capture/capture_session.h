@@ -33,6 +33,14 @@ struct CaptureSessionOptions {
   std::string sessions_dir;       // empty: SessionsDir()
   double simulated_scale = 0.5;   // the simulated rig's capture resolution (1 = 3888 x 2592)
   std::string rig_assignment_path;  // empty: DefaultRigAssignmentPath()
+  // Set when the database could only be opened read-only: why (shown to the operator); captures
+  // and re-grades are refused while it is set.
+  std::string read_only_reason;
+};
+
+// Where a capture's result goes besides its own specimen record.
+struct CaptureTarget {
+  std::string test_code;  // the triplicate test (already started) the specimen is captured into
 };
 
 // What the analysis job leaves in its snapshot's result when it is done.
@@ -61,25 +69,55 @@ class CaptureSession : public QObject {
   // Why `code` cannot be used (empty, stored already, or in progress in this session), or an
   // empty string when it is free.
   QString checkSpecimenCode(const std::string& code) const;
+  // True when `code` is refused only because it is stored already (re-grading it is the offer).
+  bool specimenStored(const std::string& code) const;
+  // Why nothing can be stored (the database is read-only), or empty.
+  QString readOnlyReason() const { return QString::fromStdString(options_.read_only_reason); }
 
   // Queues the capture of `specimen` (the simulated rig first places `simulated`). Throws
   // Error(kBadInput) with the operator's message when the specimen ID cannot be used. Returns
   // the capture job's id.
-  JobId start(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated);
+  JobId start(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
+              const CaptureTarget& target = {});
 
-  bool busy(const std::string& code) const { return in_progress_.count(code) > 0; }
+  // A repeatability study: `repetitions` captures of the same specimen, each graded, the specimen
+  // placed on the table again before each (the simulated rig: the same fabric, seed unchanged,
+  // with another tilt and drape). Returns the study's ID (also on every capture in the store);
+  // studyFinished() follows when every repetition has ended.
+  std::string startRepeatability(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
+                                 int repetitions);
+  // The placement of repetition `index` (0-based) of a study of `base` on the simulated rig.
+  static sim::SpecimenSpec Replaced(const sim::SpecimenSpec& base, int index);
+
+  // Starts a triplicate test (stored at once). The operator's message when refused, else empty.
+  QString startTest(const std::string& test_code, const std::string& test_method);
+
+  // Grades stored capture `capture_id` again with the models loaded now; the old result stays.
+  // The work (reading and checking the pair) runs in the queue; gradeFinished() follows.
+  JobId regrade(std::int64_t capture_id, const std::string& specimen_code);
+  // The newest capture of a stored specimen, 0 if none.
+  std::int64_t latestCapture(const std::string& code) const;
+
+  bool busy(const std::string& code) const;
 
  signals:
   void captureSaved(const QString& code);
   void gradeFinished(const QString& code, const QString& db_path);
   // The capture or the grading failed; `message` is the job's error.
   void gradeFailed(const QString& code, const QString& message);
+  // Every repetition of repeatability study `study` has ended; `failed` of them failed.
+  void studyFinished(const QString& study, const QString& db_path, int failed);
 
  private:
   // What the jobs use; they hold it, so a job still running when the session is gone is safe.
   struct Shared;
 
   void onJobChanged(const JobSnapshot& snapshot);
+  struct JobNames;
+  JobId submitCapture(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
+                      const CaptureTarget& target, const std::string& study, const std::string& key,
+                      const JobNames& names);
+  void studyEnded(const std::string& study, bool failed);
 
   JobQueue& queue_;
   CaptureSessionOptions options_;
@@ -88,11 +126,18 @@ class CaptureSession : public QObject {
   // at submission, so a language switch while they run cannot lose them).
   struct JobNames {
     std::string capture, grade;
+    std::string code, study;
   };
+  // Keyed by the specimen ID, or ID and repetition for a study, or the capture for a re-grade.
   std::map<std::string, JobNames> in_progress_;
+  struct StudyProgress {
+    int remaining = 0, failed = 0;
+  };
+  std::map<std::string, StudyProgress> studies_;
 };
 
 QString CaptureJobName(const std::string& code);
 QString GradeJobName(const std::string& code);
+QString RegradeJobName(const std::string& code);
 
 }  // namespace fabricqa::ui

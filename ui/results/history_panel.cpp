@@ -22,7 +22,7 @@
 namespace fabricqa::ui {
 namespace {
 
-enum Column { kCaptured, kSpecimen, kLot, kMethod, kSmoothness, kPilling, kOperator, kColumnCount };
+enum Column { kCaptured, kSpecimen, kLot, kMethod, kSmoothness, kPilling, kTest, kOperator, kColumnCount };
 
 }  // namespace
 
@@ -49,7 +49,14 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
                            QStringLiteral("ISO 12945")});
   search_button_ = new QPushButton(this);
   search_button_->setObjectName(QStringLiteral("historySearchButton"));
+  regrade_button_ = new QPushButton(this);
+  regrade_button_->setObjectName(QStringLiteral("historyRegradeButton"));
+  study_button_ = new QPushButton(this);
+  study_button_->setObjectName(QStringLiteral("historyStudyButton"));
+  export_button_ = new QPushButton(this);
+  export_button_->setObjectName(QStringLiteral("historyExportButton"));
   status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("historyStatus"));
   status_->setWordWrap(true);
   table_ = new QTableWidget(this);
   table_->setObjectName(QStringLiteral("historyTable"));
@@ -74,6 +81,12 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   filters->addWidget(search_button_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(filters);
+  auto* actions = new QHBoxLayout;
+  actions->addWidget(regrade_button_);
+  actions->addWidget(study_button_);
+  actions->addStretch(1);
+  actions->addWidget(export_button_);
+  layout->addLayout(actions);
   layout->addWidget(status_);
   layout->addWidget(table_, 1);
 
@@ -82,6 +95,20 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   connect(specimen_edit_, &QLineEdit::returnPressed, this, [this] { refresh(); });
   connect(table_, &QTableWidget::cellActivated, this, [this](int row, int) { openRow(row); });
   connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) { openRow(row); });
+  connect(regrade_button_, &QPushButton::clicked, this, [this] { regradeRow(selectedRow()); });
+  connect(study_button_, &QPushButton::clicked, this, [this] { openStudyOfRow(selectedRow()); });
+  connect(export_button_, &QPushButton::clicked, this, [this] {
+    ResultQuery q = query();
+    q.specimen_code.clear();  // the manager's report covers a range, not one specimen
+    emit exportRequested(q);
+  });
+  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
+    const int row = selectedRow();
+    regrade_button_->setEnabled(row >= 0);
+    study_button_->setEnabled(row >= 0 && !rows_[static_cast<std::size_t>(row)].capture.study.empty());
+  });
+  regrade_button_->setEnabled(false);
+  study_button_->setEnabled(false);
   retranslateUi();
 }
 
@@ -127,6 +154,7 @@ bool HistoryPanel::refresh() {
     text(kLot, r.specimen.lot);
     text(kMethod, r.specimen.test_method);
     text(kOperator, r.specimen.operator_name);
+    text(kTest, !r.test_code.empty() ? r.test_code : r.capture.study);
     for (const GradeRecord& g : r.measurement.grades) {
       const GradeView view = GradeOf(r, g.standard);
       if (!view.present) continue;
@@ -146,6 +174,28 @@ void HistoryPanel::openRow(int index) {
   emit rowOpened(rows_[static_cast<std::size_t>(index)], db_path_);
 }
 
+int HistoryPanel::selectedRow() const {
+  const auto selected = table_->selectionModel()->selectedRows();
+  if (selected.isEmpty()) return -1;
+  const int row = selected.front().row();
+  return row < static_cast<int>(rows_.size()) ? row : -1;
+}
+
+void HistoryPanel::setStatus(const QString& text) { status_->setText(text); }
+
+void HistoryPanel::regradeRow(int index) {
+  if (index < 0 || index >= static_cast<int>(rows_.size())) return;
+  const ResultRow& row = rows_[static_cast<std::size_t>(index)];
+  emit regradeRequested(row.capture.id, QString::fromStdString(row.specimen.code));
+}
+
+void HistoryPanel::openStudyOfRow(int index) {
+  if (index < 0 || index >= static_cast<int>(rows_.size())) return;
+  const ResultRow& row = rows_[static_cast<std::size_t>(index)];
+  if (row.capture.study.empty()) return;
+  emit studyRequested(QString::fromStdString(row.capture.study), db_path_);
+}
+
 void HistoryPanel::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslateUi();
   QWidget::changeEvent(event);
@@ -159,8 +209,13 @@ void HistoryPanel::retranslateUi() {
   method_label_->setText(tr("Method:"));
   method_combo_->setItemText(0, tr("any"));
   search_button_->setText(tr("Search"));
-  table_->setHorizontalHeaderLabels(
-      {tr("Captured (UTC)"), tr("Specimen"), tr("Lot"), tr("Method"), tr("Smoothness"), tr("Pilling"), tr("Operator")});
+  regrade_button_->setText(tr("Re-grade with current model"));
+  regrade_button_->setToolTip(tr("Grades the selected capture again; its earlier result is kept."));
+  study_button_->setText(tr("Repeatability study..."));
+  export_button_->setText(tr("Export report..."));
+  export_button_->setToolTip(tr("One PDF summary report and a CSV of the date range, lot and method chosen"));
+  table_->setHorizontalHeaderLabels({tr("Captured (UTC)"), tr("Specimen"), tr("Lot"), tr("Method"), tr("Smoothness"),
+                                     tr("Pilling"), tr("Test / study"), tr("Operator")});
 }
 
 }  // namespace fabricqa::ui

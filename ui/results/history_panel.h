@@ -31,9 +31,20 @@ class HistoryPanel : public QWidget {
   const std::vector<ResultRow>& rows() const { return rows_; }
   QTableWidget* table() const { return table_; }
   void openRow(int index);
+  // The selected row, or -1.
+  int selectedRow() const;
+  // Asks for a re-grade of row `index`'s capture with the current model (the old result stays).
+  void regradeRow(int index);
+  // Asks for the repeatability study of row `index` (if it is a repetition of one).
+  void openStudyOfRow(int index);
+  void setStatus(const QString& text);
 
  signals:
   void rowOpened(const fabricqa::ResultRow& row, const QString& db_path);
+  void regradeRequested(qint64 capture_id, const QString& specimen_code);
+  void studyRequested(const QString& study, const QString& db_path);
+  // The manager's export of the current filters (date range, lot, method).
+  void exportRequested(const fabricqa::ResultQuery& query);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -54,6 +65,9 @@ class HistoryPanel : public QWidget {
   QLabel* method_label_;
   QComboBox* method_combo_;
   QPushButton* search_button_;
+  QPushButton* regrade_button_;
+  QPushButton* study_button_;
+  QPushButton* export_button_;
   QLabel* status_;
   QTableWidget* table_;
 };

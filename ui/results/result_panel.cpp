@@ -115,6 +115,10 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
   details_ = new QLabel(this);
   details_->setWordWrap(true);
   details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  test_grade_ = new QLabel(this);
+  test_grade_->setObjectName(QStringLiteral("testGrade"));
+  test_grade_->setWordWrap(true);
+  test_grade_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   message_ = new QLabel(this);
   message_->setObjectName(QStringLiteral("resultMessage"));
   message_->setWordWrap(true);
@@ -152,6 +156,7 @@ ResultPanel::ResultPanel(QWidget* parent) : QWidget(parent) {
   left->addWidget(details_);
   left->addWidget(message_);
   left->addWidget(grades_);
+  left->addWidget(test_grade_);
   left->addLayout(buttons);
   left->addWidget(features_, 1);
   auto* left_widget = new QWidget(this);
@@ -195,9 +200,34 @@ void ResultPanel::showRow(const ResultRow& row, const QString& db_path) {
   }
   message_->clear();
   message_->setStyleSheet(QString());
+  loadTest();
   rebuild();
   emit rowChanged();
 }
+
+void ResultPanel::loadTest() {
+  test_rows_.clear();
+  if (!row_ || row_->test_code.empty()) return;
+  try {
+    auto store = ResultsStore::Open(db_path_.toStdString(), SqliteDb::Mode::kReadOnly);
+    const auto test = store->GetTest(row_->test_code);
+    ResultQuery query;
+    query.test_code = row_->test_code;
+    auto rows = store->Query(query);
+    // One row per specimen (its newest capture), in the test's order.
+    for (const std::int64_t id : test ? test->specimen_ids : std::vector<std::int64_t>{}) {
+      const ResultRow* newest = nullptr;
+      for (const ResultRow& r : rows) {
+        if (r.specimen.id == id) newest = &r;
+      }
+      if (newest) test_rows_.push_back(*newest);
+    }
+  } catch (const Error& e) {
+    FQA_LOG_WARNING << "test " << row_->test_code << " cannot be read: " << e.what();
+  }
+}
+
+QString ResultPanel::testGradeText() const { return test_grade_->text(); }
 
 void ResultPanel::showFailure(const QString& code, const QString& message) {
   row_.reset();
@@ -228,6 +258,8 @@ void ResultPanel::rebuild() {
     delete page;
   }
   features_->setRowCount(0);
+  test_grade_->clear();
+  test_grade_->setVisible(false);
   pdf_button_->setEnabled(row_.has_value());
   csv_button_->setEnabled(row_.has_value());
   if (view3d_button_) view3d_button_->setEnabled(!heightMapPath().isEmpty());
@@ -294,6 +326,32 @@ void ResultPanel::rebuild() {
     grid->addWidget(override_button, 2, 1, Qt::AlignRight);
     grid->setColumnStretch(1, 1);
     grades_layout_->addWidget(card);
+  }
+
+  if (r.measurement.regrade_of > 0) {
+    auto* note = new QLabel(tr("Re-graded with the current model; the earlier result is kept in the history."), grades_);
+    note->setObjectName(QStringLiteral("regradeNote"));
+    note->setWordWrap(true);
+    grades_layout_->addWidget(note);
+  }
+  if (!r.test_code.empty()) {
+    QStringList parts;
+    for (const TestGradeView& view : TestGradesOf(test_rows_)) {
+      QStringList specimens;
+      for (const auto& [code, grade] : view.specimens) {
+        specimens << QStringLiteral("%1 %2").arg(QString::fromStdString(code), FormatGrade(view.standard, grade));
+      }
+      parts << tr("%1: <b>%2</b> (%3)")
+                   .arg(QString::fromStdString(view.standard).toHtmlEscaped(),
+                        std::isfinite(view.reported) ? FormatGrade(view.standard, view.reported) : QStringLiteral("-"),
+                        specimens.join(QStringLiteral(", ")).toHtmlEscaped());
+    }
+    test_grade_->setText(tr("Test %1 (%2 of %3 specimens graded): %4")
+                             .arg(QString::fromStdString(r.test_code).toHtmlEscaped())
+                             .arg(static_cast<int>(test_rows_.size()))
+                             .arg(static_cast<int>(kSpecimensPerTest))
+                             .arg(parts.join(QStringLiteral("<br>"))));
+    test_grade_->setVisible(true);
   }
 
   const auto features = FlatFeatures(result_);
@@ -382,7 +440,9 @@ bool ResultPanel::exportPdf(const QString& path, QString* problem) {
         calibration = ReportCalibration{c->id, c->created_utc, c->rms_px};
       }
     }
-    WriteSpecimenReport(path.toStdString(), {*row_}, calibration, report_);
+    // A specimen of a triplicate test: the test's report (every specimen and the test grade).
+    WriteSpecimenReport(path.toStdString(), test_rows_.size() > 1 ? test_rows_ : std::vector<ResultRow>{*row_},
+                        calibration, report_);
     FQA_LOG_INFO << "report of " << row_->specimen.code << " written to " << path.toStdString();
     return true;
   } catch (const Error& e) {
@@ -394,7 +454,7 @@ bool ResultPanel::exportPdf(const QString& path, QString* problem) {
 bool ResultPanel::exportCsv(const QString& path, QString* problem) {
   if (!row_) return false;
   try {
-    WriteResultsCsv(path.toStdString(), {*row_});
+    WriteResultsCsv(path.toStdString(), test_rows_.size() > 1 ? test_rows_ : std::vector<ResultRow>{*row_});
     FQA_LOG_INFO << "CSV of " << row_->specimen.code << " written to " << path.toStdString();
     return true;
   } catch (const Error& e) {
@@ -430,7 +490,9 @@ QWidget* ResultPanel::open3d() {
 #ifdef FABRICQA_HAVE_SURFACE_VIEWER
   const QString pfm = heightMapPath();
   if (pfm.isEmpty()) return nullptr;
-  const std::string json = std::filesystem::path(pfm.toStdString()).replace_extension(".json").string();
+  // The capture's output folder: height map, overlays.json, result.json and images/, read on
+  // the viewer's loader thread (wrinkles, pills, reference plane, leveling, boundary, photo).
+  const QString folder = QString::fromStdString(std::filesystem::path(pfm.toStdString()).parent_path().string());
   auto* dialog = new QDialog(this);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   dialog->setWindowTitle(tr("Specimen %1 in 3D").arg(QString::fromStdString(row_->specimen.code)));
@@ -438,15 +500,13 @@ QWidget* ResultPanel::open3d() {
   auto* layout = new QVBoxLayout(dialog);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(viewer);
-  try {
-    viewer->setHeightMap(ReadHeightMap(pfm.toStdString(), json));
-  } catch (const Error& e) {
-    delete dialog;
-    QMessageBox::warning(this, tr("Cannot open in 3D"), QString::fromUtf8(e.what()));
-    return nullptr;
-  }
+  connect(viewer, &SurfaceViewer::loadFailed, dialog, [this, dialog](const QString& message) {
+    dialog->close();
+    QMessageBox::warning(this, tr("Cannot open in 3D"), message);
+  });
   dialog->resize(1000, 720);
   dialog->show();
+  viewer->openSpecimenFolder(folder);
   return viewer;
 #else
   return nullptr;

@@ -32,12 +32,15 @@ class ResultPanel : public QWidget {
   void showRow(const ResultRow& row, const QString& db_path);
   void showFailure(const QString& code, const QString& message);
   void setReportOptions(const ReportOptions& options) { report_ = options; }
+  const ReportOptions& reportOptions() const { return report_; }
   void setOperatorName(const QString& name) { operator_name_ = name; }
 
   const std::optional<ResultRow>& row() const { return row_; }
   // The grade texts as shown ("SA-3.5", "4"), by standard; empty when not shown.
   QString gradeText(const QString& standard) const;
   QString message() const;
+  // The triplicate test's line ("Test T-1 (3 of 3): ..."), empty when the specimen is in no test.
+  QString testGradeText() const;
 
   // Override `standard`'s grade; false when refused (the reason is what the store requires).
   bool overrideGrade(const QString& standard, double value, const QString& who, const QString& reason,
@@ -63,7 +66,10 @@ class ResultPanel : public QWidget {
   void askExport(bool pdf);
   void retranslateUi();
 
+  void loadTest();
+
   std::optional<ResultRow> row_;
+  std::vector<ResultRow> test_rows_;  // the newest result of every specimen of row_'s test
   Json result_;
   QString db_path_;
   ReportOptions report_;
@@ -72,6 +78,7 @@ class ResultPanel : public QWidget {
   QLabel* title_;
   QLabel* details_;
   QLabel* message_;
+  QLabel* test_grade_;
   QWidget* grades_;
   QVBoxLayout* grades_layout_;
   QTabWidget* tabs_;
