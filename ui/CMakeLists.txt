@@ -3,9 +3,12 @@
 set(FABRICQA_UI_SOURCES
   about/about_dialog.cpp
   about/gui_library_versions.cpp
+  capture/camera_settings_panel.cpp
   capture/capture_panel.cpp
   capture/capture_session.cpp
   capture/live_preview.cpp
+  capture/preview_canvas.cpp
+  capture/preview_overlays.cpp
   i18n/language_manager.cpp
   jobs/job_cancel_delegate.cpp
   jobs/job_event_bridge.cpp
@@ -15,13 +18,9 @@ set(FABRICQA_UI_SOURCES
   jobs/self_test_job.cpp
   log/log_dock.cpp
   log/log_sink_bridge.cpp
-  results/database_check.cpp
-  results/export_dialog.cpp
   results/history_panel.cpp
   results/override_dialog.cpp
-  results/repeatability_dialog.cpp
   results/result_panel.cpp
-  results/workflow_links.cpp
   settings/general_settings.cpp
   settings/job_queue_settings.cpp
   settings/option_settings.cpp

@@ -1,11 +1,14 @@
 #pragma once
 // Both cameras of the rig side by side while live view runs: the picture, fps, resolution,
 // connection state, a SIMULATED badge for simulated devices, the exposure histogram with a
-// clipping warning and a sharpness number (variance of the Laplacian) as a focus aid.
+// clipping warning and a sharpness number (variance of the Laplacian) as a focus aid; per view
+// the focus peaking, grid and loupe toggles (preview_overlays.h) and the camera's settings
+// (camera_settings_panel.h); "same settings on both" for the pair. A camera that is unplugged or
+// cannot be opened shows why over its picture and how to fix it, and comes back by itself.
 //
-// Frames arrive on each device's own thread; the image, its histogram and its sharpness are
-// computed there, and the finished, immutable frame is handed to the GUI thread by a queued
-// call. While the GUI has not shown the previous frame of a camera, newer frames of it are
+// Frames arrive on each device's own thread; the image, its histogram, its sharpness, the
+// peaking overlay and the loupe crop are computed there, and the finished, immutable frame is
+// handed to the GUI thread by a queued call. While the GUI has not shown the previous frame of a camera, newer frames of it are
 // dropped, so a busy GUI costs frames, never responsiveness.
 #include <QImage>
 #include <QWidget>
@@ -14,19 +17,23 @@
 #include <memory>
 #include <vector>
 
+#include "core/camera/camera_device.h"
+#include "ui/capture/preview_overlays.h"
+
 namespace cv {
 class Mat;
 }
-namespace fabricqa {
-class CameraDevice;
-}
-
+class QComboBox;
 class QLabel;
 class QPushButton;
+class QTimer;
+class QToolButton;
 
 namespace fabricqa::ui {
 
+class CameraSettingsPanel;
 class CaptureSession;
+class PreviewCanvas;
 
 // One live frame ready to paint (made on the device thread, read-only afterwards).
 struct PreviewFrame {
@@ -35,8 +42,12 @@ struct PreviewFrame {
   double clipped_dark = 0, clipped_bright = 0;  // fractions of pixels at <= 2 / >= 253
   double sharpness = 0;                         // variance of the Laplacian of the grey image
   std::uint64_t sequence = 0;
+  QImage peaking;      // null unless peaking was on for this frame
+  int peaking_pixels = 0;
+  QImage loupe;        // null unless the loupe was on for this frame
+  QRect loupe_source;  // the frame pixels the loupe shows
 };
-PreviewFrame MakePreviewFrame(const cv::Mat& bgr);  // CV_8UC3
+PreviewFrame MakePreviewFrame(const cv::Mat& bgr, const PreviewOverlayOptions& overlays = {});  // CV_8UC3
 
 class CameraPreview : public QWidget {
   Q_OBJECT
@@ -52,9 +63,23 @@ class CameraPreview : public QWidget {
   std::uint64_t framesDropped() const;
   double fps() const { return fps_; }
   const QImage& lastImage() const { return last_.image; }
+  const PreviewFrame& lastFrame() const { return last_; }
+
+  // Overlays apply from the next frame on (they are computed with it on the camera's thread).
+  PreviewOverlayOptions overlayOptions() const;
+  void setOverlayOptions(const PreviewOverlayOptions& options);
+
+  ConnectionState connectionState() const { return device_->State(); }
+  // The banner over the picture: why the camera is unusable and what to do; empty when fine.
+  QString stateMessage() const;
+  PreviewCanvas* canvas() const { return canvas_; }
+  CameraSettingsPanel* settingsPanel() const { return settings_panel_; }
+  std::shared_ptr<CameraDevice> device() const { return device_; }
 
  signals:
   void frameShown();
+  // The connection state or the banner changed.
+  void stateChanged();
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -62,6 +87,9 @@ class CameraPreview : public QWidget {
  private:
   struct Mailbox;
   void show(const std::shared_ptr<const PreviewFrame>& frame);
+  void onCameraEvent(CameraEventKind kind, const QString& message);
+  void retryOpen();
+  void syncOverlayControls();
   void updateState();
   void retranslateUi();
 
@@ -74,10 +102,23 @@ class CameraPreview : public QWidget {
   double fps_ = 0;
   qint64 fps_window_start_ms_ = 0;
   int fps_window_frames_ = 0;
+  bool wanted_ = false;          // the operator wants live view (kept across failures)
+  bool reopening_ = false;       // a retry of Open() is running off the GUI thread
+  QString open_error_;           // why the last Open() failed
+  QString disconnect_reason_;    // the device's message when it went away
+  QString live_view_problem_;    // why live view stopped by itself
+  ConnectionState shown_state_ = ConnectionState::kClosed;
 
   QLabel* title_;
   QLabel* badge_;
-  QLabel* picture_;
+  PreviewCanvas* canvas_;
+  QToolButton* peaking_button_;
+  QComboBox* grid_combo_;
+  QToolButton* loupe_button_;
+  QComboBox* zoom_combo_;
+  QToolButton* settings_button_;
+  CameraSettingsPanel* settings_panel_;
+  QTimer* state_timer_;
   QLabel* info_;
   QLabel* histogram_;
   QLabel* warning_;
@@ -88,12 +129,22 @@ class LivePreview : public QWidget {
 
  public:
   explicit LivePreview(CaptureSession& session, QWidget* parent = nullptr);
+  // Any two devices (tests, a rig other than the session's).
+  LivePreview(std::shared_ptr<CameraDevice> left, std::shared_ptr<CameraDevice> right, QWidget* parent = nullptr);
   ~LivePreview() override;
 
   void start();
   void stop();
   bool running() const;
   CameraPreview* camera(int index) const { return cameras_[index]; }
+
+  // Copies the left camera's settings to the right one (what both offer), off the GUI thread;
+  // copyFinished() tells when, copyReport() what could not be copied.
+  void copySettingsLeftToRight();
+  QString copyReport() const;
+
+ signals:
+  void copyFinished();
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -103,6 +154,8 @@ class LivePreview : public QWidget {
 
   CameraPreview* cameras_[2];
   QPushButton* toggle_;
+  QPushButton* same_settings_;
+  QLabel* copy_report_;
 };
 
 }  // namespace fabricqa::ui
