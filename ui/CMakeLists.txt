@@ -18,9 +18,13 @@ set(FABRICQA_UI_SOURCES
   jobs/self_test_job.cpp
   log/log_dock.cpp
   log/log_sink_bridge.cpp
+  results/database_check.cpp
+  results/export_dialog.cpp
   results/history_panel.cpp
   results/override_dialog.cpp
+  results/repeatability_dialog.cpp
   results/result_panel.cpp
+  results/workflow_links.cpp
   settings/general_settings.cpp
   settings/job_queue_settings.cpp
   settings/option_settings.cpp

@@ -6,6 +6,7 @@ fabricqa_add_test(test_ui_main_window SOURCES test_main_window.cpp ui_test_main.
 fabricqa_add_test(test_ui_capture SOURCES test_capture.cpp ui_test_main.h DEPS fabricqa::ui fabricqa::ui_viewer QT TIMEOUT 1500)
 fabricqa_add_test(test_ui_models SOURCES test_models.cpp ui_test_main.h DEPS fabricqa::ui_models fabricqa::pipeline QT)
 add_subdirectory(viewer)
+fabricqa_add_test(test_ui_workflow SOURCES test_workflow.cpp ui_test_main.h DEPS fabricqa::ui PkgConfig::SQLITE3 QT TIMEOUT 900)
 fabricqa_add_test(test_ui_camera_preview
   SOURCES test_camera_preview.cpp ${PROJECT_SOURCE_DIR}/tests/core/camera/scripted_gphoto_api.cpp ui_test_main.h
   DEPS fabricqa::ui fabricqa::camera QT)
