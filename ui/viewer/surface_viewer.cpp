@@ -45,6 +45,12 @@ int SliderForExaggeration(double factor) {
   return std::clamp(static_cast<int>(std::lround(50.0 * std::log10(std::max(factor, 1.0)))), 0, 100);
 }
 
+// Every live viewer, for "Link views" (GUI thread only).
+QList<QPointer<SurfaceViewer>>& AllViewers() {
+  static QList<QPointer<SurfaceViewer>> viewers;
+  return viewers;
+}
+
 // Thrown through LoadSpecimenFolder by its progress callback when a load is abandoned.
 struct LoadCancelled {};
 
@@ -52,6 +58,8 @@ struct LoadCancelled {};
 
 SurfaceViewer::SurfaceViewer(QWidget* parent, ViewerOptions options)
     : QWidget(parent), scene_(std::make_unique<SurfaceScene>(options)) {
+  AllViewers().removeAll(QPointer<SurfaceViewer>(nullptr));
+  AllViewers().append(this);
   view_ = new VtkOpenGLWidget(this);
   view_->renderWindow()->AddRenderer(scene_->renderer());
   view_->installEventFilter(this);
@@ -120,6 +128,10 @@ void SurfaceViewer::buildToolBar() {
   tool_bar_->addAction(tr("Oblique"), this, [this] { applyPreset(CameraPreset::kOblique); });
   tool_bar_->addAction(tr("Side"), this, [this] { applyPreset(CameraPreset::kSide); });
   tool_bar_->addAction(tr("Reset"), this, [this] { resetView(); });
+  link_action_ = tool_bar_->addAction(tr("Link views"));
+  link_action_->setCheckable(true);
+  link_action_->setToolTip(tr("The views of every 3D window with this on turn together (compare specimens)"));
+  connect(link_action_, &QAction::toggled, this, [this](bool on) { setLinkedWithOthers(on); });
   orthographic_action_ = tool_bar_->addAction(tr("Orthographic"));
   orthographic_action_->setCheckable(true);
   connect(orthographic_action_, &QAction::toggled, this, [this](bool on) { setOrthographic(on); });
@@ -620,6 +632,29 @@ void SurfaceViewer::linkCamera(SurfaceViewer* other) {
   });
   other->copyCameraFrom(*this);
 }
+
+void SurfaceViewer::setLinkedWithOthers(bool on) {
+  if (link_action_->isChecked() != on) {
+    link_action_->setChecked(on);  // comes back here through toggled
+    return;
+  }
+  AllViewers().removeAll(QPointer<SurfaceViewer>(nullptr));
+  for (const QPointer<SurfaceViewer>& other : AllViewers()) {
+    if (other == this || !other->linkedWithOthers()) {
+      continue;
+    }
+    if (on) {
+      // The newcomer takes the camera of the views already linked.
+      linkCamera(other);
+      copyCameraFrom(*other);
+    } else {
+      unlinkCamera(other);
+    }
+  }
+  render();
+}
+
+bool SurfaceViewer::linkedWithOthers() const { return link_action_->isChecked(); }
 
 void SurfaceViewer::unlinkCamera(SurfaceViewer* other) {
   linked_.removeAll(QPointer<SurfaceViewer>(other));

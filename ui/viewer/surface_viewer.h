@@ -91,6 +91,10 @@ class SurfaceViewer : public QWidget {
   // specimens side by side.
   void linkCamera(SurfaceViewer* other);
   void unlinkCamera(SurfaceViewer* other);
+  // The tool bar's "Link views": every viewer of the application with it on follows the others'
+  // camera (two specimens opened from the results side by side).
+  void setLinkedWithOthers(bool on);
+  bool linkedWithOthers() const;
 
   SurfaceScene& scene() { return *scene_; }
   const SurfaceScene& scene() const { return *scene_; }
@@ -140,6 +144,7 @@ class SurfaceViewer : public QWidget {
   QDoubleSpinBox* range_max_ = nullptr;
   QAction* orthographic_action_ = nullptr;
   QAction* section_action_ = nullptr;
+  QAction* link_action_ = nullptr;
   QTimer* still_timer_ = nullptr;
   QProgressBar* load_progress_ = nullptr;
   std::thread loader_;

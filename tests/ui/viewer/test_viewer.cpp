@@ -353,6 +353,27 @@ class TestViewer : public QObject {
     QVERIFY(cv::norm(cv::Vec3d(a->GetPosition()) - cv::Vec3d(b->GetPosition())) > 1e-3);
   }
 
+  // "Link views" on two viewers (two specimens side by side): they turn together, a third does not.
+  void linkViewsJoinsEveryViewerWithItOn() {
+    auto a = makeViewer(testing::FabricSurface(120, 80, 0.5));
+    auto b = makeViewer(testing::FabricSurface(100, 90, 0.5));
+    auto c = makeViewer(testing::FabricSurface(100, 90, 0.5));
+    a->setLinkedWithOthers(true);
+    b->setLinkedWithOthers(true);
+    QVERIFY(a->linkedWithOthers() && b->linkedWithOthers() && !c->linkedWithOthers());
+    vtkCamera* ca = a->scene().renderer()->GetActiveCamera();
+    vtkCamera* cb = b->scene().renderer()->GetActiveCamera();
+    vtkCamera* cc = c->scene().renderer()->GetActiveCamera();
+    QVERIFY(cv::norm(cv::Vec3d(ca->GetPosition()) - cv::Vec3d(cb->GetPosition())) < 1e-9);
+    const cv::Vec3d c_before(cc->GetPosition());
+    cb->Azimuth(40.0);
+    QVERIFY(cv::norm(cv::Vec3d(ca->GetPosition()) - cv::Vec3d(cb->GetPosition())) < 1e-9);
+    QVERIFY(cv::norm(cv::Vec3d(cc->GetPosition()) - c_before) < 1e-9);
+    a->setLinkedWithOthers(false);
+    cb->Azimuth(30.0);
+    QVERIFY(cv::norm(cv::Vec3d(ca->GetPosition()) - cv::Vec3d(cb->GetPosition())) > 1e-3);
+  }
+
   void screenshotHasTheRequestedSize() {
     auto viewer = makeViewer(testing::FabricSurface(300, 200, 0.2));
     QTemporaryDir dir;
