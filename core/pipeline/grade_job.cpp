@@ -104,7 +104,7 @@ void GradeJob::Grade() {
   Stopwatch watch;
   SpecimenMeasurement& m = output_.measurement;
   GradeAndAssemble(output_.reconstruction.height, input_.calibration, left_.size(), *models_, options_, m);
-  WriteReportImages(input_.out_dir, left_, output_.reconstruction.height, m);
+  WriteReportImages(input_.out_dir, left_, output_.reconstruction.height, m, &input_.calibration);
   m.result["valid_fraction"] = output_.reconstruction.valid_fraction;
   for (const auto& [stage, ms] : output_.reconstruction.timings_ms) m.result["timings_ms"][stage] = ms;
   m.result["timings_ms"]["grade"] = watch.ElapsedMs();

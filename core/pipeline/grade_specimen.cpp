@@ -257,7 +257,7 @@ void GradeAndAssemble(const HeightMap& height, const StereoCalibration& calibrat
 }
 
 void WriteReportImages(const std::string& dir, const cv::Mat& left_image, const HeightMap& height,
-                       SpecimenMeasurement& m) {
+                       SpecimenMeasurement& m, const StereoCalibration* calibration) {
   const fs::path images = fs::path(dir) / "images";
   std::error_code ec;
   fs::create_directories(images, ec);
@@ -274,6 +274,11 @@ void WriteReportImages(const std::string& dir, const cv::Mat& left_image, const 
     const std::string path = (images / name).string();
     WriteImageAtomically(path, image);
     m.result["artifacts"][fs::path(name).stem().string()] = fs::absolute(path).string();
+  }
+  if (calibration) {
+    const std::string path = (images / "surface_photo.jpg").string();
+    WriteImageAtomically(path, SurfacePhotoImage(left_image, height, *calibration));
+    m.result["artifacts"]["surface_photo"] = fs::absolute(path).string();
   }
 }
 

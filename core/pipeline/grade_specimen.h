@@ -82,8 +82,10 @@ SpecimenMeasurement MeasureSpecimen(const HeightMap& height, const StereoCalibra
 
 // The pictures for reports and the results panel, written into dir/images; their paths go into
 // result["artifacts"]. The photo is the original left image, reduced.
+// With the calibration the images were taken with, also images/surface_photo.jpg: the photo on
+// the height map's grid, which the 3D viewer drapes over the surface.
 void WriteReportImages(const std::string& dir, const cv::Mat& left_image, const HeightMap& height,
-                       SpecimenMeasurement& measurement);
+                       SpecimenMeasurement& measurement, const StereoCalibration* calibration = nullptr);
 
 // result.json and overlays.json into dir (atomic).
 void WriteMeasurement(const std::string& dir, const SpecimenMeasurement& measurement);

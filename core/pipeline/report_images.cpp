@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace fabricqa {
@@ -88,6 +90,34 @@ cv::Mat PillMapImage(const HeightMap& map, const PillingResult& pilling) {
     cv::polylines(out, outline, true, colour, thickness, cv::LINE_AA);
   }
   return out;
+}
+
+cv::Mat SurfacePhotoImage(const cv::Mat& left, const HeightMap& map, const StereoCalibration& calibration) {
+  if (left.empty() || map.empty()) return {};
+  const StereoCalibration at_size = calibration.ForImageSize(left.size());
+  const cv::Mat K(at_size.K1), D(at_size.D1);
+  cv::Mat map_x(map.rows(), map.cols(), CV_32FC1), map_y(map.rows(), map.cols(), CV_32FC1);
+  cv::parallel_for_(cv::Range(0, map.rows()), [&](const cv::Range& span) {
+    std::vector<cv::Point3d> points(static_cast<std::size_t>(map.cols()));
+    std::vector<cv::Point2d> pixels;
+    for (int r = span.start; r < span.end; ++r) {
+      const float* h = map.height_mm.ptr<float>(r);
+      for (int c = 0; c < map.cols(); ++c) {
+        const cv::Vec3d x = map.ToLeftCamera(c, r, std::isfinite(h[c]) ? h[c] : 0.0);
+        points[static_cast<std::size_t>(c)] = {x[0], x[1], x[2]};
+      }
+      cv::projectPoints(points, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, D, pixels);
+      float* mx = map_x.ptr<float>(r);
+      float* my = map_y.ptr<float>(r);
+      for (int c = 0; c < map.cols(); ++c) {
+        mx[c] = static_cast<float>(pixels[static_cast<std::size_t>(c)].x);
+        my[c] = static_cast<float>(pixels[static_cast<std::size_t>(c)].y);
+      }
+    }
+  });
+  cv::Mat photo;
+  cv::remap(left, photo, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  return photo;
 }
 
 }  // namespace fabricqa
