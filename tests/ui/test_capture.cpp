@@ -195,6 +195,11 @@ class TestCapture : public QObject {
     auto* viewer = qobject_cast<SurfaceViewer*>(widget);
     QVERIFY(viewer);
     QVERIFY(QTest::qWaitForWindowExposed(viewer->window()));
+    // Loaded on the viewer's thread, with the overlays the grade wrote next to the height map.
+    QTRY_VERIFY_WITH_TIMEOUT(viewer->scene().hasSurface() && !viewer->isLoading(), 60000);
+    QVERIFY(!viewer->scene().overlays().boundary_px.empty());
+    QVERIFY(viewer->scene().overlays().reference_plane.has_value());
+    QVERIFY(!viewer->scene().overlays().leveling.empty());
     const QImage image = viewer->renderImage(QSize(320, 240));
     QCOMPARE(image.size(), QSize(320, 240));
     // Not a blank frame: the surface's colour map spans many colours.
