@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ struct Args {
   std::string features_out;
   std::string scale = "astm";
   bool quick = false;
+  bool timing = false;  // only the 2000 x 1400 timing
 };
 
 Args ParseArgs(int argc, char** argv) {
@@ -50,9 +52,10 @@ Args ParseArgs(int argc, char** argv) {
     else if (s == "--features-out") a.features_out = next();
     else if (s == "--quick") a.quick = true;
     else if (s == "--scale") a.scale = next();
+    else if (s == "--timing") a.timing = true;
     else if (s == "--help") {
       std::cout << "fabricqa-bench-pilling [--per-texture N (3)] [--spacing-mm S (0.1)] [--features-out CSV] [--quick]\n"
-                   "       [--scale astm|fuzz]\n"
+                   "       [--scale astm|fuzz] [--timing]\n"
                    "Simulated specimens of every ASTM grade (5..1, half grades) over plain_weave, twill and knit;\n"
                    "prints the acceptance tables of issue 7 as markdown. --scale fuzz: the fuzzing series\n"
                    "(Cotton Incorporated F1..F6, core/sim fuzz_level) and its model's cross-validation.\n";
@@ -161,6 +164,38 @@ double TruthFuzzCoverage(const sim::Specimen& specimen, const HeightMap& map) {
   return n > 0 ? 100.0 * covered / n : 0.0;
 }
 
+// Wall time and process CPU time (all threads) of MeasurePilling on a 2000 x 1400 map: on the
+// shared machine the wall time is inflated by the other jobs, the CPU time much less.
+void PrintTiming() {
+  std::printf("### Analysis time, 2000 x 1400 height map, 2 threads\n\n");
+  sim::SpecimenSpec spec;
+  spec.texture = "knit";
+  spec.pilling_grade = 1;
+  spec.drape_mm = 5;
+  spec.size_mm = {200, 140};
+  const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+  const HeightMap map = sim::SampleHeightMap(specimen, 0.1);
+  std::vector<double> runs, cpu;
+  PillingResult r;
+  for (int i = 0; i < 7; ++i) {
+    const std::clock_t c0 = std::clock();
+    Stopwatch sw;
+    r = MeasurePilling(map, PillingOptions{});
+    runs.push_back(sw.ElapsedMs());
+    cpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+  }
+  std::printf("| map | wall median (ms) | wall min (ms) | CPU median (ms) | CPU min..max (ms) | stages (wall ms, last run) | target |\n"
+              "|---|---:|---:|---:|---:|---|---:|\n");
+  std::string stages;
+  for (const auto& [name, ms] : r.timings_ms) stages += name + " " + std::to_string(static_cast<int>(std::lround(ms))) + ", ";
+  if (!stages.empty()) stages.resize(stages.size() - 2);
+  std::printf("| %d x %d, grade 1 knit, %d clusters | %.0f | %.0f | %.0f | %.0f..%.0f | %s | < 500 |\n", map.cols(),
+              map.rows(), static_cast<int>(r.clusters.size()), Percentile(runs, 50), Percentile(runs, 0),
+              Percentile(cpu, 50), Percentile(cpu, 0), Percentile(cpu, 100), stages.c_str());
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) std::printf("(load average at the end: %.1f %.1f %.1f)\n", load[0], load[1], load[2]);
+}
+
 int RunFuzzing(const Args& args) {
   const std::vector<std::string> textures = {"plain_weave", "twill", "knit"};
   const auto& levels = GetScale(GradeScale::kCottonFuzzing).grades;
@@ -236,6 +271,10 @@ int RunFuzzing(const Args& args) {
 int Run(int argc, char** argv) {
   const Args args = ParseArgs(argc, argv);
   cv::setNumThreads(2);
+  if (args.timing) {
+    PrintTiming();
+    return 0;
+  }
   if (args.scale == "fuzz") return RunFuzzing(args);
   if (args.scale != "astm") ThrowUsage("--scale must be astm or fuzz, got '" + args.scale + "'");
   const std::vector<std::string> textures = {"plain_weave", "twill", "knit"};
@@ -329,29 +368,7 @@ int Run(int argc, char** argv) {
   }
   std::printf("\n");
 
-  std::printf("### Analysis time, 2000 x 1400 height map, 2 threads\n\n");
-  {
-    sim::SpecimenSpec spec;
-    spec.texture = "knit";
-    spec.pilling_grade = 1;
-    spec.drape_mm = 5;
-    spec.size_mm = {200, 140};
-    const sim::Specimen specimen = sim::GenerateSpecimen(spec);
-    const HeightMap map = sim::SampleHeightMap(specimen, 0.1);
-    std::vector<double> runs;
-    PillingResult r;
-    for (int i = 0; i < 7; ++i) {
-      Stopwatch sw;
-      r = MeasurePilling(map, PillingOptions{});
-      runs.push_back(sw.ElapsedMs());
-    }
-    std::printf("| map | median (ms) | min (ms) | stages (ms, last run) | target |\n|---|---:|---:|---|---:|\n");
-    std::string stages;
-    for (const auto& [name, ms] : r.timings_ms) stages += name + " " + std::to_string(static_cast<int>(std::lround(ms))) + ", ";
-    if (!stages.empty()) stages.resize(stages.size() - 2);
-    std::printf("| %d x %d, grade 1 knit, %d clusters | %.0f | %.0f | %s | < 500 |\n", map.cols(), map.rows(),
-                static_cast<int>(r.clusters.size()), Percentile(runs, 50), Percentile(runs, 0), stages.c_str());
-  }
+  PrintTiming();
   std::printf("\nMeasurement time per benchmark specimen: median %.0f ms (%s).\n", Percentile(times_ms, 50),
               args.quick ? "120 x 90 mm" : "254 x 170 mm");
   return 0;

@@ -319,12 +319,14 @@ int main(int argc, char** argv) {
   std::printf("plain_weave vs print, same specimen (seed, severity): same replica grade in %d of %d\n\n", same, pairs);
 
   // The peer: METHOD.md §4 as the thesis words it, i.e. our pipeline without the prominence
-  // test and the gradient floor (every low-gradient local extremum is a ridge or valley).
+  // test, the fabric-level test and the gradient floor (every low-gradient local extremum is a ridge or
+  // valley).
   WrinkleOptions literal;
   literal.min_prominence_mm = 0;
   literal.noise_factor = 0;
   literal.mean_gradient_floor = 0;
-  std::printf("## peer: thesis-literal detection (no prominence test, no gradient floor), plain_weave\n\n");
+  literal.min_level_fraction = 0;
+  std::printf("## peer: thesis-literal detection (no prominence or fabric-level test, no gradient floor), plain_weave\n\n");
   std::printf("| severity | variant | found | density mm/cm2 | amplitude mm | precision | recall (visible) | score |\n"
               "|---|---|---|---|---|---|---|---|\n");
   for (double sev : {0.0, 0.3, 0.6, 1.0}) {

@@ -1,5 +1,6 @@
 #include "core/grade/feature_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -193,11 +194,21 @@ void AppendFeatureRow(const std::string& path, const std::vector<std::string>& f
                       const std::string& specimen, const std::string& grade, const std::string& texture,
                       const std::vector<double>& values) {
   FeatureTable table;
+  std::vector<double> row = values;
   if (std::filesystem::exists(path)) {
     table = ReadFeatureTable(path);
     if (table.feature_names != feature_names) {
-      ThrowBadInput("feature table '" + path + "' has other feature columns than this measurement writes; "
-                    "append to a new file");
+      // A table started by an older version lacks the features added since (e.g. the fuzz
+      // features): the row keeps the file's columns, so the lab's training set stays usable.
+      row.clear();
+      for (const std::string& name : table.feature_names) {
+        const auto it = std::find(feature_names.begin(), feature_names.end(), name);
+        if (it == feature_names.end()) {
+          ThrowBadInput("feature table '" + path + "' has a column '" + name +
+                        "' that this measurement does not write; append to a new file");
+        }
+        row.push_back(values[static_cast<std::size_t>(it - feature_names.begin())]);
+      }
     }
   } else {
     table.feature_names = feature_names;
@@ -205,7 +216,7 @@ void AppendFeatureRow(const std::string& path, const std::vector<std::string>& f
   table.specimen_ids.push_back(specimen);
   table.grade_labels.push_back(grade);
   table.textures.push_back(texture);
-  table.values.push_back(values);
+  table.values.push_back(row);
   WriteFeatureTable(path, table);  // rewritten atomically: a crash never leaves half a row
 }
 

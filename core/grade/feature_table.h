@@ -30,8 +30,9 @@ struct FeatureTable {
 FeatureTable ReadFeatureTable(const std::string& path);
 std::string FeatureTableCsv(const FeatureTable& table);
 void WriteFeatureTable(const std::string& path, const FeatureTable& table);  // atomic
-// Appends one row to a CSV file, writing the header first if the file does not exist. Throws
-// Error(kBadInput) when an existing file has a different header.
+// Appends one row to a CSV file, writing the header first if the file does not exist. An existing
+// file keeps its own feature columns (a table begun before features were added takes the row
+// without them); throws Error(kBadInput) when it has a column that feature_names lacks.
 void AppendFeatureRow(const std::string& path, const std::vector<std::string>& feature_names,
                       const std::string& specimen, const std::string& grade, const std::string& texture,
                       const std::vector<double>& values);

@@ -111,6 +111,57 @@ bool YarnReliefVisible(const cv::Mat& leveled, const cv::Mat& relief, const cv::
   return coef[6] > 0.5;
 }
 
+// A cluster's projected area above the plane with sub-sample precision: each sample on the
+// cluster's rim counts with the share of it that lies above the plane, from the height's linear
+// change across the sample, (0.5 + (z - reference) / |grad z|) clamped to [0, 1]; samples inside
+// count fully. Pixel counting alone is off by about half the rim, which for a pill 0.6 mm across
+// at 0.1 mm sampling is +-15 % of its area. Samples of the cluster and its 8-neighbours that
+// belong to no other cluster are visited.
+double SubsampleArea(const cv::Mat& surface, const cv::Mat& labels, int id, const cv::Rect& bbox, double reference,
+                     double pixel_area) {
+  const cv::Rect roi = cv::Rect(bbox.x - 1, bbox.y - 1, bbox.width + 2, bbox.height + 2) &
+                       cv::Rect(0, 0, surface.cols, surface.rows);
+  auto in_cluster = [&](int r, int c) { return labels.at<int>(r, c) == id; };
+  double area_px = 0;
+  for (int r = roi.y; r < roi.y + roi.height; ++r) {
+    for (int c = roi.x; c < roi.x + roi.width; ++c) {
+      const int l = labels.at<int>(r, c);
+      if (l != id && l != 0) continue;
+      bool rim = false, touches = l == id;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= surface.rows || cc >= surface.cols) continue;
+          const bool inside = in_cluster(rr, cc);
+          touches = touches || inside;
+          rim = rim || inside != (l == id);
+        }
+      }
+      if (!touches) continue;
+      if (l == id && !rim) {
+        area_px += 1.0;
+        continue;
+      }
+      const float z = surface.at<float>(r, c);
+      if (!std::isfinite(z)) continue;
+      auto at = [&](int rr, int cc) {
+        rr = std::clamp(rr, 0, surface.rows - 1);
+        cc = std::clamp(cc, 0, surface.cols - 1);
+        const float v = surface.at<float>(rr, cc);
+        return std::isfinite(v) ? v : z;
+      };
+      const double gx = 0.5 * (at(r, c + 1) - at(r, c - 1)), gy = 0.5 * (at(r + 1, c) - at(r - 1, c));
+      const double g = std::sqrt(gx * gx + gy * gy);
+      // The linear ramp across a sample spans |gx| + |gy| at most; beyond that the sample is
+      // wholly above or below.
+      const double share = g > 1e-9 ? std::clamp(0.5 + (z - reference) / (std::abs(gx) + std::abs(gy)), 0.0, 1.0)
+                                    : (z > reference ? 1.0 : 0.0);
+      area_px += share;
+    }
+  }
+  return area_px * pixel_area;
+}
+
 }  // namespace
 
 PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options,
@@ -179,7 +230,7 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   } else if (texture.peaks > 0) {
     reference = pct.median_mm + std::max(texture.upper_extent_mm, options.reference_factor * residual_extent);
     result.reference_source = texture.upper_extent_mm >= options.reference_factor * residual_extent
-                                  ? "auto: median + yarn relief crest (P99.5 of the periodic texture)"
+                                  ? "auto: median + yarn relief crest (P99.9 of the periodic texture)"
                                   : "auto: median + reference_factor * (median - P_low) of the de-textured surface";
   } else {
     reference = pct.median_mm + options.reference_factor * residual_extent;
@@ -246,7 +297,9 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
                        cc_stats.at<int>(id, cv::CC_STAT_WIDTH), cc_stats.at<int>(id, cv::CC_STAT_HEIGHT)};
     cluster.center_px = {centroids.at<double>(id, 0), centroids.at<double>(id, 1)};
     cluster.center_mm = map.PlanePoint(cluster.center_px.x, cluster.center_px.y);
-    cluster.area_mm2 = area_px * pixel_area_mm2;
+    cluster.area_mm2 = options.subsample_area
+                           ? SubsampleArea(clusters_surface, labels, id, cluster.bbox_px, reference, pixel_area_mm2)
+                           : area_px * pixel_area_mm2;
     cluster.yarn_relief_on_top =
         detextured && YarnReliefVisible(result.leveled_mm, texture.relief_mm, labels, id, cluster.bbox_px);
     const bool use_raw = detextured && !cluster.yarn_relief_on_top;

@@ -52,6 +52,8 @@ void PillingOptions::Describe(OptionSet& set) {
   set.Add("min_relief_mm", &min_relief_mm, "texture relief below this is reported as 'no texture relief' (mm)", 0.0, 1.0);
   set.Add("min_cluster_area_mm2", &min_cluster_area_mm2, "clusters above the plane smaller than this are noise (mm^2)",
           0.0, 100.0);
+  set.Add("subsample_area", &subsample_area,
+          "cluster areas count rim samples by the share above the plane (off: whole samples)");
   set.Add("pill_min_height_mm", &pill_min_height_mm, "a pill's peak is at least this high above the fabric level (mm); "
           "lower clusters are fuzz", 0.0, 20.0);
   set.Add("pill_min_area_mm2", &pill_min_area_mm2, "a pill covers at least this area above the plane (mm^2); "

@@ -24,7 +24,7 @@ struct PillingOptions {
   // Reference plane. "auto": the yarn texture's upward extent mirrored from its lower tail,
   // which pills (all above the fabric) do not contaminate:
   //   z_ref = median + reference_factor * (median - P_low),  P_low = reference_tail_percent
-  // With the yarn relief removed, the plane is at the relief's crests (its 99.5th percentile)
+  // With the yarn relief removed, the plane is at the relief's crests (its 99.9th percentile)
   // above the median, and at least the mirrored rule applied to what remains (noise).
   // "fixed": z_ref = leveled mean + reference_offset_mm.
   std::string reference_mode = "auto";
@@ -36,6 +36,9 @@ struct PillingOptions {
 
   // Clusters and the pill / fuzz separation (thesis §5.2: by height and size).
   double min_cluster_area_mm2 = 0.05;      // smaller blobs above the plane are noise
+  // Cluster areas with the rim samples counted by the share above the plane (linear height
+  // change across a sample) instead of whole samples; docs/pilling.md §4.
+  bool subsample_area = true;
   double pill_min_height_mm = 0.25;        // peak above the fabric level
   double pill_min_area_mm2 = 0.1;          // projected area above the reference plane
   int peak_smoothing_px = 1;               // box radius locating the peak; quadratic-fit radius

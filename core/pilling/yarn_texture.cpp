@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -76,24 +77,30 @@ YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, co
   out.peaks = static_cast<int>(peaks.size());
   out.dominant_period_mm = 1.0 / peaks.front().freq;
 
-  cv::Mat mask(rows, cols, CV_8U, cv::Scalar(0));
+  // Keep the peaks' neighbourhoods (and their conjugate bins) and zero the rest of the spectrum
+  // in place: the bins are saved, the spectrum cleared and the bins written back, which needs no
+  // second full-size spectrum or mask (each fresh 2000 x 1400 buffer costs page faults).
+  std::vector<std::pair<int, cv::Vec2f>> kept_bins;
   const int rad = options.notch_radius_bins;
+  kept_bins.reserve(peaks.size() * static_cast<std::size_t>((2 * rad + 1) * (2 * rad + 1)) * 2);
   for (const Peak& p : peaks) {
     for (int dr = -rad; dr <= rad; ++dr) {
       for (int dc = -rad; dc <= rad; ++dc) {
         if (dr * dr + dc * dc > rad * rad) continue;
         const int r = (p.r + dr + rows) % rows, c = (p.c + dc + cols) % cols;
-        mask.at<uchar>(r, c) = 1;
-        mask.at<uchar>((rows - r) % rows, (cols - c) % cols) = 1;  // the conjugate bin
+        const int rc = (rows - r) % rows, cc = (cols - c) % cols;  // the conjugate bin
+        kept_bins.emplace_back(r * cols + c, spectrum.at<cv::Vec2f>(r, c));
+        kept_bins.emplace_back(rc * cols + cc, spectrum.at<cv::Vec2f>(rc, cc));
       }
     }
   }
-  cv::Mat kept(spectrum.size(), spectrum.type(), cv::Scalar::all(0));
-  spectrum.copyTo(kept, mask);
+  spectrum.setTo(cv::Scalar::all(0));
+  for (const auto& [index, value] : kept_bins) spectrum.at<cv::Vec2f>(index / cols, index % cols) = value;
   cv::Mat relief;
-  cv::idft(kept, relief, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-  out.relief_mm = relief(cv::Rect(0, 0, leveled_mm.cols, leveled_mm.rows)).clone();
-  // NaN outside the analysed region; RMS and crest height (99.5th percentile) from an even
+  cv::idft(spectrum, relief, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+  // A view, not a copy: callers read it row by row.
+  out.relief_mm = relief(cv::Rect(0, 0, leveled_mm.cols, leveled_mm.rows));
+  // NaN outside the analysed region; RMS and crest height (crest_percentile) from an even
   // subsample, which is plenty for a periodic signal.
   double sum2 = 0;
   long long n = 0;
@@ -115,7 +122,8 @@ YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, co
   }
   out.rms_mm = n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
   if (!sample.empty()) {
-    const auto k = static_cast<std::ptrdiff_t>(0.995 * static_cast<double>(sample.size() - 1));
+    const double q = 0.01 * options.crest_percentile;
+    const auto k = static_cast<std::ptrdiff_t>(q * static_cast<double>(sample.size() - 1));
     std::nth_element(sample.begin(), sample.begin() + k, sample.end());
     out.upper_extent_mm = sample[static_cast<std::size_t>(k)];
   }

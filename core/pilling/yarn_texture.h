@@ -15,13 +15,17 @@ struct YarnTextureOptions {
   double peak_ratio = 12.0;    // spectral peak over its local background (amplitude ratio)
   int notch_radius_bins = 3;   // neighbourhood of each peak that belongs to the texture
   int max_peaks = 400;
+  // The yarn crests: this percentile of the estimated relief. 99.9 rather than the maximum, which
+  // one noisy sample would set; 99.5 put the reference plane below the crests of plain weave and
+  // so enlarged every pill's area above it (+4.9 % mean area error, docs/benchmarks.md).
+  double crest_percentile = 99.9;
 };
 
 struct YarnTexture {
   cv::Mat relief_mm;            // CV_32F, NaN where the input is NaN; empty when no peak was found
   int peaks = 0;                // spectral peaks (conjugate pairs count twice)
   double dominant_period_mm = 0;
-  double upper_extent_mm = 0;   // 99.5th percentile of the relief: the yarn crests
+  double upper_extent_mm = 0;   // crest_percentile of the relief: the yarn crests
   double rms_mm = 0;
 };
 

@@ -104,6 +104,13 @@ TEST(FeatureTable, RoundTripsAndRejectsBadCells) {
   AppendFeatureRow(append, {"a", "b"}, "x2", "3.5", "knit", {3, 4});
   EXPECT_EQ(ReadFeatureTable(append).size(), 2u);
   EXPECT_THROW(AppendFeatureRow(append, {"a", "c"}, "x3", "3", "", {1, 2}), Error);
+  // A measurement that writes more features than the file has (features added since the table
+  // was begun) appends the file's columns only.
+  AppendFeatureRow(append, {"c", "b", "a"}, "x4", "3", "twill", {9, 8, 7});
+  const FeatureTable grown = ReadFeatureTable(append);
+  ASSERT_EQ(grown.size(), 3u);
+  EXPECT_EQ(grown.feature_names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(grown.values[2], (std::vector<double>{7, 8}));
 }
 
 TEST(Projection, LdaFindsTheDiscriminantAndIgnoresTheNuisanceFeature) {
