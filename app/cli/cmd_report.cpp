@@ -4,6 +4,7 @@
 #include "core/common/error.h"
 #include "core/report/csv_report.h"
 #include "core/report/pdf_report.h"
+#include "core/report/repeatability.h"
 #include "core/store/results_store.h"
 
 namespace fabricqa::cli {
@@ -18,6 +19,7 @@ int RunReport(CliArgs& args) {
   query.test_method = args.Optional("method", "");
   query.specimen_code = args.Optional("specimen", "");
   const std::string test_code = args.Optional("test", "");
+  const std::string study = args.Optional("study", "");
   const std::string pdf = args.Optional("pdf", "");
   const std::string csv = args.Optional("csv", "");
   ReportOptions options;
@@ -34,6 +36,34 @@ int RunReport(CliArgs& args) {
   if (pdf.empty() && csv.empty()) ThrowUsage("'report' needs --pdf P.pdf and/or --csv C.csv");
 
   auto store = ResultsStore::Open(db_path, SqliteDb::Mode::kReadOnly);
+  if (!study.empty()) {
+    // A repeatability study: the spread of every grade and feature over its repetitions.
+    ResultQuery one;
+    one.study = study;
+    const auto repetitions = store->Query(one);
+    if (repetitions.empty()) ThrowBadInput("repeatability study '" + study + "' is not in '" + db_path + "'");
+    const RepeatabilityStudy result = SummarizeRepeatability(repetitions);
+    Json summary = Json::MakeObject();
+    summary["study"] = study;
+    summary["specimen"] = result.specimen_code;
+    summary["repetitions"] = result.repetitions;
+    for (const SpreadStats& s : result.grades) {
+      Json& g = summary["grades"][s.name];
+      g["mean"] = s.mean;
+      g["sd"] = s.sd;
+      g["range"] = s.range;
+    }
+    if (!pdf.empty()) {
+      WriteRepeatabilityReport(pdf, result, repetitions, options);
+      summary["pdf"] = pdf;
+    }
+    if (!csv.empty()) {
+      WriteRepeatabilityCsv(csv, result);
+      summary["csv"] = csv;
+    }
+    PrintSummary(summary);
+    return 0;
+  }
   std::vector<ResultRow> rows;
   std::string selection;
   if (!test_code.empty()) {
@@ -81,10 +111,13 @@ int RunReport(CliArgs& args) {
 }  // namespace
 
 FABRICQA_CLI_COMMAND("report", "PDF / CSV reports from stored results",
-                     "--db DB [--from YYYY-MM-DD] [--to YYYY-MM-DD] [--lot L] [--method M] [--specimen ID | --test ID]\n"
+                     "--db DB [--from YYYY-MM-DD] [--to YYYY-MM-DD] [--lot L] [--method M] [--specimen ID | --test ID |\n"
+                     "       --study ID]\n"
                      "       --pdf P.pdf --csv C.csv [--lab-name NAME] [--paper A4|Letter] ...\n\n"
                      "Without --specimen/--test: a summary report of every graded specimen in the selection.\n"
-                     "With --specimen ID: that specimen's test report; with --test ID: the triplicate's report.\n"
+                     "With --specimen ID: that specimen's test report; with --test ID: the triplicate's report;\n"
+                     "with --study ID: the repeatability study's spread (gauge R&R-style table; CSV columns\n"
+                     "quantity, n, mean, sd, min, max, range, cv_percent, sd_from_range, repeatability_limit).\n"
                      "The CSV columns are documented in docs/csv.md. An empty selection is bad input (exit 3).",
                      RunReport);
 

@@ -71,7 +71,7 @@ const std::vector<CsvColumn>& ResultCsvColumns() {
 std::vector<std::string> ResultCsvRow(const ResultRow& row) {
   const Json result = ParseStoredResult(row);
   const GradeView smooth = GradeOf(row, kSmoothnessStandard);
-  const GradeView pill = GradeOf(row, kPillingStandard);
+  const GradeView pill = GradeOf(row, PillingStandardOf(row));
   auto grade = [](const GradeView& g, bool effective) {
     return g.present ? Number(effective ? g.effective : g.measured, 1) : std::string();
   };

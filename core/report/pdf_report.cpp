@@ -271,7 +271,7 @@ void WriteSpecimenReport(const std::string& path, const std::vector<ResultRow>& 
   std::map<std::string, std::vector<double>> per_standard;
   for (const ResultRow& row : specimens) {
     const Json result = ParseStoredResult(row);
-    for (const char* standard : {kSmoothnessStandard, kPillingStandard}) {
+    for (const std::string& standard : {std::string(kSmoothnessStandard), PillingStandardOf(row)}) {
       const GradeView g = GradeOf(row, standard);
       if (!g.present) continue;
       std::string observers;
@@ -374,7 +374,7 @@ void WriteSummaryReport(const std::string& path, const std::vector<ResultRow>& r
   std::map<std::string, int> grade_counts;
   for (const ResultRow& row : rows) {
     const Json result = ParseStoredResult(row);
-    const GradeView s = GradeOf(row, kSmoothnessStandard), p = GradeOf(row, kPillingStandard);
+    const GradeView s = GradeOf(row, kSmoothnessStandard), p = GradeOf(row, PillingStandardOf(row));
     if (s.present) lot_smooth[row.specimen.lot].push_back(s.effective);
     if (p.present) lot_pill[row.specimen.lot].push_back(p.effective);
     if (s.present) ++grade_counts["SA-" + GradeText(s.effective)];

@@ -38,6 +38,13 @@ Json ParseStoredResult(const ResultRow& row) {
   return Json::Parse(row.measurement.result_json);
 }
 
+std::string PillingStandardOf(const ResultRow& row) {
+  for (const GradeRecord& g : row.measurement.grades) {
+    if (g.standard != kSmoothnessStandard) return g.standard;
+  }
+  return kPillingStandard;
+}
+
 GradeView GradeOf(const ResultRow& row, const std::string& standard) {
   GradeView view;
   for (const GradeRecord& g : row.measurement.grades) {

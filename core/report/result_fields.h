@@ -27,6 +27,9 @@ struct GradeView {
 GradeView GradeOf(const ResultRow& row, const std::string& standard);
 
 inline constexpr const char* kPillingStandard = "ASTM D3512";
+// The standard the row's pilling grade is stored under (ASTM D3512, ASTM D4970 or ISO 12945 as the
+// specimen's method asks); kPillingStandard when the row has no pilling grade.
+std::string PillingStandardOf(const ResultRow& row);
 
 // A test's grade from its specimens' grades, as the standard reports it: AATCC TM124 the mean to
 // the nearest tenth (GradeTriplicate), the pilling scales the mean to the nearest half grade

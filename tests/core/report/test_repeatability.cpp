@@ -135,3 +135,30 @@ TEST(Repeatability, TriplicateTestGradesPerStandard) {
 }
 
 }  // namespace fabricqa
+
+namespace fabricqa {
+
+// A specimen tested to ISO 12945 has its pilling grade under that standard: the CSV's pilling
+// columns and the test grade carry it (they once looked only for ASTM D3512).
+TEST(Repeatability, PillingGradeUnderTheSpecimensOwnStandard) {
+  ResultRow row;
+  row.specimen.code = "ISO-1";
+  row.specimen.test_method = "ISO 12945";
+  row.measurement.grades = {{1, "AATCC TM124", 3.0, 3.1, "m"}, {2, "ISO 12945", 4.5, {}, "p"}};
+  EXPECT_EQ(PillingStandardOf(row), "ISO 12945");
+  const auto csv = ParseCsv(ResultsCsv({row}));
+  ASSERT_EQ(csv.size(), 2u);
+  std::size_t measured = 0, reported = 0;
+  for (std::size_t i = 0; i < csv[0].size(); ++i) {
+    if (csv[0][i] == "pilling_grade_measured") measured = i;
+    if (csv[0][i] == "pilling_grade") reported = i;
+  }
+  ASSERT_GT(measured, 0u);
+  ASSERT_GT(reported, 0u);
+  EXPECT_EQ(csv[1][measured], "4.5");
+  EXPECT_EQ(csv[1][reported], "4.5");
+  ResultRow none;
+  EXPECT_EQ(PillingStandardOf(none), kPillingStandard);
+}
+
+}  // namespace fabricqa
