@@ -3,8 +3,10 @@
 // leave-one-out error, pilling with repeated 3-fold cross-validation); the window shows the core
 // functions' numbers before activation; activation installs a new versioned file that the
 // registry (and so the grade pipeline) now uses, and the previous model stays.
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -18,6 +20,8 @@
 #include "core/pipeline/grade_specimen.h"
 #include "core/store/results_store.h"
 #include "tests/ui/ui_test_main.h"
+#include "ui/i18n/language_manager.h"
+#include "ui/main_window.h"
 #include "ui/models/model_summary.h"
 #include "ui/models/models_window.h"
 
@@ -182,6 +186,10 @@ class TestModels : public QObject {
     QCOMPARE(written.training_set.size(), std::size_t{6});
     QVERIFY(std::abs(written.fit.loo_rmse - expected.fit.loo_rmse) < 1e-8);  // JSON keeps 10 digits
     QVERIFY(!written.created.empty());
+    const Json file = Json::ReadFile(active);
+    QCOMPARE(file.Find("provenance")->Find("training_rows")->AsArray().size(), std::size_t{6});
+    QVERIFY(!file.Find("provenance")->GetString("user", "").empty());
+    QCOMPARE(file.Find("provenance")->Find("version")->AsInt(), 2);
     // New grades use it; the store knows it.
     QCOMPARE(GradeModels::Load(GradeOptions{}).smoothness_path, active);
     {
@@ -262,6 +270,32 @@ class TestModels : public QObject {
     }
     QCOMPARE(window.installedTable()->rowCount(), 2);
     QVERIFY(window.detailsText().contains(ModelSummary::percent(expected.accuracy)));
+  }
+
+  void toolsMenuOpensTheWindow() {
+    QTemporaryDir settings_dir;
+    QSettings settings(settings_dir.filePath(QStringLiteral("fabricqa.conf")), QSettings::IniFormat);
+    settings.setValue(QStringLiteral("general/language"), QStringLiteral("en"));
+    settings.setValue(QStringLiteral("capture/db_path"), db_);
+    LanguageManager languages;
+    MainWindow main(*queue_, settings, languages);
+    auto* tools = main.findChild<QMenu*>(QStringLiteral("toolsMenu"));
+    QVERIFY(tools);
+    QAction* action = nullptr;
+    for (QAction* a : tools->actions()) {
+      if (a->objectName() == QLatin1String("gradeModelsAction")) action = a;
+    }
+    QVERIFY(action);
+    QCOMPARE(action->text(), QStringLiteral("&Grade Models..."));
+    action->trigger();
+    auto* window = main.findChild<ModelsWindow*>(QStringLiteral("gradeModelsWindow"));
+    QVERIFY(window);
+    QVERIFY(window->isVisible());
+    window->selectScale(QStringLiteral("astm"));
+    // What the previous test activated is listed as the active version.
+    QCOMPARE(window->installedTable()->rowCount(), 2);
+    QCOMPARE(window->installedTable()->item(1, 0)->text(), QStringLiteral("2"));
+    QCOMPARE(window->installedTable()->item(1, 1)->text(), QStringLiteral("active"));
   }
 
   void cleanupTestCase() { queue_.reset(); }

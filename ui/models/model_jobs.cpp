@@ -168,7 +168,16 @@ JobSpec MakeActivateJob(std::shared_ptr<const ModelCandidate> candidate, ModelRe
       m.reproduce = "refitted in the FabricQA Grade models window from the training_set below";
       m.notes = "version " + std::to_string(version) + ", activated by " + user + " on " + now +
                 (result.previous_path.empty() ? std::string() : "; replaced " + result.previous_path);
-      bytes = SmoothnessModelToJson(m).Dump(2) + "\n";
+      // Who activated it and from which measurements: the format's training_set keeps only ids,
+      // features and ratings.
+      Json j = SmoothnessModelToJson(m);
+      Json& p = j["provenance"];
+      p["version"] = version;
+      p["user"] = user;
+      p["activated_utc"] = now;
+      p["training_rows"] = RowsJson(scale, candidate->rows);
+      if (!result.previous_path.empty()) p["replaced"] = result.previous_path;
+      bytes = j.Dump(2) + "\n";
     } else {
       // The file's "training" object is the model's provenance.
       Json m = candidate->pilling->ToJson();
