@@ -269,7 +269,7 @@ void SurfaceScene::applyColoring() {
   interactive_mapper_->SetScalarVisibility(!textured_);
   surface_property_->SetColor(1.0, 1.0, 1.0);
   color_bar_->SetVisibility(hasSurface() && color_bar_visible_ && !textured_);
-  axes_->SetVisibility(hasSurface() && axes_visible_);
+  axes_->SetVisibility(hasSurface() && axes_visible_ && !interactive_);
 }
 
 void SurfaceScene::setColorRange(double min_mm, double max_mm) {
@@ -331,6 +331,9 @@ void SurfaceScene::setInteractive(bool interactive) {
   const bool has = hasSurface();
   still_actor_->SetVisibility(has && !interactive_);
   interactive_actor_->SetVisibility(has && interactive_);
+  // The axes' labels are laid out and drawn again every frame (~3 ms of CPU of a 1024 x 768
+  // llvmpipe frame): shown at rest only, like the full mesh.
+  axes_->SetVisibility(has && axes_visible_ && !interactive_);
 }
 
 double SurfaceScene::overlayLift() const {
