@@ -3,7 +3,7 @@
 // docs/benchmarks.md.
 //
 //   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-middlebury]
-//                         [--skip-baselines-large] [--reps N]
+//                         [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]
 #include <sys/resource.h>
 
 #include <fstream>
@@ -123,6 +123,9 @@ void PrintMiddlebury(const std::string& data_dir) {
   }
 }
 
+// --phase2-max-pixels: the large plane's matcher setting (negative = the default).
+double g_phase2_max_pixels = -1;
+
 void PrintLarge(double scale, bool baselines, int reps) {
   SyntheticPlaneSpec spec;
   spec.size = cv::Size(static_cast<int>(3888 * scale), static_cast<int>(2592 * scale));
@@ -161,6 +164,7 @@ void PrintLarge(double scale, bool baselines, int reps) {
   for (const auto& m : methods) {
     MatchOptions o;
     o.method = m;
+    if (g_phase2_max_pixels >= 0) o.phase2_max_pixels = g_phase2_max_pixels;
     for (int rep = 0; rep < (m == "proposed" ? reps : 1); ++rep) {
       const double cpu0 = CpuMs();
       Stopwatch watch;
@@ -201,9 +205,10 @@ int main(int argc, char** argv) {
     else if (a == "--reps" && i + 1 < argc) reps = std::stoi(argv[++i]);
     else if (a == "--skip-middlebury") middlebury = false;
     else if (a == "--skip-baselines-large") baselines = false;
+    else if (a == "--phase2-max-pixels" && i + 1 < argc) g_phase2_max_pixels = std::stod(argv[++i]);
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
-                   "[--skip-middlebury] [--skip-baselines-large] [--reps N]\n";
+                   "[--skip-middlebury] [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]\n";
       return 2;
     }
   }

@@ -1,4 +1,4 @@
 fabricqa_add_library(stereo
   SOURCES bspline.cpp evaluate.cpp grey.cpp match_options.cpp matcher.cpp ncc.cpp phase1.cpp
-          plane_prior.cpp refine.cpp synthetic_pair.cpp warp.cpp
+          narrow_fit.cpp plane_prior.cpp refine.cpp synthetic_pair.cpp warp.cpp
   DEPS fabricqa::common fabricqa::jobs opencv_core opencv_imgproc opencv_imgcodecs Eigen3::Eigen)

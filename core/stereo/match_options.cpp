@@ -49,6 +49,7 @@ void MatchOptions::Check() const {
               "in [0, 1]");
   CheckOption(threads >= 0, "threads", ">= 0 (0 = all cores)");
   CheckOption(plane_relief_px >= 0.0, "plane_relief_px", ">= 0 (0 = off)");
+  CheckOption(phase2_max_pixels >= 0.0, "phase2_max_pixels", ">= 0");
   CheckOption(verify_rho_t >= -1.0 && verify_rho_t < 1.0, "verify_rho_t", "in [-1, 1) (-1 = off)");
 }
 
@@ -78,6 +79,8 @@ void MatchOptions::Describe(OptionSet& set) {
   set.Add("threads", &threads, "worker threads (0 = all cores)", 0, 256);
   set.Add("plane_relief_px", &plane_relief_px,
           "keep the disparity within this of a plane fitted to the coarse matches (px, 0 = off)", 0.0, 10000.0);
+  set.Add("phase2_max_pixels", &phase2_max_pixels,
+          "levels larger than this (pixels) skip phase 2 and fit the peak next to the coarser estimate", 0.0, 1e300);
   set.Add("verify_rho_t", &verify_rho_t,
           "textured pixels whose NCC at the final disparity is below this are invalid (-1 = off)", -1.0, 0.99);
 }

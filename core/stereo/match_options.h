@@ -36,6 +36,9 @@ struct MatchOptions {
   // Beyond the thesis: the data term is re-fitted at fractional disparities around the refined
   // estimate (right image resampled at d and d +/- refit_step_px), then refined again.
   int refits_per_level = 1;
+  // Beyond the thesis, for speed: levels with more pixels than this skip phase 2 and only fit the
+  // correlation peak next to the upsampled estimate (core/stereo/narrow_fit.h).
+  double phase2_max_pixels = 3e6;
   double refit_step_px = 0.25;
   std::string method = "proposed";
   // Beyond the thesis.
@@ -50,7 +53,7 @@ struct MatchOptions {
   double plane_relief_px = 0.0;
   // Beyond the thesis: a textured window (std > sigma_t) whose NCC at the final disparity is
   // below this is invalid. -1 = off.
-  double verify_rho_t = 0.6;
+  double verify_rho_t = 0.5;
 
   SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
   void Check() const;

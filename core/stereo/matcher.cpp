@@ -13,6 +13,7 @@
 #include "core/jobs/job.h"
 #include "core/stereo/bspline.h"
 #include "core/stereo/grey.h"
+#include "core/stereo/narrow_fit.h"
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
 #include "core/stereo/plane_prior.h"
@@ -401,6 +402,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   done += share[coarse];
   report(done / total_share, "level " + std::to_string(coarse) + " done");
 
+  cv::Mat final_rho;  // NCC at (or within half a pixel of) the final disparity, when known
   for (int l = coarse - 1; l >= 0; --l) {
     check_cancel();
     const cv::Size size = pl[l].size();
@@ -424,6 +426,29 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     cv::Mat warped;
     WarpRight(pr[l], d_up, vertical, warped);
     ls = ComputeWindowStats(pl[l], opt.window_px);
+    if (static_cast<double>(size.area()) > opt.phase2_max_pixels) {
+      NarrowFitResult fit = NarrowFit(pl[l], ls, warped, d_up, lr_ok, opt);
+      warped.release();
+      d_up.release();
+      if (use_plane) {
+        ClampToPlaneBand(level_plane, level_relief, fit.disparity, fit.good);
+        fit.model.rho0.setTo(0.0f, fit.good == 0);
+      }
+      good = fit.good;
+      model = fit.model;
+      if (l == 0) {
+        disparity = fit.disparity;
+        final_rho = fit.rho_centre;
+        control.release();
+      } else {
+        control = fit.disparity.clone();
+        BsplinePrefilter(control);
+      }
+      clock.Lap("level" + std::to_string(l) + "_narrow_fit");
+      done += share[l];
+      report(done / total_share, "level " + std::to_string(l) + " done");
+      continue;
+    }
     BandResult band = MatchBand(pl[l], ls, warped, d_up, lr_ok, opt);
     if (l > 0 && opt.vertical_search_px > 0.0) {
       // Limit in this level's pixels, with room for the estimate to overshoot while it settles.
@@ -462,7 +487,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     done += share[l];
     report(done / total_share, "level " + std::to_string(l) + " done");
   }
-  if (proposed) BsplineEvaluate(control, disparity);
+  if (proposed && !control.empty()) BsplineEvaluate(control, disparity);
   control.release();
   // Verification (beyond the thesis): a textured left window that does not correlate with the
   // right view at its final disparity holds a wrong estimate, whatever its neighbours say. On the
@@ -470,10 +495,13 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   // carried in, 3-9 px off (most of the height RMS along that edge).
   cv::Mat refuted;
   if (proposed && opt.verify_rho_t > -1.0) {
-    cv::Mat warped, rho, product, box;
-    WarpRight(pr[0], disparity, vertical, warped);
-    const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
-    NccAtShift(pl[0], ls, warped, ws, 0, 0, opt.window_px, rho, product, box);
+    cv::Mat rho = final_rho;
+    if (rho.empty()) {
+      cv::Mat warped, product, box;
+      WarpRight(pr[0], disparity, vertical, warped);
+      const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
+      NccAtShift(pl[0], ls, warped, ws, 0, 0, opt.window_px, rho, product, box);
+    }
     refuted = (ls.std > opt.sigma_t) & (rho < opt.verify_rho_t);
     clock.Lap("verify");
   }

@@ -1,0 +1,30 @@
+#pragma once
+// Beyond the thesis, for speed at high resolution: a fine pyramid level without phase 2. The
+// right image is resampled along the upsampled estimate of the coarser level, NCC is sampled at
+// shifts -1, 0, +1 of it, and where the centre is the correlation peak the Gaussian model's
+// centre becomes the disparity. The coarser level's regularized estimate is already within a
+// fraction of a pixel (its own sub-pixel error doubled), so the fit only has to find the peak
+// next to it; a 10 Mpx level then costs one resampling and three NCC passes instead of the band
+// search, the fractional re-fits and 2 x 15 descent iterations (measured: ~85 % of the time of a
+// full-resolution match). Textureless or ambiguous pixels keep the upsampled estimate.
+#include <opencv2/core/mat.hpp>
+
+#include "core/stereo/match_options.h"
+#include "core/stereo/ncc.h"
+#include "core/stereo/refine.h"
+
+namespace fabricqa::stereo {
+
+struct NarrowFitResult {
+  cv::Mat disparity;  // CV_32F: the fitted peak at good matches, the upsampled estimate elsewhere
+  cv::Mat good;       // CV_8U, 255 = the centre was the peak and passed sigma_t / rho_t
+  PeakModel model;    // the Gaussian at good matches (rho0 = 0 elsewhere)
+  cv::Mat rho_centre; // NCC at d_up: within half a pixel of the result, for the verification
+};
+
+// left: this level's left image with its window stats; warped: the right image resampled at
+// d_up (WarpRight); lr_ok: the coarse left-right check, upsampled (CV_8U).
+NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& warped,
+                          const cv::Mat& d_up, const cv::Mat& lr_ok, const MatchOptions& options);
+
+}  // namespace fabricqa::stereo
