@@ -95,7 +95,12 @@ class TestModels : public QObject {
     QVERIFY2(window.detailsText().contains(ModelSummary::grades(shipped.fit.loo_rmse)), qPrintable(window.detailsText()));
     window.selectScale(QStringLiteral("astm"));
     QCOMPARE(window.installedTable()->rowCount(), 1);
-    QVERIFY2(window.detailsText().contains(QStringLiteral("Within half a grade: 100.0 %")), qPrintable(window.detailsText()));
+    const Json shipped_cv = *GradeModel::Load(FABRICQA_SOURCE_DIR "/resources/models/pilling_astm_v1.json")
+                                 .cross_validation()
+                                 .Find("within_half_grade");
+    QVERIFY2(window.detailsText().contains(
+                 QStringLiteral("Within half a grade: %1").arg(ModelSummary::percent(shipped_cv.AsDouble()))),
+             qPrintable(window.detailsText()));
     QVERIFY(window.detailsText().contains(QStringLiteral("Confusion table")));
   }
 
