@@ -346,6 +346,13 @@ int Run(int argc, char** argv) {
   std::printf("| height error mean / median abs / P95 abs / max abs (mm) | %+.4f / %.4f / %.4f / %.4f | within 0.05 |\n",
               [&] { double s = 0; for (double e : detection.height_errors) s += e; return s / std::max<std::size_t>(1, detection.height_errors.size()); }(),
               Percentile(abs_height, 50), Percentile(abs_height, 95), Percentile(abs_height, 100));
+  const auto share_within = [](const std::vector<double>& v, double limit) {
+    std::size_t n = 0;
+    for (double e : v) n += e <= limit ? 1 : 0;
+    return v.empty() ? 0.0 : 100.0 * n / v.size();
+  };
+  std::printf("| pills with height within 0.05 mm / area within 10 %% | %.2f %% / %.2f %% | all |\n",
+              share_within(abs_height, 0.05), share_within(abs_area, 0.10));
   std::printf("| area error mean / median abs / P95 abs (relative) | %+.2f %% / %.2f %% / %.2f %% | within 10 %% |\n",
               100 * [&] { double s = 0; for (double e : detection.area_errors) s += e; return s / std::max<std::size_t>(1, detection.area_errors.size()); }(),
               100 * Percentile(abs_area, 50), 100 * Percentile(abs_area, 95));
