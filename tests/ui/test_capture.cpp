@@ -200,6 +200,7 @@ class TestCapture : public QObject {
     QVERIFY(!viewer->scene().overlays().boundary_px.empty());
     QVERIFY(viewer->scene().overlays().reference_plane.has_value());
     QVERIFY(!viewer->scene().overlays().leveling.empty());
+    QVERIFY2(viewer->scene().textured(), "the grade wrote images/surface_photo.jpg, the viewer drapes it");
     const QImage image = viewer->renderImage(QSize(320, 240));
     QCOMPARE(image.size(), QSize(320, 240));
     // Not a blank frame: the surface's colour map spans many colours.
