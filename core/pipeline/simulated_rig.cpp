@@ -33,6 +33,7 @@ void SimulatedRigOptions::Check() const {
   rig.Check();
   render.Check();
   CheckOption(preview_scale > 0 && preview_scale <= 1, "preview_scale", "in (0, 1]");
+  CheckOption(live_fps > 0 && live_fps <= 60, "live_fps", "in (0, 60]");
   CheckOption(height_grid_mm >= 0.01 && height_grid_mm <= 1, "height_grid_mm", "in [0.01, 1]");
 }
 
@@ -115,6 +116,7 @@ std::shared_ptr<CameraDevice> SimulatedRig::Device(int camera) {
     SimulatedCameraOptions o;
     o.model = "FabricQA simulated rig (" + side + ")";
     o.serial = "sim-" + side;
+    o.live_fps = options_.live_fps;
     devices_[camera] = std::make_shared<SimulatedCameraDevice>(
         [this, camera](const SimulatedFrameRequest& r) { return Frame(camera, r); }, o);
   }

@@ -26,6 +26,7 @@ struct SimulatedRigOptions {
   sim::RigSpec rig;                 // the capture resolution is rig.scale
   sim::RenderOptions render;
   double preview_scale = 0.25;      // live view renders at this scale of the full sensor
+  double live_fps = 15;             // live view frame rate of each camera
   double height_grid_mm = 0.05;     // the specimen's height field sampling for rendering
 
   void Check() const;

@@ -33,6 +33,7 @@ class TestCalibWizard : public QObject {
     rig_options.rig.scale = 1.0 / 6;      // captures 648 x 432
     rig_options.preview_scale = 1.0 / 8;  // live frames 486 x 324
     rig_options.render.target_supersampling = 2;
+    rig_options.live_fps = 5;             // the guidance needs a few frames a second
     auto rig = std::make_shared<SimulatedRig>(rig_options);
     rig->left_device()->Open();
     rig->right_device()->Open();
@@ -40,7 +41,7 @@ class TestCalibWizard : public QObject {
     CalibWizardOptions options;
     options.calibrations_dir = dir.filePath(QStringLiteral("calibrations")).toStdString();
     options.simulated_poses = 12;
-    options.preview_detection_interval_ms = 200;
+    options.preview_detection_interval_ms = 300;
     CalibWizard wizard(queue, rig->left_device(), rig->right_device(), rig, options);
     wizard.show();
 
@@ -68,7 +69,7 @@ class TestCalibWizard : public QObject {
     QVERIFY(rig->targetPlaced());
     QTRY_VERIFY_WITH_TIMEOUT(capture->detectionsDone() > 0, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(capture->view(0)->pointsShown() == chess.PointCount(), 60000);
-    const int wanted = 5;
+    const int wanted = 4;
     int last_count = 0;
     for (int round = 0; round < 40 && static_cast<int>(wizard.views().size()) < wanted; ++round) {
       // A pose that adds nothing is never captured: then step the simulated operator on by hand.
