@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QToolButton>
 
 #include <opencv2/imgproc.hpp>
@@ -134,6 +135,10 @@ class TestCameraPreview : public QObject {
     QVERIFY(view.overlayOptions().peaking && view.overlayOptions().loupe);
     QTRY_VERIFY_WITH_TIMEOUT(!view.lastFrame().peaking.isNull() && !view.lastFrame().loupe.isNull(), kPatienceMs);
     QCOMPARE(view.lastFrame().peaking_pixels, 2 * 80);
+    // Above the step's gradient (4 x 255 = 1020 at most on this frame, 1000 is the control's top):
+    // still the same two columns; the control feeds the option the camera thread reads.
+    view.findChild<QSpinBox*>(QStringLiteral("peakingThreshold"))->setValue(1000);
+    QCOMPARE(view.overlayOptions().peaking_threshold, 1000);
 
     // A click on the picture moves the loupe to that point of the frame.
     PreviewCanvas* canvas = view.canvas();

@@ -9,6 +9,7 @@
 #include <QPainter>
 #include <QPointer>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -116,6 +117,17 @@ CameraPreview::CameraPreview(std::shared_ptr<CameraDevice> device, QString side,
   peaking_button_ = tool("peakingButton");
   loupe_button_ = tool("loupeButton");
   settings_button_ = tool("settingsButton");
+  peaking_threshold_ = new QSpinBox(this);
+  peaking_threshold_->setObjectName(QStringLiteral("peakingThreshold"));
+  // Sobel magnitude of the grey frame: a sharp black-white step is ~1000, fabric texture in
+  // focus a few hundred, defocused texture tens.
+  peaking_threshold_->setRange(10, 1000);
+  peaking_threshold_->setSingleStep(10);
+  connect(peaking_threshold_, &QSpinBox::valueChanged, this, [this](int value) {
+    PreviewOverlayOptions o = overlayOptions();
+    o.peaking_threshold = value;
+    setOverlayOptions(o);
+  });
   grid_combo_ = new QComboBox(this);
   grid_combo_->setObjectName(QStringLiteral("gridCombo"));
   zoom_combo_ = new QComboBox(this);
@@ -160,6 +172,7 @@ CameraPreview::CameraPreview(std::shared_ptr<CameraDevice> device, QString side,
   header->addWidget(badge_);
   auto* aids = new QHBoxLayout;
   aids->addWidget(peaking_button_);
+  aids->addWidget(peaking_threshold_);
   aids->addWidget(grid_combo_);
   aids->addWidget(loupe_button_);
   aids->addWidget(zoom_combo_);
@@ -215,8 +228,11 @@ void CameraPreview::setOverlayOptions(const PreviewOverlayOptions& options) {
 
 void CameraPreview::syncOverlayControls() {
   const PreviewOverlayOptions o = overlayOptions();
-  const QSignalBlocker b1(peaking_button_), b2(loupe_button_), b3(grid_combo_), b4(zoom_combo_);
+  const QSignalBlocker b1(peaking_button_), b2(loupe_button_), b3(grid_combo_), b4(zoom_combo_),
+      b5(peaking_threshold_);
   peaking_button_->setChecked(o.peaking);
+  peaking_threshold_->setValue(o.peaking_threshold);
+  peaking_threshold_->setEnabled(o.peaking);
   loupe_button_->setChecked(o.loupe);
   grid_combo_->setCurrentIndex(static_cast<int>(o.grid));
   zoom_combo_->setCurrentIndex(zoom_combo_->findData(o.loupe_zoom));
@@ -398,6 +414,7 @@ void CameraPreview::retranslateUi() {
   badge_->setText(tr("SIMULATED"));
   peaking_button_->setText(tr("Peaking"));
   peaking_button_->setToolTip(tr("Focus peaking: tints the edges that are in focus"));
+  peaking_threshold_->setToolTip(tr("Peaking threshold: edges stronger than this are tinted (lower shows more)"));
   loupe_button_->setText(tr("Loupe"));
   loupe_button_->setToolTip(tr("Shows live-view pixels at 1:1 or 2:1; click or hover the point to inspect"));
   settings_button_->setText(tr("Settings"));

@@ -26,6 +26,7 @@ class Mat;
 class QComboBox;
 class QLabel;
 class QPushButton;
+class QSpinBox;
 class QTimer;
 class QToolButton;
 
@@ -113,6 +114,7 @@ class CameraPreview : public QWidget {
   QLabel* badge_;
   PreviewCanvas* canvas_;
   QToolButton* peaking_button_;
+  QSpinBox* peaking_threshold_;
   QComboBox* grid_combo_;
   QToolButton* loupe_button_;
   QComboBox* zoom_combo_;
