@@ -110,23 +110,47 @@ cv::Point2d Rectification::OriginalLeftToRectified(const cv::Point2d& p) const {
 
 const cv::Mat& Rectification::OriginalLeftToRectifiedMap() const {
   LazyMap& lazy = *original_to_rectified_;
-  std::call_once(lazy.once, [&] {
-    std::vector<cv::Point2f> pixels;
-    pixels.reserve(image_size.area());
-    for (int y = 0; y < image_size.height; ++y)
-      for (int x = 0; x < image_size.width; ++x) pixels.emplace_back(float(x), float(y));
-    std::vector<cv::Point2f> rectified(pixels.size());
-    // undistortPoints iterates per point; split over the cores.
-    cv::parallel_for_(cv::Range(0, image_size.height), [&](const cv::Range& rows) {
-      const std::size_t a = std::size_t(rows.start) * image_size.width, b = std::size_t(rows.end) * image_size.width;
-      std::vector<cv::Point2f> in(pixels.begin() + a, pixels.begin() + b), out;
-      cv::undistortPoints(in, out, K1, D1, R1, P1,
-                          cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-6));
-      std::copy(out.begin(), out.end(), rectified.begin() + a);
-    });
-    lazy.map = cv::Mat(rectified, true).reshape(2, image_size.height);
-  });
+  std::call_once(lazy.once, [&] { lazy.map = OriginalToRectifiedGridMap(K1, cv::Mat(D1), R1, P1, image_size); });
   return lazy.map;
+}
+
+cv::Mat OriginalToRectifiedGridMap(const cv::Matx33d& K, const cv::Mat& D, const cv::Matx33d& R, const cv::Matx34d& P,
+                                   cv::Size size, int step) {
+  if (step < 1) ThrowUsage("grid_step_px must be at least 1");
+  const int w = size.width, h = size.height;
+  const int gw = (w - 1 + step - 1) / step + 1, gh = (h - 1 + step - 1) / step + 1;
+  std::vector<cv::Point2f> coarse;
+  coarse.reserve(static_cast<std::size_t>(gw) * gh);
+  for (int j = 0; j < gh; ++j)
+    for (int i = 0; i < gw; ++i)
+      coarse.emplace_back(static_cast<float>(std::min(i * step, w - 1)), static_cast<float>(std::min(j * step, h - 1)));
+  std::vector<cv::Point2f> rectified;
+  cv::undistortPoints(coarse, rectified, cv::Mat(K), D, cv::Mat(R), cv::Mat(P),
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-6));
+  cv::Mat map(h, w, CV_32FC2);
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const int j0 = std::min(y / step, gh - 2 < 0 ? 0 : gh - 2);
+      const float y0 = static_cast<float>(std::min(j0 * step, h - 1));
+      const float y1 = static_cast<float>(std::min((j0 + 1) * step, h - 1));
+      const float fy = gh > 1 && y1 > y0 ? (y - y0) / (y1 - y0) : 0.f;
+      cv::Vec2f* out = map.ptr<cv::Vec2f>(y);
+      for (int x = 0; x < w; ++x) {
+        const int i0 = std::min(x / step, gw - 2 < 0 ? 0 : gw - 2);
+        const float x0 = static_cast<float>(std::min(i0 * step, w - 1));
+        const float x1 = static_cast<float>(std::min((i0 + 1) * step, w - 1));
+        const float fx = gw > 1 && x1 > x0 ? (x - x0) / (x1 - x0) : 0.f;
+        const int j1 = std::min(j0 + 1, gh - 1), i1 = std::min(i0 + 1, gw - 1);
+        const cv::Point2f& a = rectified[j0 * gw + i0];
+        const cv::Point2f& b = rectified[j0 * gw + i1];
+        const cv::Point2f& c = rectified[j1 * gw + i0];
+        const cv::Point2f& d = rectified[j1 * gw + i1];
+        out[x] = cv::Vec2f((1 - fy) * ((1 - fx) * a.x + fx * b.x) + fy * ((1 - fx) * c.x + fx * d.x),
+                           (1 - fy) * ((1 - fx) * a.y + fx * b.y) + fy * ((1 - fx) * c.y + fx * d.y));
+      }
+    }
+  });
+  return map;
 }
 
 }  // namespace fabricqa

@@ -29,7 +29,8 @@ struct Rectification {
   // cv::initUndistortRectifyMap tables, fixed point (CV_16SC2 + CV_16UC1): rectified <- original.
   cv::Mat left_map1, left_map2, right_map1, right_map2;
   // Rectified-left coordinates of every ORIGINAL left pixel (CV_32FC2), for cv::remap of
-  // rectified-grid results onto the original grid. Computed on first use.
+  // rectified-grid results onto the original grid. Computed on first use (OriginalToRectifiedGridMap)
+  // and shared by every copy, so per calibration and size (ComputeRectification caches).
   const cv::Mat& OriginalLeftToRectifiedMap() const;
 
   double focal_px() const { return P1(0, 0); }
@@ -56,6 +57,14 @@ struct Rectification {
   };
   std::shared_ptr<LazyMap> original_to_rectified_ = std::make_shared<LazyMap>();  // shared by copies
 };
+
+// For every pixel of an original (distorted) image of `size`, its rectified position under
+// camera K, D, rectifying rotation R and projection P (CV_32FC2): cv::undistortPoints exactly on a
+// grid_step_px grid, bilinear in between: the mapping is smooth (reference rig at 1/4 scale:
+// 0.0023 px off with an 8 px grid, under 1e-3 px with 4 px), and a 4 px grid undistorts 1/16 of
+// the pixels.
+cv::Mat OriginalToRectifiedGridMap(const cv::Matx33d& K, const cv::Mat& D, const cv::Matx33d& R, const cv::Matx34d& P,
+                                   cv::Size size, int grid_step_px = 4);
 
 // Maps for `image_size` (the calibration is scaled for exact integer down-scales). alpha as for
 // cv::stereoRectify: 0 = only valid pixels, 1 = all source pixels. When the calibration carries

@@ -126,7 +126,7 @@ void ReconstructSurface(const StereoCalibration& calibration_in, const Reconstru
   const StereoCalibration calibration = calibration_in.ForImageSize(rec.rectification.image_size);
   const RectifiedGeometry geometry = GeometryOf(rec.rectification, calibration);
   const cv::Mat points_rectified = TriangulateRectified(rec.disparity, geometry);
-  rec.xyz_left = XyzAtOriginalLeftGrid(rec.disparity, geometry, OriginalToRectifiedMap(geometry));
+  rec.xyz_left = XyzAtOriginalLeftGrid(rec.disparity, geometry, rec.rectification.OriginalLeftToRectifiedMap());
   rec.plane = FitBasePlane(points_rectified, options.plane);
   // The plane's distance from the left camera sets the pixel footprint on the specimen.
   const double depth = std::abs(rec.plane.offset);

@@ -50,6 +50,7 @@ void MatchOptions::Check() const {
   CheckOption(threads >= 0, "threads", ">= 0 (0 = all cores)");
   CheckOption(plane_relief_px >= 0.0, "plane_relief_px", ">= 0 (0 = off)");
   CheckOption(phase2_max_pixels >= 0.0, "phase2_max_pixels", ">= 0");
+  CheckOption(verify_min_pixels >= 0.0, "verify_min_pixels", ">= 0");
   CheckOption(verify_rho_t >= -1.0 && verify_rho_t < 1.0, "verify_rho_t", "in [-1, 1) (-1 = off)");
 }
 
@@ -81,6 +82,7 @@ void MatchOptions::Describe(OptionSet& set) {
           "keep the disparity within this of a plane fitted to the coarse matches (px, 0 = off)", 0.0, 10000.0);
   set.Add("phase2_max_pixels", &phase2_max_pixels,
           "levels larger than this (pixels) skip phase 2 and fit the peak next to the coarser estimate", 0.0, 1e300);
+  set.Add("verify_min_pixels", &verify_min_pixels, "verify only images of at least this many pixels", 0.0, 1e300);
   set.Add("verify_rho_t", &verify_rho_t,
           "textured pixels whose NCC at the final disparity is below this are invalid (-1 = off)", -1.0, 0.99);
 }

@@ -51,9 +51,12 @@ struct MatchOptions {
   // matches (a specimen on a table). 0 = off (the thesis; scenes that are not a flat set-up).
   // ReconstructOptions sets it from max_relief_mm.
   double plane_relief_px = 0.0;
-  // Beyond the thesis: a textured window (std > sigma_t) whose NCC at the final disparity is
-  // below this is invalid. -1 = off.
+  // Beyond the thesis: a textured window (std > sigma_t) outside the good matches whose NCC at
+  // the final disparity is below this is invalid. -1 = off.
   double verify_rho_t = 0.5;
+  // ... on images of at least this many pixels: below (quarter scale of the reference rig) the
+  // weaves alias and even right estimates correlate weakly (measured: valid 0.94 -> 0.64).
+  double verify_min_pixels = 2e6;
 
   SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
   void Check() const;

@@ -489,12 +489,15 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   }
   if (proposed && !control.empty()) BsplineEvaluate(control, disparity);
   control.release();
-  // Verification (beyond the thesis): a textured left window that does not correlate with the
-  // right view at its final disparity holds a wrong estimate, whatever its neighbours say. On the
+  // Verification (beyond the thesis): a textured left window outside M that does not correlate
+  // with the right view at its final disparity holds a wrong estimate, whatever its neighbours
+  // say. (Good matches are left alone: at quarter scale aliased weaves correlate weakly even at
+  // the right disparity, and refuting them cost up to 60 % of the valid pixels; there even the
+  // pixels outside M correlate weakly where they are right, hence verify_min_pixels.) On the
   // simulated rig these were the pixels beyond the right view's edge that the smoothing had
   // carried in, 3-9 px off (most of the height RMS along that edge).
   cv::Mat refuted;
-  if (proposed && opt.verify_rho_t > -1.0) {
+  if (proposed && opt.verify_rho_t > -1.0 && static_cast<double>(w) * h >= opt.verify_min_pixels) {
     cv::Mat rho = final_rho;
     if (rho.empty()) {
       cv::Mat warped, product, box;
@@ -502,7 +505,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
       NccAtShift(pl[0], ls, warped, ws, 0, 0, opt.window_px, rho, product, box);
     }
-    refuted = (ls.std > opt.sigma_t) & (rho < opt.verify_rho_t);
+    refuted = (ls.std > opt.sigma_t) & (rho < opt.verify_rho_t) & (good == 0);
     clock.Lap("verify");
   }
   pl.clear();

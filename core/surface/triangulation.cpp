@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/calib/rectification.h"
 #include "core/common/error.h"
 
 namespace fabricqa {
@@ -44,41 +45,7 @@ cv::Mat TriangulateRectified(const cv::Mat& disparity, const RectifiedGeometry& 
 }
 
 cv::Mat OriginalToRectifiedMap(const RectifiedGeometry& g, int step) {
-  if (step < 1) ThrowUsage("grid_step_px must be at least 1");
-  const int w = g.original_size.width, h = g.original_size.height;
-  const int gw = (w - 1 + step - 1) / step + 1, gh = (h - 1 + step - 1) / step + 1;
-  std::vector<cv::Point2f> coarse;
-  coarse.reserve(static_cast<std::size_t>(gw) * gh);
-  for (int j = 0; j < gh; ++j)
-    for (int i = 0; i < gw; ++i)
-      coarse.emplace_back(static_cast<float>(std::min(i * step, w - 1)), static_cast<float>(std::min(j * step, h - 1)));
-  std::vector<cv::Point2f> rectified;
-  cv::undistortPoints(coarse, rectified, cv::Mat(g.K1), g.D1, cv::Mat(g.R1), cv::Mat(g.P1),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-6));
-  cv::Mat map(h, w, CV_32FC2);
-  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y) {
-      const int j0 = std::min(y / step, gh - 2 < 0 ? 0 : gh - 2);
-      const float y0 = static_cast<float>(std::min(j0 * step, h - 1));
-      const float y1 = static_cast<float>(std::min((j0 + 1) * step, h - 1));
-      const float fy = gh > 1 && y1 > y0 ? (y - y0) / (y1 - y0) : 0.f;
-      cv::Vec2f* out = map.ptr<cv::Vec2f>(y);
-      for (int x = 0; x < w; ++x) {
-        const int i0 = std::min(x / step, gw - 2 < 0 ? 0 : gw - 2);
-        const float x0 = static_cast<float>(std::min(i0 * step, w - 1));
-        const float x1 = static_cast<float>(std::min((i0 + 1) * step, w - 1));
-        const float fx = gw > 1 && x1 > x0 ? (x - x0) / (x1 - x0) : 0.f;
-        const int j1 = std::min(j0 + 1, gh - 1), i1 = std::min(i0 + 1, gw - 1);
-        const cv::Point2f& a = rectified[j0 * gw + i0];
-        const cv::Point2f& b = rectified[j0 * gw + i1];
-        const cv::Point2f& c = rectified[j1 * gw + i0];
-        const cv::Point2f& d = rectified[j1 * gw + i1];
-        out[x] = cv::Vec2f((1 - fy) * ((1 - fx) * a.x + fx * b.x) + fy * ((1 - fx) * c.x + fx * d.x),
-                           (1 - fy) * ((1 - fx) * a.y + fx * b.y) + fy * ((1 - fx) * c.y + fx * d.y));
-      }
-    }
-  });
-  return map;
+  return OriginalToRectifiedGridMap(g.K1, g.D1, g.R1, g.P1, g.original_size, step);
 }
 
 cv::Mat XyzAtOriginalLeftGrid(const cv::Mat& disparity, const RectifiedGeometry& g,

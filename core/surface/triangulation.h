@@ -21,8 +21,8 @@ struct RectifiedGeometry {
 cv::Mat TriangulateRectified(const cv::Mat& disparity, const RectifiedGeometry& geometry);
 
 // For every pixel of the original left image, its position in the rectified left image
-// (CV_32FC2). Computed exactly on a coarse grid with cv::undistortPoints and interpolated
-// bilinearly in between (the mapping is smooth; the interpolation error is reported by tests).
+// (CV_32FC2): core/calib's OriginalToRectifiedGridMap. The reconstruction uses the cached
+// Rectification::OriginalLeftToRectifiedMap (the same map, computed once per calibration).
 cv::Mat OriginalToRectifiedMap(const RectifiedGeometry& geometry, int grid_step_px = 8);
 
 // xyz_left.pfm content: for each original left pixel, the surface point it sees (left camera
