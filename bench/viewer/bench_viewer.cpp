@@ -99,12 +99,14 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--map") && i + 1 < argc) {
       int w = 0, h = 0;
       if (std::sscanf(argv[++i], "%dx%d", &w, &h) == 2 && w > 1 && h > 1) sizes = {cv::Size(w, h)};
+    } else if (!std::strcmp(argv[i], "--still-triangles") && i + 1 < argc) {
+      options.max_still_triangles = std::max(2LL, std::atoll(argv[++i]));
     } else if (!std::strcmp(argv[i], "--moving-triangles") && i + 1 < argc) {
       options.max_interactive_triangles = std::max(2LL, std::atoll(argv[++i]));
     } else if (!std::strcmp(argv[i], "--no-still")) {
       still_frames = false;
     } else {
-      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH] [--map WxH] [--moving-triangles N] [--no-still]\n");
+      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH] [--map WxH] [--still-triangles N] [--moving-triangles N] [--no-still]\n");
       return 2;
     }
   }

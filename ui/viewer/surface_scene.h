@@ -28,11 +28,12 @@ class vtkTexture;
 namespace fabricqa::ui {
 
 struct ViewerOptions {
-  // The still (full-detail) mesh: at most this many triangles. 2 x 2500 x 1700 source cells
-  // would need ~500 MB of VTK and driver memory and render at a few frames per second on a
-  // software rasterizer, while a viewport shows ~1000 pixels across; measurements (pick,
-  // profile) always use the full-resolution map.
-  std::int64_t max_still_triangles = 2'500'000;
+  // The still (full-detail) mesh: at most this many triangles. A 1024 px view of a 254 mm
+  // specimen shows ~0.25 mm per pixel; 1.2 M triangles give the reference specimen (2500 x 1700
+  // samples at 0.1 mm) a 0.3 mm grid, whose upload into llvmpipe keeps the full-detail frame
+  // within 2 s of CPU after opening (2 M triangles at 0.2 mm took 2.1-2.8 s, bench/viewer).
+  // Measurements (pick, profile) and export always use the full-resolution map.
+  std::int64_t max_still_triangles = 1'200'000;
   // The mesh shown while the camera moves. On Mesa's llvmpipe a 1024 x 768 frame costs ~8 ms
   // of CPU plus ~0.3 us per triangle (bench/viewer): 40 k triangles (a 1.5 mm grid on the
   // reference specimen) keep a frame near 20 ms of CPU, under the 33 ms of 30 fps.
