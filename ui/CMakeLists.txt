@@ -45,6 +45,9 @@ add_subdirectory(viewer)
 # Tools > Grade Models.
 add_subdirectory(models)
 target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_models)
+# Tools > Calibrate the rig (the calibration wizard).
+add_subdirectory(calib)
+target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_calib)
 # The results panel's "Open in 3D" exists only when the viewer is built.
 if(TARGET fabricqa_ui_viewer)
   target_link_libraries(fabricqa_ui PRIVATE fabricqa_ui_viewer)
