@@ -21,6 +21,8 @@
 #include "core/store/results_store.h"
 #include "ui/models/models_window.h"
 #include "ui/about/about_dialog.h"
+#include "core/camera/stereo_rig.h"
+#include "ui/calib/calib_wizard.h"
 #include "ui/capture/capture_panel.h"
 #include "ui/capture/capture_session.h"
 #include "ui/capture/live_preview.h"
@@ -161,6 +163,19 @@ void MainWindow::createWorkflow() {
 
 void MainWindow::showInstallation() { tabs_->setCurrentWidget(welcome_); }
 
+void MainWindow::showCalibrationWizard() {
+  if (!capture_session_) {
+    FQA_LOG_ERROR << "calibration needs the camera rig, which could not be set up (see the log above)";
+    return;
+  }
+  // A camera streams to one viewer at a time: the wizard's preview replaces the capture tab's.
+  if (capture_panel_) capture_panel_->livePreview()->stop();
+  StereoRig& rig = capture_session_->rig();
+  auto* wizard = new CalibWizard(queue_, rig.left_device(), rig.right_device(), capture_session_->simulatedRig(), {}, this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  wizard->open();
+}
+
 void MainWindow::createActions() {
   QStyle* s = style();
   open_folder_action_ = new QAction(s->standardIcon(QStyle::SP_DirOpenIcon), QString(), this);
@@ -221,6 +236,8 @@ void MainWindow::createMenus() {
 
   tools_menu_ = menuBar()->addMenu(QString());
   tools_menu_->setObjectName(QStringLiteral("toolsMenu"));
+  calibrate_action_ = tools_menu_->addAction(QString(), this, [this] { showCalibrationWizard(); });
+  calibrate_action_->setObjectName(QStringLiteral("calibrateAction"));
   tools_menu_->addAction(self_test_action_);
   tools_menu_->addAction(grade_models_action_);
   tools_menu_->addSeparator();
@@ -340,6 +357,8 @@ void MainWindow::retranslateUi() {
                      ? tr("FabricQA")
                      : tr("FabricQA - %1").arg(general_.lab_name));
   file_menu_->setTitle(tr("&File"));
+  calibrate_action_->setText(tr("&Calibrate the Rig..."));
+  calibrate_action_->setStatusTip(tr("Calibrate both cameras and the pair with a printed target, step by step"));
   open_folder_action_->setText(tr("&Open Data Folder"));
   open_folder_action_->setStatusTip(tr("Show the folder where sessions and results are kept"));
   quit_action_->setText(tr("&Quit"));

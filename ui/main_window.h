@@ -73,6 +73,7 @@ class MainWindow : public QMainWindow {
   void retranslateUi();
   void createWorkflow();
   void showInstallation();
+  void showCalibrationWizard();
 
   JobQueue& queue_;
   QSettings& settings_;
@@ -106,6 +107,7 @@ class MainWindow : public QMainWindow {
   QAction* about_action_ = nullptr;
   QAction* installation_action_ = nullptr;
   QAction* about_qt_action_ = nullptr;
+  QAction* calibrate_action_ = nullptr;
   QActionGroup* language_group_ = nullptr;
 };
 
