@@ -1,7 +1,7 @@
 // Issue 9's remaining workflows. Plain parts first (no rig): the startup decision on read-only,
 // damaged and foreign database files; the manager's export through the job queue, with its
 // message for an empty range; the repeatability view of stored repetitions. Then end to end on
-// the simulated rig at quarter resolution: a triplicate test of 3 specimens and its grade, a
+// the simulated rig at 1/6 resolution: a triplicate test of 3 specimens and its grade, a
 // repeatability study of 2 repetitions with its table, a used specimen ID offering a re-grade,
 // and a re-grade from the history that keeps the old result.
 #include <QComboBox>
@@ -21,6 +21,7 @@
 #include <memory>
 
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/jobs/job_queue.h"
 #include "core/report/csv_report.h"
 #include "core/store/results_store.h"
@@ -210,12 +211,35 @@ class TestWorkflow : public QObject {
     QVERIFY(none.statusText().contains(QStringLiteral("at least 2")));
   }
 
+  void readOnlyDatabaseDisablesCapturesWithTheReason() {
+    JobQueue queue;
+    JobEventBridge events(queue);
+    CaptureSessionOptions options;
+    options.db_path = dir_.filePath(QStringLiteral("ro.sqlite")).toStdString();
+    options.simulated_scale = 1.0 / 6;
+    options.read_only_reason = "the results database 'ro.sqlite' is read-only for this user";
+    CaptureSession session(queue, events, options);
+    QSettings settings(dir_.filePath(QStringLiteral("ro.conf")), QSettings::IniFormat);
+    CapturePanel panel(session, settings);
+    QVERIFY(!panel.findChild<QPushButton*>(QStringLiteral("captureButton"))->isEnabled());
+    QVERIFY(panel.statusLabel()->text().contains(QStringLiteral("read-only")));
+    panel.setSpecimenCode(QStringLiteral("RO-1"));
+    QVERIFY(!panel.captureAndGrade());
+    QVERIFY(panel.statusLabel()->text().contains(QStringLiteral("Captures are disabled")));
+    QVERIFY(panel.regradeButton()->isHidden());
+    QVERIFY(session.startTest("T-RO", "AATCC TM124").contains(QStringLiteral("read-only")));
+    QVERIFY_THROWS_EXCEPTION(Error, session.regrade(1, "RO-1"));
+    QVERIFY(queue.Jobs().empty());
+  }
+
   // ---- end to end on the simulated rig ----
 
   void openWindow() {
     settings_ = std::make_unique<QSettings>(dir_.filePath(QStringLiteral("fabricqa.conf")), QSettings::IniFormat);
     settings_->setValue(QStringLiteral("general/language"), QStringLiteral("en"));
-    settings_->setValue(QStringLiteral("capture/simulated_scale"), 0.25);
+    // 1/6 of the sensor (648 x 432): seven grades stay quick; the grading itself is what
+    // test_ui_capture checks at quarter scale.
+    settings_->setValue(QStringLiteral("capture/simulated_scale"), 1.0 / 6);
     queue_ = std::make_unique<JobQueue>();
     languages_ = std::make_unique<LanguageManager>();
     window_ = std::make_unique<MainWindow>(*queue_, *settings_, *languages_);
