@@ -90,6 +90,16 @@ StartupDatabase ResolveDatabaseAtStartup(const std::string& path, QWidget* paren
                              .arg(QString::fromStdString(check.problem)));
     return out;
   }
+  if (check.state == DatabaseCheck::State::kOk) {
+    // Upgrade an older schema now: the history and results panels open the file read-only, which
+    // cannot migrate it.
+    try {
+      ResultsStore::Open(path);
+    } catch (const Error& e) {
+      FQA_LOG_ERROR << "results database " << path << " cannot be upgraded: " << e.what();
+    }
+    return out;
+  }
   if (check.state != DatabaseCheck::State::kUnusable) return out;
   FQA_LOG_ERROR << check.problem;
   QMessageBox box(QMessageBox::Critical,
