@@ -3,7 +3,9 @@
 // auto-captures still, new views (detection and calibration run on the rendered images), compute
 // in the job queue, drop a view and recompute, save and activate.
 #include <QLabel>
+#include <QAction>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -19,6 +21,8 @@
 #include "ui/calib/calib_capture_page.h"
 #include "ui/calib/calib_review_page.h"
 #include "ui/calib/calib_wizard.h"
+#include "ui/i18n/language_manager.h"
+#include "ui/main_window.h"
 
 using namespace fabricqa;
 using namespace fabricqa::ui;
@@ -141,6 +145,26 @@ class TestCalibWizard : public QObject {
     // Closing puts the specimen back on the simulated table.
     wizard.accept();
     QVERIFY(!rig->targetPlaced());
+  }
+
+  void toolsMenuOpensTheWizardOnTheSessionRig() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("fabricqa.conf")), QSettings::IniFormat);
+    settings.setValue(QStringLiteral("general/language"), QStringLiteral("en"));
+    settings.setValue(QStringLiteral("capture/simulated_scale"), 0.125);
+    JobQueue queue;
+    LanguageManager languages;
+    MainWindow window(queue, settings, languages);
+    auto* action = window.findChild<QAction*>(QStringLiteral("calibrateAction"));
+    QVERIFY(action);
+    QVERIFY(!action->text().isEmpty());
+    action->trigger();
+    auto* wizard = window.findChild<CalibWizard*>();
+    QVERIFY(wizard);
+    QTRY_VERIFY(wizard->isVisible());
+    QVERIFY(wizard->simulatedRig());
+    QCOMPARE(wizard->currentId(), int(CalibWizard::kTargetPage));
+    wizard->reject();
   }
 };
 
