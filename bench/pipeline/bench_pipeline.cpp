@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
     cv::Mat error_map;
     const SurfaceScore ours = Score(rec.xyz_left, pair.left.xyz, scene->specimen(), rig, &error_map);
     if (!dump_dir.empty()) {
+      std::filesystem::create_directories(dump_dir);
       // Disparity error (ours minus the truth's) on the original left grid, px.
       const Rectification& R = rec.rectification;
       cv::Mat de(pair.left.xyz.size(), CV_32F, cv::Scalar(NAN));

@@ -1,3 +1,7 @@
 fabricqa_add_test(test_stereo
   SOURCES test_bspline.cpp test_evaluate.cpp test_match_contract.cpp test_match_accuracy.cpp
   DEPS fabricqa::stereo)
+# Surface accuracy on the simulated rig (needs the whole reconstruction path).
+if(TARGET fabricqa_pipeline)
+  fabricqa_add_test(test_stereo_simulated SOURCES test_simulated_specimen.cpp DEPS fabricqa::pipeline)
+endif()
