@@ -1,6 +1,13 @@
 #pragma once
 // The stereo matcher of METHOD.md §3 for an already rectified pair: two-phase (NCC block matching,
 // then regularized B-spline refinement), coarse to fine over an image pyramid.
+// Deviations from the thesis, each an option of MatchOptions (measured in docs/benchmarks.md):
+// - levels above phase2_max_pixels (default 3 Mpx: level 0 of a full-resolution pair) skip
+//   phase 2 and fit the NCC peak next to the upsampled estimate (narrow_fit.h) — speed;
+// - verification: textured pixels outside M that do not correlate at their final disparity are
+//   invalid (verify_rho_t, images >= verify_min_pixels);
+// - the flat set-up prior (plane_prior.h, plane_relief_px; off here, on in the reconstruction);
+// - fractional re-fits of the data term, residual vertical disparity, support radius.
 #include <functional>
 #include <string>
 #include <utility>
