@@ -5,113 +5,120 @@
     <name>DatabaseCheck</name>
     <message>
         <source>Results database is read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>结果数据库为只读</translation>
     </message>
     <message>
         <source>%1.
 
 FabricQA opens it read-only: captures are disabled.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1。
+
+FabricQA 以只读方式打开它：采集功能已禁用。</translation>
     </message>
     <message>
         <source>Results database cannot be used</source>
-        <translation type="unfinished"></translation>
+        <translation>结果数据库无法使用</translation>
     </message>
     <message>
         <source>%1
 
 Start a new, empty database? The old file is renamed, not deleted or overwritten, so it can still be examined or recovered.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+
+是否新建一个空数据库？旧文件会被重命名，不会被删除或覆盖，因此仍可检查或恢复。</translation>
     </message>
     <message>
         <source>Start a new database</source>
-        <translation type="unfinished"></translation>
+        <translation>新建数据库</translation>
     </message>
     <message>
         <source>Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>退出</translation>
     </message>
     <message>
         <source>New results database</source>
-        <translation type="unfinished"></translation>
+        <translation>新结果数据库</translation>
     </message>
     <message>
         <source>The old database was renamed to
 %1
 A new one is created at
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>旧数据库已重命名为
+%1
+新数据库创建于
+%2</translation>
     </message>
 </context>
 <context>
     <name>ModelSummary</name>
     <message>
         <source>no fit statistics</source>
-        <translation type="unfinished"></translation>
+        <translation>无拟合统计</translation>
     </message>
     <message>
         <source>R² %1, LOO error %2 grades</source>
-        <translation type="unfinished"></translation>
+        <translation>R² %1，留一法误差 %2 级</translation>
     </message>
     <message>
         <source>CV accuracy %1, within half a grade %2</source>
-        <translation type="unfinished"></translation>
+        <translation>交叉验证准确率 %1，半级以内 %2</translation>
     </message>
     <message>
         <source>The model file has no fit statistics.</source>
-        <translation type="unfinished"></translation>
+        <translation>模型文件中没有拟合统计信息。</translation>
     </message>
     <message>
         <source>Rated specimens: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已评定试样：%1</translation>
     </message>
     <message>
         <source>R² (combined, training set): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>R²（综合，训练集）：%1</translation>
     </message>
     <message>
         <source>R² %1 alone: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>仅 %1 的 R²：%2</translation>
     </message>
     <message>
         <source>Fit RMSE: %1 grades</source>
-        <translation type="unfinished"></translation>
+        <translation>拟合 RMSE：%1 级</translation>
     </message>
     <message>
         <source>Leave-one-out RMSE: %1 grades (largest error %2 grades)</source>
-        <translation type="unfinished"></translation>
+        <translation>留一法 RMSE：%1 级（最大误差 %2 级）</translation>
     </message>
     <message>
         <source>Specimens: %1, predictions: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>试样：%1，预测：%2</translation>
     </message>
     <message>
         <source>Cross-validated accuracy: %1 (SD over repeats %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>交叉验证准确率：%1（各次重复间标准差 %2）</translation>
     </message>
     <message>
         <source>Within half a grade: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>半级以内：%1</translation>
     </message>
     <message>
         <source>Within one grade: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>一级以内：%1</translation>
     </message>
     <message>
         <source>Mean absolute error: %1 grades</source>
-        <translation type="unfinished"></translation>
+        <translation>平均绝对误差：%1 级</translation>
     </message>
     <message>
         <source>Confusion table (rows: visual grade, columns: predicted grade), summed over repeats:</source>
-        <translation type="unfinished"></translation>
+        <translation>混淆表（行：目测等级，列：预测等级），各次重复累加：</translation>
     </message>
     <message>
         <source>Per grade (Table 5.2 layout):</source>
-        <translation type="unfinished"></translation>
+        <translation>按等级（表 5.2 格式）：</translation>
     </message>
     <message>
         <source>Misclassified:</source>
-        <translation type="unfinished"></translation>
+        <translation>误判：</translation>
     </message>
 </context>
 <context>
@@ -194,414 +201,414 @@ A new one is created at
     <name>fabricqa::ui::CalibCapturePage</name>
     <message>
         <source>Show the whole target to both cameras.</source>
-        <translation type="unfinished"></translation>
+        <translation>让两台相机都能看到整个标定板。</translation>
     </message>
     <message>
         <source>Hold the target still.</source>
-        <translation type="unfinished"></translation>
+        <translation>请保持标定板静止。</translation>
     </message>
     <message>
         <source>Tilt the target more (up to about 40 degrees).</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板再倾斜一些（最多约 40 度）。</translation>
     </message>
     <message>
         <source>Bring the target closer so that it fills more of the image.</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板移近一些，使其在图像中占据更大面积。</translation>
     </message>
     <message>
         <source>Move the target farther away.</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板移远一些。</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板移到左侧尚未覆盖的区域。</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area on the right.</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板移到右侧尚未覆盖的区域。</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area at the top.</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板移到顶部尚未覆盖的区域。</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area at the bottom.</source>
-        <translation type="unfinished"></translation>
+        <translation>将标定板移到底部尚未覆盖的区域。</translation>
     </message>
     <message>
         <source>Enough views: continue to compute the calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>视角已足够：请继续计算标定。</translation>
     </message>
     <message>
         <source>Capture views</source>
-        <translation type="unfinished"></translation>
+        <translation>采集视角</translation>
     </message>
     <message>
         <source>Move the target through the field of view, tilting it. A view is taken when the target is still and the view adds something; the green cells show where target points fell so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>在视野中移动并倾斜标定板。当标定板静止且该视角带来新信息时即采集一个视角；绿色格子表示目前标定点已覆盖的位置。</translation>
     </message>
     <message>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <source>Size</source>
-        <translation type="unfinished"></translation>
+        <translation>大小</translation>
     </message>
     <message>
         <source>Skew</source>
-        <translation type="unfinished"></translation>
+        <translation>倾斜</translation>
     </message>
     <message>
         <source>Capture automatically when the target is still and the view is new</source>
-        <translation type="unfinished"></translation>
+        <translation>标定板静止且视角为新视角时自动采集</translation>
     </message>
     <message>
         <source>Simulated rig: move the target to its next scripted pose after each capture</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟装置：每次采集后将标定板移到下一个预设姿态</translation>
     </message>
     <message>
         <source>Capture view</source>
-        <translation type="unfinished"></translation>
+        <translation>采集视角</translation>
     </message>
     <message>
         <source>Next simulated pose</source>
-        <translation type="unfinished"></translation>
+        <translation>下一个模拟姿态</translation>
     </message>
     <message>
         <source>Discard all views</source>
-        <translation type="unfinished"></translation>
+        <translation>丢弃所有视角</translation>
     </message>
     <message>
         <source>The capture failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>采集失败：%1</translation>
     </message>
     <message>
         <source>The simulated rig cannot hold this target: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>模拟装置无法放置此标定板：%1</translation>
     </message>
     <message>
         <source>Live view cannot start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法启动实时画面：%1</translation>
     </message>
     <message>
         <source>Right camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>右相机：%1</translation>
     </message>
     <message>
         <source>Left camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>左相机：%1</translation>
     </message>
     <message>
         <source> - left: </source>
-        <translation type="unfinished"></translation>
+        <translation> - 左：</translation>
     </message>
     <message>
         <source>, right: </source>
-        <translation type="unfinished"></translation>
+        <translation>，右：</translation>
     </message>
     <message numerus="yes">
         <source>%n point(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个点</numerusform>
         </translation>
     </message>
     <message>
         <source> (dropped)</source>
-        <translation type="unfinished"></translation>
+        <translation>（已剔除）</translation>
     </message>
     <message>
         <source>%1 was captured but the target was not found at full resolution; it will not be used.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 已采集，但在全分辨率下未找到标定板；该视角将不被使用。</translation>
     </message>
     <message numerus="yes">
         <source>%n usable view(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个可用视角</numerusform>
         </translation>
     </message>
     <message>
         <source> - capturing...</source>
-        <translation type="unfinished"></translation>
+        <translation> - 正在采集…</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibPreviewView</name>
     <message>
         <source>waiting for the camera...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在等待相机…</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibReviewPage</name>
     <message>
         <source>Compute and review</source>
-        <translation type="unfinished"></translation>
+        <translation>计算与检查</translation>
     </message>
     <message>
         <source>Click a view&apos;s bars to leave it out (or take it back); the calibration is computed again.</source>
-        <translation type="unfinished"></translation>
+        <translation>点击某个视角的柱条可将其剔除（或重新纳入）；标定将重新计算。</translation>
     </message>
     <message>
         <source>Reprojection error per view (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>各视角的重投影误差（px）</translation>
     </message>
     <message>
         <source>Parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>参数</translation>
     </message>
     <message>
         <source>Left camera</source>
-        <translation type="unfinished"></translation>
+        <translation>左相机</translation>
     </message>
     <message>
         <source>Right camera</source>
-        <translation type="unfinished"></translation>
+        <translation>右相机</translation>
     </message>
     <message>
         <source>Computing: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>正在计算：%1</translation>
     </message>
     <message>
         <source>The calibration failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>标定失败：%1</translation>
     </message>
     <message>
         <source>Computing...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在计算…</translation>
     </message>
     <message>
         <source>Computing again...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在重新计算…</translation>
     </message>
     <message numerus="yes">
         <source>Calibrated from %n view(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>基于 %n 个视角完成标定。</numerusform>
         </translation>
     </message>
     <message>
         <source>Rectified vertical error of the matched target points: %1 px RMS, %2 px max (the lines must run through the same features in both images).</source>
-        <translation type="unfinished"></translation>
+        <translation>校正后匹配标定点的垂直误差：%1 px RMS，最大 %2 px（两幅图像中的线条必须穿过相同的特征）。</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>左</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>右</translation>
     </message>
     <message>
         <source>%1 (dropped)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（已剔除）</translation>
     </message>
     <message>
         <source>px</source>
-        <translation type="unfinished"></translation>
+        <translation>px</translation>
     </message>
     <message>
         <source>fx (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>fx (px)</translation>
     </message>
     <message>
         <source>fy (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>fy (px)</translation>
     </message>
     <message>
         <source>cx (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>cx (px)</translation>
     </message>
     <message>
         <source>cy (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>cy (px)</translation>
     </message>
     <message>
         <source>k1</source>
-        <translation type="unfinished"></translation>
+        <translation>k1</translation>
     </message>
     <message>
         <source>k2</source>
-        <translation type="unfinished"></translation>
+        <translation>k2</translation>
     </message>
     <message>
         <source>p1</source>
-        <translation type="unfinished"></translation>
+        <translation>p1</translation>
     </message>
     <message>
         <source>p2</source>
-        <translation type="unfinished"></translation>
+        <translation>p2</translation>
     </message>
     <message>
         <source>k3</source>
-        <translation type="unfinished"></translation>
+        <translation>k3</translation>
     </message>
     <message>
         <source>RMS (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS (px)</translation>
     </message>
     <message>
         <source>coverage</source>
-        <translation type="unfinished"></translation>
+        <translation>覆盖率</translation>
     </message>
     <message>
         <source>Stereo RMS %1 px, baseline %2 mm, model %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>双目 RMS %1 px，基线 %2 mm，模型 %3。</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibSavePage</name>
     <message>
         <source>Save and activate</source>
-        <translation type="unfinished"></translation>
+        <translation>保存并启用</translation>
     </message>
     <message>
         <source>Saved as %1 and made the active calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>已保存为 %1，并设为当前使用的标定。</translation>
     </message>
     <message>
         <source>Not saved: %1. The calibration that was active stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>未保存：%1。原先使用的标定保持不变。</translation>
     </message>
     <message>
         <source>The new calibration %1 is kept as a new version in %2. The active calibration now is %3; it stays active unless the new one is saved and reads back.</source>
-        <translation type="unfinished"></translation>
+        <translation>新标定 %1 作为新版本保存在 %2 中。当前使用的标定为 %3；除非新标定已保存并能成功读回，否则当前标定保持不变。</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>（无）</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibTargetPage</name>
     <message>
         <source>Calibration target</source>
-        <translation type="unfinished"></translation>
+        <translation>标定板</translation>
     </message>
     <message>
         <source>Choose the target you will hold in front of both cameras and enter its dimensions. Print it at 100 % and check the printed ruler before use.</source>
-        <translation type="unfinished"></translation>
+        <translation>选择要放在两台相机前的标定板，并输入其尺寸。请按 100 % 比例打印，并在使用前核对打印出的标尺。</translation>
     </message>
     <message>
         <source>Chessboard</source>
-        <translation type="unfinished"></translation>
+        <translation>棋盘格</translation>
     </message>
     <message>
         <source>Symmetric circle grid</source>
-        <translation type="unfinished"></translation>
+        <translation>对称圆点阵列</translation>
     </message>
     <message>
         <source>Asymmetric circle grid</source>
-        <translation type="unfinished"></translation>
+        <translation>非对称圆点阵列</translation>
     </message>
     <message>
         <source>Two-plane circle target (reference)</source>
-        <translation type="unfinished"></translation>
+        <translation>双平面圆点标定板（参考）</translation>
     </message>
     <message>
         <source>ChArUco board</source>
-        <translation type="unfinished"></translation>
+        <translation>ChArUco 标定板</translation>
     </message>
     <message>
         <source>0.7 x square</source>
-        <translation type="unfinished"></translation>
+        <translation>0.7 x 方格边长</translation>
     </message>
     <message>
         <source>Columns:</source>
-        <translation type="unfinished"></translation>
+        <translation>列数：</translation>
     </message>
     <message>
         <source>Rows:</source>
-        <translation type="unfinished"></translation>
+        <translation>行数：</translation>
     </message>
     <message>
         <source>Spacing:</source>
-        <translation type="unfinished"></translation>
+        <translation>间距：</translation>
     </message>
     <message>
         <source>Circle diameter:</source>
-        <translation type="unfinished"></translation>
+        <translation>圆点直径：</translation>
     </message>
     <message>
         <source>Fold offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>折叠偏移：</translation>
     </message>
     <message>
         <source>Marker side:</source>
-        <translation type="unfinished"></translation>
+        <translation>标记边长：</translation>
     </message>
     <message>
         <source>Dictionary:</source>
-        <translation type="unfinished"></translation>
+        <translation>字典：</translation>
     </message>
     <message>
         <source>Target:</source>
-        <translation type="unfinished"></translation>
+        <translation>标定板：</translation>
     </message>
     <message>
         <source>A4</source>
-        <translation type="unfinished"></translation>
+        <translation>A4</translation>
     </message>
     <message>
         <source>Letter</source>
-        <translation type="unfinished"></translation>
+        <translation>Letter</translation>
     </message>
     <message>
         <source>Print target...</source>
-        <translation type="unfinished"></translation>
+        <translation>打印标定板…</translation>
     </message>
     <message>
         <source>Paper:</source>
-        <translation type="unfinished"></translation>
+        <translation>纸张：</translation>
     </message>
     <message>
         <source>This target cannot be used: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>此标定板无法使用：%1</translation>
     </message>
     <message>
         <source>Print target</source>
-        <translation type="unfinished"></translation>
+        <translation>打印标定板</translation>
     </message>
     <message>
         <source>PDF files (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF 文件 (*.pdf)</translation>
     </message>
     <message>
         <source>Written %1. Print it at 100 % (no fit to page) and check the ruler.</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入 %1。请按 100 % 比例打印（不要缩放至页面大小），并核对标尺。</translation>
     </message>
     <message>
         <source>The target could not be written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入标定板：%1</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibWizard</name>
     <message>
         <source>Calibrate the rig</source>
-        <translation type="unfinished"></translation>
+        <translation>标定装置</translation>
     </message>
     <message>
         <source>Calibration: capture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>标定：采集 %1</translation>
     </message>
     <message>
         <source>Capture and detect</source>
-        <translation type="unfinished"></translation>
+        <translation>采集与检测</translation>
     </message>
     <message numerus="yes">
         <source>Calibration: compute (%n view(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>标定：计算（%n 个视角）</numerusform>
         </translation>
     </message>
     <message>
         <source>Calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>标定</translation>
     </message>
 </context>
 <context>
@@ -652,154 +659,154 @@ A new one is created at
     </message>
     <message>
         <source>Camera busy: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>相机忙：%1</translation>
     </message>
     <message>
         <source> | in focus %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation> | 合焦 %1 %</translation>
     </message>
     <message>
         <source>Camera disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>相机已断开</translation>
     </message>
     <message>
         <source>The camera stopped answering.</source>
-        <translation type="unfinished"></translation>
+        <translation>相机停止响应。</translation>
     </message>
     <message>
         <source>Check the USB cable and that the camera is switched on and awake; it is reopened automatically, live view resumes by itself.</source>
-        <translation type="unfinished"></translation>
+        <translation>请检查 USB 线缆，并确认相机已开机且未休眠；相机会自动重新打开，实时画面会自行恢复。</translation>
     </message>
     <message>
         <source>The camera cannot be opened</source>
-        <translation type="unfinished"></translation>
+        <translation>无法打开相机</translation>
     </message>
     <message>
         <source>Opening is retried every second while live view is on.</source>
-        <translation type="unfinished"></translation>
+        <translation>实时画面开启期间，每秒重试打开一次。</translation>
     </message>
     <message>
         <source>Live view stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>实时画面已停止</translation>
     </message>
     <message>
         <source>Peaking</source>
-        <translation type="unfinished"></translation>
+        <translation>峰值对焦</translation>
     </message>
     <message>
         <source>Focus peaking: tints the edges that are in focus</source>
-        <translation type="unfinished"></translation>
+        <translation>峰值对焦：为合焦的边缘着色</translation>
     </message>
     <message>
         <source>Peaking threshold: edges stronger than this are tinted (lower shows more)</source>
-        <translation type="unfinished"></translation>
+        <translation>峰值对焦阈值：强于此值的边缘会被着色（越低显示越多）</translation>
     </message>
     <message>
         <source>Loupe</source>
-        <translation type="unfinished"></translation>
+        <translation>放大镜</translation>
     </message>
     <message>
         <source>Shows live-view pixels at 1:1 or 2:1; click or hover the point to inspect</source>
-        <translation type="unfinished"></translation>
+        <translation>以 1:1 或 2:1 显示实时画面像素；点击或悬停在要查看的位置</translation>
     </message>
     <message>
         <source>Settings</source>
-        <translation type="unfinished">设置</translation>
+        <translation>设置</translation>
     </message>
     <message>
         <source>The camera&apos;s own settings</source>
-        <translation type="unfinished"></translation>
+        <translation>相机自身的设置</translation>
     </message>
     <message>
         <source>No grid</source>
-        <translation type="unfinished"></translation>
+        <translation>无网格</translation>
     </message>
     <message>
         <source>Thirds</source>
-        <translation type="unfinished"></translation>
+        <translation>三分线</translation>
     </message>
     <message>
         <source>Fine grid</source>
-        <translation type="unfinished"></translation>
+        <translation>细网格</translation>
     </message>
     <message>
         <source>Framing grid</source>
-        <translation type="unfinished"></translation>
+        <translation>构图网格</translation>
     </message>
     <message>
         <source>Loupe magnification</source>
-        <translation type="unfinished"></translation>
+        <translation>放大镜倍率</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CameraSettingsPanel</name>
     <message>
         <source>Reading the camera&apos;s settings...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在读取相机设置…</translation>
     </message>
     <message>
         <source>The settings cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取设置：%1</translation>
     </message>
     <message>
         <source>Setting %1 to %2...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在将 %1 设为 %2…</translation>
     </message>
     <message>
         <source>%1 is now %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 现在为 %2。</translation>
     </message>
     <message>
         <source>The camera did not take %1 = %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>相机未接受 %1 = %2：%3</translation>
     </message>
     <message>
         <source>Aperture</source>
-        <translation type="unfinished"></translation>
+        <translation>光圈</translation>
     </message>
     <message>
         <source>Shutter speed</source>
-        <translation type="unfinished"></translation>
+        <translation>快门速度</translation>
     </message>
     <message>
         <source>ISO</source>
-        <translation type="unfinished"></translation>
+        <translation>ISO</translation>
     </message>
     <message>
         <source>White balance</source>
-        <translation type="unfinished"></translation>
+        <translation>白平衡</translation>
     </message>
     <message>
         <source>Image format</source>
-        <translation type="unfinished"></translation>
+        <translation>图像格式</translation>
     </message>
     <message>
         <source>Capture target</source>
-        <translation type="unfinished"></translation>
+        <translation>存储位置</translation>
     </message>
     <message>
         <source>Focus mode</source>
-        <translation type="unfinished"></translation>
+        <translation>对焦模式</translation>
     </message>
     <message>
         <source>unknown (not readable)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知（无法读取）</translation>
     </message>
     <message>
         <source>not offered (the simulated rig renders one fixed exposure)</source>
-        <translation type="unfinished"></translation>
+        <translation>不提供（模拟装置只渲染一种固定曝光）</translation>
     </message>
     <message>
         <source>not offered by this camera</source>
-        <translation type="unfinished"></translation>
+        <translation>此相机不提供</translation>
     </message>
     <message>
         <source>Read-only on this camera</source>
-        <translation type="unfinished"></translation>
+        <translation>此相机上为只读</translation>
     </message>
     <message>
         <source>Read settings from the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>从相机读取设置</translation>
     </message>
 </context>
 <context>
@@ -886,93 +893,93 @@ A new one is created at
     </message>
     <message>
         <source>Captures are disabled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>采集功能已禁用：%1</translation>
     </message>
     <message numerus="yes">
         <source>Start a test (its ID), then capture its %n specimen(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>请先开始一项测试（输入其编号），然后采集其 %n 个试样。</numerusform>
         </translation>
     </message>
     <message>
         <source>Test %1: specimen %2 of %3 next.</source>
-        <translation type="unfinished"></translation>
+        <translation>测试 %1：下一个是第 %2 个试样（共 %3 个）。</translation>
     </message>
     <message>
         <source>Test %1 has all %2 specimens; start the next test.</source>
-        <translation type="unfinished"></translation>
+        <translation>测试 %1 的 %2 个试样已全部完成；请开始下一项测试。</translation>
     </message>
     <message>
         <source>Test %1 started (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>测试 %1 已开始（%2）。</translation>
     </message>
     <message>
         <source>Specimen %1 has no stored capture to re-grade.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1 没有可重新评级的已存采集数据。</translation>
     </message>
     <message>
         <source>Specimen %1: re-grading its stored capture with the current model (the old result is kept).</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1：正在用当前模型重新评级其已存采集数据（保留旧结果）。</translation>
     </message>
     <message>
         <source>Re-grade the stored capture of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>重新评级 %1 的已存采集数据</translation>
     </message>
     <message>
         <source>Start a test first (Triplicate test: enter its ID, then Start test).</source>
-        <translation type="unfinished"></translation>
+        <translation>请先开始一项测试（三试样测试：输入其编号，然后点击“开始测试”）。</translation>
     </message>
     <message>
         <source>Test %1 has all its specimens; start the next test.</source>
-        <translation type="unfinished"></translation>
+        <translation>测试 %1 的试样已全部完成；请开始下一项测试。</translation>
     </message>
     <message>
         <source>Specimen %1: %2 repetitions queued (study %3); the spread is shown when all are graded.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1：已排队 %2 次重复（研究 %3）；全部评级后显示离散程度。</translation>
     </message>
     <message>
         <source>Specimen %1 (%2 of %3 of test %4): capturing, then grading.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样 %1（测试 %4 的第 %2 个，共 %3 个）：正在采集，随后评级。</translation>
     </message>
     <message>
         <source>Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>模式</translation>
     </message>
     <message>
         <source>Capture:</source>
-        <translation type="unfinished"></translation>
+        <translation>采集：</translation>
     </message>
     <message>
         <source>&amp;Test ID:</source>
-        <translation type="unfinished"></translation>
+        <translation>测试编号(&amp;T)：</translation>
     </message>
     <message>
         <source>&amp;Repetitions:</source>
-        <translation type="unfinished"></translation>
+        <translation>重复次数(&amp;R)：</translation>
     </message>
     <message>
         <source>Single specimen</source>
-        <translation type="unfinished"></translation>
+        <translation>单个试样</translation>
     </message>
     <message>
         <source>Triplicate test (3 specimens)</source>
-        <translation type="unfinished"></translation>
+        <translation>三试样测试（3 个试样）</translation>
     </message>
     <message>
         <source>Repeatability study (same specimen N times)</source>
-        <translation type="unfinished"></translation>
+        <translation>重复性研究（同一试样 N 次）</translation>
     </message>
     <message>
         <source>Start test</source>
-        <translation type="unfinished"></translation>
+        <translation>开始测试</translation>
     </message>
     <message>
         <source>e.g. T-2026-001</source>
-        <translation type="unfinished"></translation>
+        <translation>例如 T-2026-001</translation>
     </message>
     <message>
         <source>The specimen is placed on the table again before every repetition.</source>
-        <translation type="unfinished"></translation>
+        <translation>每次重复前都要将试样重新放到台面上。</translation>
     </message>
 </context>
 <context>
@@ -1011,120 +1018,120 @@ A new one is created at
     </message>
     <message>
         <source>Re-grade %1</source>
-        <translation type="unfinished"></translation>
+        <translation>重新评级 %1</translation>
     </message>
     <message>
         <source>Captures are disabled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>采集功能已禁用：%1</translation>
     </message>
     <message>
         <source>Specimen ID &quot;%1&quot; is already used in %2; every specimen needs its own ID. Scan or type a new ID, or re-grade the stored capture of &quot;%1&quot; with the current model.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样编号“%1”已在 %2 中使用；每个试样都需要自己的编号。请扫描或输入新编号，或用当前模型重新评级“%1”的已存采集数据。</translation>
     </message>
     <message>
         <source>Enter a test ID first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先输入测试编号。</translation>
     </message>
     <message>
         <source>Tests cannot be started: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法开始测试：%1</translation>
     </message>
     <message>
         <source>Test ID &quot;%1&quot; is already used; give the new test its own ID.</source>
-        <translation type="unfinished"></translation>
+        <translation>测试编号“%1”已被使用；请为新测试指定一个新编号。</translation>
     </message>
     <message>
         <source>A repeatability study needs at least 2 repetitions.</source>
-        <translation type="unfinished"></translation>
+        <translation>重复性研究至少需要 2 次重复。</translation>
     </message>
     <message>
         <source>Re-grading is disabled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>重新评级功能已禁用：%1</translation>
     </message>
     <message>
         <source>Specimen &quot;%1&quot; is being graded right now; wait until it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>试样“%1”正在评级中；请等待其完成。</translation>
     </message>
     <message>
         <source>Prepare re-grade %1</source>
-        <translation type="unfinished"></translation>
+        <translation>准备重新评级 %1</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::ExportDialog</name>
     <message>
         <source>Export report</source>
-        <translation type="unfinished"></translation>
+        <translation>导出报告</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished">从</translation>
+        <translation>从</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished">至</translation>
+        <translation>至</translation>
     </message>
     <message>
         <source>any</source>
-        <translation type="unfinished">全部</translation>
+        <translation>全部</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished">浏览…</translation>
+        <translation>浏览…</translation>
     </message>
     <message>
         <source>Date range:</source>
-        <translation type="unfinished"></translation>
+        <translation>日期范围：</translation>
     </message>
     <message>
         <source>Lot:</source>
-        <translation type="unfinished">批号：</translation>
+        <translation>批号：</translation>
     </message>
     <message>
         <source>Method:</source>
-        <translation type="unfinished">方法：</translation>
+        <translation>方法：</translation>
     </message>
     <message>
         <source>Folder:</source>
-        <translation type="unfinished"></translation>
+        <translation>文件夹：</translation>
     </message>
     <message>
         <source>File name (.pdf and .csv):</source>
-        <translation type="unfinished"></translation>
+        <translation>文件名（.pdf 和 .csv）：</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>导出</translation>
     </message>
     <message>
         <source>Export to folder</source>
-        <translation type="unfinished"></translation>
+        <translation>导出到文件夹</translation>
     </message>
     <message>
         <source>Choose a folder and a file name first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先选择文件夹和文件名。</translation>
     </message>
     <message>
         <source>The date range ends before it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>日期范围的结束早于开始。</translation>
     </message>
     <message>
         <source>Export report (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>导出报告（%1）</translation>
     </message>
     <message>
         <source>Exporting %1 (see the Jobs dock)...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在导出 %1（见“任务”面板）…</translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) exported to %1 and %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已将 %n 个试样导出到 %1 和 %2</numerusform>
         </translation>
     </message>
     <message>
         <source>The export was cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>导出已取消。</translation>
     </message>
 </context>
 <context>
@@ -1201,27 +1208,27 @@ A new one is created at
     </message>
     <message>
         <source>Re-grade with current model</source>
-        <translation type="unfinished"></translation>
+        <translation>用当前模型重新评级</translation>
     </message>
     <message>
         <source>Grades the selected capture again; its earlier result is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>对所选采集数据重新评级；其之前的结果会保留。</translation>
     </message>
     <message>
         <source>Repeatability study...</source>
-        <translation type="unfinished"></translation>
+        <translation>重复性研究…</translation>
     </message>
     <message>
         <source>Export report...</source>
-        <translation type="unfinished"></translation>
+        <translation>导出报告…</translation>
     </message>
     <message>
         <source>One PDF summary report and a CSV of the date range, lot and method chosen</source>
-        <translation type="unfinished"></translation>
+        <translation>按所选日期范围、批号和方法生成一份 PDF 汇总报告和一个 CSV 文件</translation>
     </message>
     <message>
         <source>Test / study</source>
-        <translation type="unfinished"></translation>
+        <translation>测试 / 研究</translation>
     </message>
 </context>
 <context>
@@ -1306,37 +1313,37 @@ A new one is created at
     </message>
     <message>
         <source>Copying the left camera&apos;s settings to the right camera...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在将左相机的设置复制到右相机…</translation>
     </message>
     <message>
         <source>The settings were not copied: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>设置未复制：%1</translation>
     </message>
     <message>
         <source>Neither camera offers settings that can be copied.</source>
-        <translation type="unfinished"></translation>
+        <translation>两台相机都没有可复制的设置。</translation>
     </message>
     <message numerus="yes">
         <source>%n setting(s) copied to the right camera</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已将 %n 项设置复制到右相机</numerusform>
         </translation>
     </message>
     <message>
         <source>; not copied:</source>
-        <translation type="unfinished"></translation>
+        <translation>；未复制：</translation>
     </message>
     <message>
         <source>; both cameras now have the same settings.</source>
-        <translation type="unfinished"></translation>
+        <translation>；两台相机现在设置相同。</translation>
     </message>
     <message>
         <source>Same settings on both</source>
-        <translation type="unfinished"></translation>
+        <translation>两台相机设置相同</translation>
     </message>
     <message>
         <source>Copies the left camera&apos;s settings to the right camera where both offer them</source>
-        <translation type="unfinished"></translation>
+        <translation>将左相机的设置复制到右相机（仅限两者都提供的设置）</translation>
     </message>
 </context>
 <context>
@@ -1476,296 +1483,296 @@ A new one is created at
     </message>
     <message>
         <source>&amp;Calibrate the Rig...</source>
-        <translation type="unfinished"></translation>
+        <translation>标定装置(&amp;C)…</translation>
     </message>
     <message>
         <source>Calibrate both cameras and the pair with a printed target, step by step</source>
-        <translation type="unfinished"></translation>
+        <translation>使用打印的标定板逐步标定两台相机及相机对</translation>
     </message>
     <message>
         <source>&amp;Grade Models...</source>
-        <translation type="unfinished"></translation>
+        <translation>评级模型(&amp;G)…</translation>
     </message>
     <message>
         <source>Installed grade models, their fit, and refitting them from rated specimens</source>
-        <translation type="unfinished"></translation>
+        <translation>已安装的评级模型、其拟合情况，以及基于已评定试样重新拟合</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::ModelsWindow</name>
     <message>
         <source>Refit to see the new model&apos;s cross-validated error here before it is activated.</source>
-        <translation type="unfinished"></translation>
+        <translation>重新拟合后，新模型的交叉验证误差会在启用前显示在此处。</translation>
     </message>
     <message>
         <source>No usable active model for this scale: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>此等级标尺没有可用的当前模型：%1</translation>
     </message>
     <message>
         <source>unreadable: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取：%1</translation>
     </message>
     <message>
         <source>(legacy)</source>
-        <translation type="unfinished"></translation>
+        <translation>（旧版）</translation>
     </message>
     <message>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>当前使用</translation>
     </message>
     <message>
         <source>shipped</source>
-        <translation type="unfinished"></translation>
+        <translation>随附</translation>
     </message>
     <message>
         <source>lab</source>
-        <translation type="unfinished"></translation>
+        <translation>实验室</translation>
     </message>
     <message>
         <source>File: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>文件：%1</translation>
     </message>
     <message>
         <source>Name: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>名称：%1</translation>
     </message>
     <message>
         <source>Created: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>创建时间：%1</translation>
     </message>
     <message>
         <source>Training set: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>训练集：%1</translation>
     </message>
     <message>
         <source>Notes: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>备注：%1</translation>
     </message>
     <message>
         <source>Reproduce: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>复现：%1</translation>
     </message>
     <message>
         <source>This file is not a usable model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>此文件不是可用的模型：%1</translation>
     </message>
     <message>
         <source>Specimen</source>
-        <translation type="unfinished">试样</translation>
+        <translation>试样</translation>
     </message>
     <message>
         <source>Source</source>
-        <translation type="unfinished"></translation>
+        <translation>来源</translation>
     </message>
     <message>
         <source>Observer %1</source>
-        <translation type="unfinished"></translation>
+        <translation>评级员 %1</translation>
     </message>
     <message>
         <source>Mean rating</source>
-        <translation type="unfinished"></translation>
+        <translation>平均评定值</translation>
     </message>
     <message>
         <source>Grade</source>
-        <translation type="unfinished"></translation>
+        <translation>等级</translation>
     </message>
     <message>
         <source>(no rating)</source>
-        <translation type="unfinished"></translation>
+        <translation>（未评定）</translation>
     </message>
     <message>
         <source>(missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>（缺失）</translation>
     </message>
     <message>
         <source>There is no results database yet: grade specimens first, or import a feature CSV.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚无结果数据库：请先对试样评级，或导入特征 CSV。</translation>
     </message>
     <message>
         <source>The results database cannot be read: %1</source>
-        <translation type="unfinished">无法读取结果数据库：%1</translation>
+        <translation>无法读取结果数据库：%1</translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) added; %1 already in the set.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已添加 %n 个试样；%1 个已在训练集中。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) added: enter the three observers&apos; ratings.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已添加 %n 个试样：请输入三位评级员的评定值。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n row(s) imported from %1.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已从 %1 导入 %n 行。</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot import %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法导入 %1：%2</translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) of the active model added.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已添加当前模型的 %n 个试样。</numerusform>
         </translation>
     </message>
     <message>
         <source>The active model&apos;s feature table &apos;%1&apos; is not available; import a CSV instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>当前模型的特征表“%1”不可用；请改为导入 CSV。</translation>
     </message>
     <message>
         <source>Add measured specimens</source>
-        <translation type="unfinished"></translation>
+        <translation>添加已测量的试样</translation>
     </message>
     <message>
         <source>Lot</source>
-        <translation type="unfinished">批号</translation>
+        <translation>批号</translation>
     </message>
     <message>
         <source>Measured</source>
-        <translation type="unfinished"></translation>
+        <translation>测量时间</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished">方法</translation>
+        <translation>方法</translation>
     </message>
     <message>
         <source>Select the specimens that observers rated:</source>
-        <translation type="unfinished"></translation>
+        <translation>选择经评级员评定过的试样：</translation>
     </message>
     <message>
         <source>Import rated specimens</source>
-        <translation type="unfinished"></translation>
+        <translation>导入已评定的试样</translation>
     </message>
     <message>
         <source>Feature tables (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>特征表 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
         <source>A refit is already running.</source>
-        <translation type="unfinished"></translation>
+        <translation>重新拟合已在运行。</translation>
     </message>
     <message>
         <source>Refitting in the job queue...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在任务队列中重新拟合…</translation>
     </message>
     <message>
         <source>An activation is already running.</source>
-        <translation type="unfinished"></translation>
+        <translation>启用操作已在运行。</translation>
     </message>
     <message>
         <source>Refit first: a model is activated only after its cross-validated error was shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先重新拟合：只有在显示了交叉验证误差后才能启用模型。</translation>
     </message>
     <message numerus="yes">
         <source>Refitted from %n specimen(s). Check the error above; the active model stays until you activate the new one.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已基于 %n 个试样重新拟合。请检查上方的误差；在启用新模型之前，当前模型保持不变。</numerusform>
         </translation>
     </message>
     <message>
         <source>Refit cancelled; the active model stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>重新拟合已取消；当前模型保持不变。</translation>
     </message>
     <message>
         <source>Cannot refit: %1 The active model stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>无法重新拟合：%1 当前模型保持不变。</translation>
     </message>
     <message>
         <source>Version %1 is active for new grades (%2); the previous model stays installed and can be activated again.</source>
-        <translation type="unfinished"></translation>
+        <translation>版本 %1 已用于新的评级（%2）；之前的模型仍保留安装，可再次启用。</translation>
     </message>
     <message>
         <source>Not activated: %1 The active model stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>未启用：%1 当前模型保持不变。</translation>
     </message>
     <message>
         <source>Grade Models</source>
-        <translation type="unfinished"></translation>
+        <translation>评级模型</translation>
     </message>
     <message>
         <source>Grade scale:</source>
-        <translation type="unfinished"></translation>
+        <translation>等级标尺：</translation>
     </message>
     <message>
         <source>Installed models</source>
-        <translation type="unfinished"></translation>
+        <translation>已安装的模型</translation>
     </message>
     <message>
         <source>Version</source>
-        <translation type="unfinished">版本</translation>
+        <translation>版本</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished">状态</translation>
+        <translation>状态</translation>
     </message>
     <message>
         <source>Origin</source>
-        <translation type="unfinished"></translation>
+        <translation>来源</translation>
     </message>
     <message>
         <source>Created</source>
-        <translation type="unfinished"></translation>
+        <translation>创建时间</translation>
     </message>
     <message>
         <source>Training rows</source>
-        <translation type="unfinished"></translation>
+        <translation>训练行数</translation>
     </message>
     <message>
         <source>Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>拟合</translation>
     </message>
     <message>
         <source>Activate selected version</source>
-        <translation type="unfinished"></translation>
+        <translation>启用所选版本</translation>
     </message>
     <message>
         <source>Training set</source>
-        <translation type="unfinished"></translation>
+        <translation>训练集</translation>
     </message>
     <message>
         <source>Add from history...</source>
-        <translation type="unfinished"></translation>
+        <translation>从历史记录添加…</translation>
     </message>
     <message>
         <source>Import CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>导入 CSV…</translation>
     </message>
     <message>
         <source>Add active model&apos;s set</source>
-        <translation type="unfinished"></translation>
+        <translation>添加当前模型的训练集</translation>
     </message>
     <message>
         <source>Remove selected</source>
-        <translation type="unfinished"></translation>
+        <translation>移除所选</translation>
     </message>
     <message>
         <source>Folds:</source>
-        <translation type="unfinished"></translation>
+        <translation>折数：</translation>
     </message>
     <message>
         <source>Repeats:</source>
-        <translation type="unfinished"></translation>
+        <translation>重复次数：</translation>
     </message>
     <message>
         <source>Whole grades only</source>
-        <translation type="unfinished"></translation>
+        <translation>仅整数等级</translation>
     </message>
     <message>
         <source>Refit</source>
-        <translation type="unfinished"></translation>
+        <translation>重新拟合</translation>
     </message>
     <message>
         <source>New model (not active)</source>
-        <translation type="unfinished"></translation>
+        <translation>新模型（未启用）</translation>
     </message>
     <message>
         <source>Activate new model</source>
-        <translation type="unfinished"></translation>
+        <translation>启用新模型</translation>
     </message>
 </context>
 <context>
@@ -1814,96 +1821,96 @@ A new one is created at
     <name>fabricqa::ui::ProfileChart</name>
     <message>
         <source>Cross-section: switch the tool on and drag a line on the surface</source>
-        <translation type="unfinished"></translation>
+        <translation>截面：打开该工具并在表面上拖出一条线</translation>
     </message>
     <message>
         <source>distance along the line (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>沿线距离（mm）</translation>
     </message>
     <message>
         <source>height (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>高度（mm）</translation>
     </message>
     <message>
         <source>Wrinkle amplitude (max - min): %1 mm over %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>起皱幅度（最大 - 最小）：%1 mm，跨度 %2 mm</translation>
     </message>
     <message>
         <source>No known heights along this line</source>
-        <translation type="unfinished"></translation>
+        <translation>此线上没有已知高度</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::RepeatabilityDialog</name>
     <message>
         <source>Repeatability study %1</source>
-        <translation type="unfinished"></translation>
+        <translation>重复性研究 %1</translation>
     </message>
     <message>
         <source>Quantity</source>
-        <translation type="unfinished"></translation>
+        <translation>量</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>Mean</source>
-        <translation type="unfinished"></translation>
+        <translation>平均值</translation>
     </message>
     <message>
         <source>SD</source>
-        <translation type="unfinished"></translation>
+        <translation>SD</translation>
     </message>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>极差</translation>
     </message>
     <message>
         <source>CV %</source>
-        <translation type="unfinished"></translation>
+        <translation>CV %</translation>
     </message>
     <message>
         <source>R/d2</source>
-        <translation type="unfinished"></translation>
+        <translation>R/d2</translation>
     </message>
     <message>
         <source>r = 2.8 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>r = 2.8 SD</translation>
     </message>
     <message>
         <source>Export PDF...</source>
-        <translation type="unfinished">导出 PDF…</translation>
+        <translation>导出 PDF…</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished">导出 CSV…</translation>
+        <translation>导出 CSV…</translation>
     </message>
     <message numerus="yes">
         <source>Specimen %1, %n repetition(s), re-placed before each. SD: sample standard deviation (the repeatability SD); R/d2: its estimate from the range; r: repeatability limit.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>试样 %1，%n 次重复，每次重复前重新放置。SD：样本标准差（重复性标准差）；R/d2：由极差估计的标准差；r：重复性限。</numerusform>
         </translation>
     </message>
     <message>
         <source>Export PDF</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 PDF</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished">导出 CSV</translation>
+        <translation>导出 CSV</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished">PDF (*.pdf)</translation>
+        <translation>PDF (*.pdf)</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished">CSV (*.csv)</translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Written to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入 %1</translation>
     </message>
 </context>
 <context>
@@ -2070,15 +2077,15 @@ A new one is created at
     </message>
     <message>
         <source>Re-graded with the current model; the earlier result is kept in the history.</source>
-        <translation type="unfinished"></translation>
+        <translation>已用当前模型重新评级；之前的结果保留在历史记录中。</translation>
     </message>
     <message>
         <source>%1: &lt;b&gt;%2&lt;/b&gt; (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&lt;b&gt;%2&lt;/b&gt;（%3）</translation>
     </message>
     <message>
         <source>Test %1 (%2 of %3 specimens graded): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>测试 %1（已评级 %2 / %3 个试样）：%4</translation>
     </message>
 </context>
 <context>
@@ -2160,167 +2167,167 @@ A new one is created at
     <name>fabricqa::ui::SurfaceViewer</name>
     <message>
         <source>3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>三维视图</translation>
     </message>
     <message>
         <source>Top</source>
-        <translation type="unfinished"></translation>
+        <translation>俯视</translation>
     </message>
     <message>
         <source>Oblique</source>
-        <translation type="unfinished"></translation>
+        <translation>斜视</translation>
     </message>
     <message>
         <source>Side</source>
-        <translation type="unfinished"></translation>
+        <translation>侧视</translation>
     </message>
     <message>
         <source>Reset</source>
-        <translation type="unfinished"></translation>
+        <translation>重置</translation>
     </message>
     <message>
         <source>Link views</source>
-        <translation type="unfinished"></translation>
+        <translation>联动视图</translation>
     </message>
     <message>
         <source>The views of every 3D window with this on turn together (compare specimens)</source>
-        <translation type="unfinished"></translation>
+        <translation>所有开启此选项的三维窗口会同步旋转（用于比较试样）</translation>
     </message>
     <message>
         <source>Orthographic</source>
-        <translation type="unfinished"></translation>
+        <translation>正交投影</translation>
     </message>
     <message>
         <source>Height x</source>
-        <translation type="unfinished"></translation>
+        <translation>高度 x</translation>
     </message>
     <message>
         <source>Vertical exaggeration (1x to 100x)</source>
-        <translation type="unfinished"></translation>
+        <translation>垂直放大倍数（1x 至 100x）</translation>
     </message>
     <message>
         <source>Colour by height</source>
-        <translation type="unfinished"></translation>
+        <translation>按高度着色</translation>
     </message>
     <message>
         <source>Photo texture</source>
-        <translation type="unfinished"></translation>
+        <translation>照片纹理</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Colour range</source>
-        <translation type="unfinished"></translation>
+        <translation>颜色范围</translation>
     </message>
     <message>
         <source>Auto range</source>
-        <translation type="unfinished"></translation>
+        <translation>自动范围</translation>
     </message>
     <message>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>显示</translation>
     </message>
     <message>
         <source>Wrinkle ridges</source>
-        <translation type="unfinished"></translation>
+        <translation>皱纹脊线</translation>
     </message>
     <message>
         <source>Wrinkle valleys</source>
-        <translation type="unfinished"></translation>
+        <translation>皱纹谷线</translation>
     </message>
     <message>
         <source>Pills</source>
-        <translation type="unfinished"></translation>
+        <translation>毛球</translation>
     </message>
     <message>
         <source>Reference plane</source>
-        <translation type="unfinished"></translation>
+        <translation>参考平面</translation>
     </message>
     <message>
         <source>Leveling surface</source>
-        <translation type="unfinished"></translation>
+        <translation>调平曲面</translation>
     </message>
     <message>
         <source>Specimen boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>试样边界</translation>
     </message>
     <message>
         <source>Colour bar</source>
-        <translation type="unfinished"></translation>
+        <translation>色标</translation>
     </message>
     <message>
         <source>Axes (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>坐标轴（mm）</translation>
     </message>
     <message>
         <source>Cross-section</source>
-        <translation type="unfinished"></translation>
+        <translation>截面</translation>
     </message>
     <message>
         <source>Drag a line on the surface to plot its height profile</source>
-        <translation type="unfinished"></translation>
+        <translation>在表面上拖出一条线以绘制其高度剖面</translation>
     </message>
     <message>
         <source>Screenshot...</source>
-        <translation type="unfinished"></translation>
+        <translation>截图…</translation>
     </message>
     <message>
         <source>Export surface...</source>
-        <translation type="unfinished"></translation>
+        <translation>导出表面…</translation>
     </message>
     <message>
         <source>Loading %p%</source>
-        <translation type="unfinished"></translation>
+        <translation>正在加载 %p%</translation>
     </message>
     <message>
         <source>Loading %1 ...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在加载 %1…</translation>
     </message>
     <message>
         <source>(not in the folder: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>（不在文件夹中：%1）</translation>
     </message>
     <message>
         <source>%1 x %2 samples at %3 mm; shown every %4 (still), %5 (moving)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 x %2 个采样点，间距 %3 mm；静止时每 %4 个显示一个，移动时每 %5 个显示一个</translation>
     </message>
     <message>
         <source>Point the surface to read x, y and height</source>
-        <translation type="unfinished"></translation>
+        <translation>将指针指向表面以读取 x、y 和高度</translation>
     </message>
     <message>
         <source>x %1 mm   y %2 mm   height %3 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1 mm   y %2 mm   高度 %3 mm</translation>
     </message>
     <message>
         <source>Save screenshot</source>
-        <translation type="unfinished"></translation>
+        <translation>保存截图</translation>
     </message>
     <message>
         <source>PNG image (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
         <source>Screenshot size</source>
-        <translation type="unfinished"></translation>
+        <translation>截图尺寸</translation>
     </message>
     <message>
         <source>Width x height in pixels:</source>
-        <translation type="unfinished"></translation>
+        <translation>宽 x 高（像素）：</translation>
     </message>
     <message>
         <source>Screenshot</source>
-        <translation type="unfinished"></translation>
+        <translation>截图</translation>
     </message>
     <message>
         <source>Export surface</source>
-        <translation type="unfinished"></translation>
+        <translation>导出表面</translation>
     </message>
     <message>
         <source>PLY mesh (*.ply);;STL mesh (*.stl);;Wavefront OBJ (*.obj)</source>
-        <translation type="unfinished"></translation>
+        <translation>PLY 网格 (*.ply);;STL 网格 (*.stl);;Wavefront OBJ (*.obj)</translation>
     </message>
 </context>
 <context>
@@ -2382,7 +2389,7 @@ A new one is created at
     <name>fabricqa::ui::WorkflowLinks</name>
     <message>
         <source>Re-grading %1 with the current model (the earlier result is kept); see the Jobs dock.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在用当前模型重新评级 %1（保留之前的结果）；见“任务”面板。</translation>
     </message>
 </context>
 </TS>
