@@ -5,113 +5,120 @@
     <name>DatabaseCheck</name>
     <message>
         <source>Results database is read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnisdatenbank ist schreibgeschützt</translation>
     </message>
     <message>
         <source>%1.
 
 FabricQA opens it read-only: captures are disabled.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1.
+
+FabricQA öffnet sie schreibgeschützt: Aufnahmen sind deaktiviert.</translation>
     </message>
     <message>
         <source>Results database cannot be used</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnisdatenbank kann nicht verwendet werden</translation>
     </message>
     <message>
         <source>%1
 
 Start a new, empty database? The old file is renamed, not deleted or overwritten, so it can still be examined or recovered.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+
+Eine neue, leere Datenbank anlegen? Die alte Datei wird umbenannt, nicht gelöscht oder überschrieben, sodass sie weiterhin untersucht oder wiederhergestellt werden kann.</translation>
     </message>
     <message>
         <source>Start a new database</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue Datenbank anlegen</translation>
     </message>
     <message>
         <source>Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>Beenden</translation>
     </message>
     <message>
         <source>New results database</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue Ergebnisdatenbank</translation>
     </message>
     <message>
         <source>The old database was renamed to
 %1
 A new one is created at
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die alte Datenbank wurde umbenannt in
+%1
+Eine neue wird angelegt unter
+%2</translation>
     </message>
 </context>
 <context>
     <name>ModelSummary</name>
     <message>
         <source>no fit statistics</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Anpassungsstatistik</translation>
     </message>
     <message>
         <source>R² %1, LOO error %2 grades</source>
-        <translation type="unfinished"></translation>
+        <translation>R² %1, LOO-Fehler %2 Noten</translation>
     </message>
     <message>
         <source>CV accuracy %1, within half a grade %2</source>
-        <translation type="unfinished"></translation>
+        <translation>KV-Genauigkeit %1, innerhalb einer halben Note %2</translation>
     </message>
     <message>
         <source>The model file has no fit statistics.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Modelldatei enthält keine Anpassungsstatistik.</translation>
     </message>
     <message>
         <source>Rated specimens: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertete Proben: %1</translation>
     </message>
     <message>
         <source>R² (combined, training set): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>R² (kombiniert, Trainingsdatensatz): %1</translation>
     </message>
     <message>
         <source>R² %1 alone: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>R² nur %1: %2</translation>
     </message>
     <message>
         <source>Fit RMSE: %1 grades</source>
-        <translation type="unfinished"></translation>
+        <translation>RMSE der Anpassung: %1 Noten</translation>
     </message>
     <message>
         <source>Leave-one-out RMSE: %1 grades (largest error %2 grades)</source>
-        <translation type="unfinished"></translation>
+        <translation>Leave-one-out-RMSE: %1 Noten (größter Fehler %2 Noten)</translation>
     </message>
     <message>
         <source>Specimens: %1, predictions: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Proben: %1, Vorhersagen: %2</translation>
     </message>
     <message>
         <source>Cross-validated accuracy: %1 (SD over repeats %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kreuzvalidierte Genauigkeit: %1 (SD über Wiederholungen %2)</translation>
     </message>
     <message>
         <source>Within half a grade: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Innerhalb einer halben Note: %1</translation>
     </message>
     <message>
         <source>Within one grade: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Innerhalb einer Note: %1</translation>
     </message>
     <message>
         <source>Mean absolute error: %1 grades</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlerer absoluter Fehler: %1 Noten</translation>
     </message>
     <message>
         <source>Confusion table (rows: visual grade, columns: predicted grade), summed over repeats:</source>
-        <translation type="unfinished"></translation>
+        <translation>Konfusionsmatrix (Zeilen: visuelle Note, Spalten: vorhergesagte Note), summiert über Wiederholungen:</translation>
     </message>
     <message>
         <source>Per grade (Table 5.2 layout):</source>
-        <translation type="unfinished"></translation>
+        <translation>Je Note (Aufbau wie Tabelle 5.2):</translation>
     </message>
     <message>
         <source>Misclassified:</source>
-        <translation type="unfinished"></translation>
+        <translation>Falsch klassifiziert:</translation>
     </message>
 </context>
 <context>
@@ -194,418 +201,418 @@ A new one is created at
     <name>fabricqa::ui::CalibCapturePage</name>
     <message>
         <source>Show the whole target to both cameras.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die ganze Kalibriertafel beiden Kameras zeigen.</translation>
     </message>
     <message>
         <source>Hold the target still.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel ruhig halten.</translation>
     </message>
     <message>
         <source>Tilt the target more (up to about 40 degrees).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel stärker neigen (bis etwa 40 Grad).</translation>
     </message>
     <message>
         <source>Bring the target closer so that it fills more of the image.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel näher heranbringen, damit sie mehr vom Bild ausfüllt.</translation>
     </message>
     <message>
         <source>Move the target farther away.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel weiter weg bewegen.</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area on the left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel in den nicht abgedeckten Bereich links bewegen.</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area on the right.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel in den nicht abgedeckten Bereich rechts bewegen.</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area at the top.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel in den nicht abgedeckten Bereich oben bewegen.</translation>
     </message>
     <message>
         <source>Move the target to the uncovered area at the bottom.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel in den nicht abgedeckten Bereich unten bewegen.</translation>
     </message>
     <message>
         <source>Enough views: continue to compute the calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>Genügend Ansichten: weiter zur Berechnung der Kalibrierung.</translation>
     </message>
     <message>
         <source>Capture views</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansichten aufnehmen</translation>
     </message>
     <message>
         <source>Move the target through the field of view, tilting it. A view is taken when the target is still and the view adds something; the green cells show where target points fell so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel durch das Sichtfeld bewegen und dabei neigen. Eine Ansicht wird aufgenommen, wenn die Tafel ruhig ist und die Ansicht etwas Neues beiträgt; die grünen Zellen zeigen, wo bisher Tafelpunkte lagen.</translation>
     </message>
     <message>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <source>Size</source>
-        <translation type="unfinished"></translation>
+        <translation>Größe</translation>
     </message>
     <message>
         <source>Skew</source>
-        <translation type="unfinished"></translation>
+        <translation>Neigung</translation>
     </message>
     <message>
         <source>Capture automatically when the target is still and the view is new</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatisch aufnehmen, wenn die Tafel ruhig ist und die Ansicht neu ist</translation>
     </message>
     <message>
         <source>Simulated rig: move the target to its next scripted pose after each capture</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierter Messaufbau: Tafel nach jeder Aufnahme in die nächste vorgegebene Lage bewegen</translation>
     </message>
     <message>
         <source>Capture view</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansicht aufnehmen</translation>
     </message>
     <message>
         <source>Next simulated pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächste simulierte Lage</translation>
     </message>
     <message>
         <source>Discard all views</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Ansichten verwerfen</translation>
     </message>
     <message>
         <source>The capture failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Aufnahme ist fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>The simulated rig cannot hold this target: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der simulierte Messaufbau kann diese Kalibriertafel nicht halten: %1</translation>
     </message>
     <message>
         <source>Live view cannot start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Ansicht kann nicht gestartet werden: %1</translation>
     </message>
     <message>
         <source>Right camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechte Kamera: %1</translation>
     </message>
     <message>
         <source>Left camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Linke Kamera: %1</translation>
     </message>
     <message>
         <source> - left: </source>
-        <translation type="unfinished"></translation>
+        <translation> – links: </translation>
     </message>
     <message>
         <source>, right: </source>
-        <translation type="unfinished"></translation>
+        <translation>, rechts: </translation>
     </message>
     <message numerus="yes">
         <source>%n point(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Punkt</numerusform>
+            <numerusform>%n Punkte</numerusform>
         </translation>
     </message>
     <message>
         <source> (dropped)</source>
-        <translation type="unfinished"></translation>
+        <translation> (verworfen)</translation>
     </message>
     <message>
         <source>%1 was captured but the target was not found at full resolution; it will not be used.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wurde aufgenommen, aber die Kalibriertafel wurde in voller Auflösung nicht gefunden; die Ansicht wird nicht verwendet.</translation>
     </message>
     <message numerus="yes">
         <source>%n usable view(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n verwendbare Ansicht</numerusform>
+            <numerusform>%n verwendbare Ansichten</numerusform>
         </translation>
     </message>
     <message>
         <source> - capturing...</source>
-        <translation type="unfinished"></translation>
+        <translation> – wird aufgenommen …</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibPreviewView</name>
     <message>
         <source>waiting for the camera...</source>
-        <translation type="unfinished"></translation>
+        <translation>warte auf die Kamera …</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibReviewPage</name>
     <message>
         <source>Compute and review</source>
-        <translation type="unfinished"></translation>
+        <translation>Berechnen und prüfen</translation>
     </message>
     <message>
         <source>Click a view&apos;s bars to leave it out (or take it back); the calibration is computed again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf die Balken einer Ansicht klicken, um sie auszulassen (oder wieder aufzunehmen); die Kalibrierung wird neu berechnet.</translation>
     </message>
     <message>
         <source>Reprojection error per view (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rückprojektionsfehler je Ansicht (px)</translation>
     </message>
     <message>
         <source>Parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>Parameter</translation>
     </message>
     <message>
         <source>Left camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Linke Kamera</translation>
     </message>
     <message>
         <source>Right camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechte Kamera</translation>
     </message>
     <message>
         <source>Computing: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Berechnung: %1</translation>
     </message>
     <message>
         <source>The calibration failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibrierung ist fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>Computing...</source>
-        <translation type="unfinished"></translation>
+        <translation>Wird berechnet …</translation>
     </message>
     <message>
         <source>Computing again...</source>
-        <translation type="unfinished"></translation>
+        <translation>Wird neu berechnet …</translation>
     </message>
     <message numerus="yes">
         <source>Calibrated from %n view(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Kalibriert aus %n Ansicht.</numerusform>
+            <numerusform>Kalibriert aus %n Ansichten.</numerusform>
         </translation>
     </message>
     <message>
         <source>Rectified vertical error of the matched target points: %1 px RMS, %2 px max (the lines must run through the same features in both images).</source>
-        <translation type="unfinished"></translation>
+        <translation>Vertikaler Fehler der zugeordneten Tafelpunkte nach Rektifizierung: %1 px RMS, %2 px max. (die Linien müssen in beiden Bildern durch dieselben Merkmale verlaufen).</translation>
     </message>
     <message>
         <source>left</source>
-        <translation type="unfinished"></translation>
+        <translation>links</translation>
     </message>
     <message>
         <source>right</source>
-        <translation type="unfinished"></translation>
+        <translation>rechts</translation>
     </message>
     <message>
         <source>%1 (dropped)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (verworfen)</translation>
     </message>
     <message>
         <source>px</source>
-        <translation type="unfinished"></translation>
+        <translation>px</translation>
     </message>
     <message>
         <source>fx (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>fx (px)</translation>
     </message>
     <message>
         <source>fy (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>fy (px)</translation>
     </message>
     <message>
         <source>cx (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>cx (px)</translation>
     </message>
     <message>
         <source>cy (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>cy (px)</translation>
     </message>
     <message>
         <source>k1</source>
-        <translation type="unfinished"></translation>
+        <translation>k1</translation>
     </message>
     <message>
         <source>k2</source>
-        <translation type="unfinished"></translation>
+        <translation>k2</translation>
     </message>
     <message>
         <source>p1</source>
-        <translation type="unfinished"></translation>
+        <translation>p1</translation>
     </message>
     <message>
         <source>p2</source>
-        <translation type="unfinished"></translation>
+        <translation>p2</translation>
     </message>
     <message>
         <source>k3</source>
-        <translation type="unfinished"></translation>
+        <translation>k3</translation>
     </message>
     <message>
         <source>RMS (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS (px)</translation>
     </message>
     <message>
         <source>coverage</source>
-        <translation type="unfinished"></translation>
+        <translation>Abdeckung</translation>
     </message>
     <message>
         <source>Stereo RMS %1 px, baseline %2 mm, model %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Stereo-RMS %1 px, Basisabstand %2 mm, Modell %3.</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibSavePage</name>
     <message>
         <source>Save and activate</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern und aktivieren</translation>
     </message>
     <message>
         <source>Saved as %1 and made the active calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>Als %1 gespeichert und als aktive Kalibrierung festgelegt.</translation>
     </message>
     <message>
         <source>Not saved: %1. The calibration that was active stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht gespeichert: %1. Die bisher aktive Kalibrierung bleibt aktiv.</translation>
     </message>
     <message>
         <source>The new calibration %1 is kept as a new version in %2. The active calibration now is %3; it stays active unless the new one is saved and reads back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die neue Kalibrierung %1 wird als neue Version in %2 abgelegt. Aktiv ist jetzt %3; sie bleibt aktiv, bis die neue gespeichert und erfolgreich zurückgelesen wurde.</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(keine)</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibTargetPage</name>
     <message>
         <source>Calibration target</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibriertafel</translation>
     </message>
     <message>
         <source>Choose the target you will hold in front of both cameras and enter its dimensions. Print it at 100 % and check the printed ruler before use.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie die Tafel, die Sie vor beide Kameras halten, und geben Sie ihre Maße ein. Drucken Sie sie in 100 % und prüfen Sie vor der Verwendung das aufgedruckte Lineal.</translation>
     </message>
     <message>
         <source>Chessboard</source>
-        <translation type="unfinished"></translation>
+        <translation>Schachbrett</translation>
     </message>
     <message>
         <source>Symmetric circle grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Symmetrisches Kreisraster</translation>
     </message>
     <message>
         <source>Asymmetric circle grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Asymmetrisches Kreisraster</translation>
     </message>
     <message>
         <source>Two-plane circle target (reference)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwei-Ebenen-Kreistafel (Referenz)</translation>
     </message>
     <message>
         <source>ChArUco board</source>
-        <translation type="unfinished"></translation>
+        <translation>ChArUco-Tafel</translation>
     </message>
     <message>
         <source>0.7 x square</source>
-        <translation type="unfinished"></translation>
+        <translation>0,7 x Feld</translation>
     </message>
     <message>
         <source>Columns:</source>
-        <translation type="unfinished"></translation>
+        <translation>Spalten:</translation>
     </message>
     <message>
         <source>Rows:</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeilen:</translation>
     </message>
     <message>
         <source>Spacing:</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand:</translation>
     </message>
     <message>
         <source>Circle diameter:</source>
-        <translation type="unfinished"></translation>
+        <translation>Kreisdurchmesser:</translation>
     </message>
     <message>
         <source>Fold offset:</source>
-        <translation type="unfinished"></translation>
+        <translation>Faltversatz:</translation>
     </message>
     <message>
         <source>Marker side:</source>
-        <translation type="unfinished"></translation>
+        <translation>Markerseitenlänge:</translation>
     </message>
     <message>
         <source>Dictionary:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wörterbuch:</translation>
     </message>
     <message>
         <source>Target:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tafel:</translation>
     </message>
     <message>
         <source>A4</source>
-        <translation type="unfinished"></translation>
+        <translation>A4</translation>
     </message>
     <message>
         <source>Letter</source>
-        <translation type="unfinished"></translation>
+        <translation>Letter</translation>
     </message>
     <message>
         <source>Print target...</source>
-        <translation type="unfinished"></translation>
+        <translation>Tafel drucken …</translation>
     </message>
     <message>
         <source>Paper:</source>
-        <translation type="unfinished"></translation>
+        <translation>Papier:</translation>
     </message>
     <message>
         <source>This target cannot be used: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Kalibriertafel kann nicht verwendet werden: %1</translation>
     </message>
     <message>
         <source>Print target</source>
-        <translation type="unfinished"></translation>
+        <translation>Tafel drucken</translation>
     </message>
     <message>
         <source>PDF files (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF-Dateien (*.pdf)</translation>
     </message>
     <message>
         <source>Written %1. Print it at 100 % (no fit to page) and check the ruler.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben. In 100 % drucken (nicht an Seite anpassen) und das Lineal prüfen.</translation>
     </message>
     <message>
         <source>The target could not be written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kalibriertafel konnte nicht geschrieben werden: %1</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CalibWizard</name>
     <message>
         <source>Calibrate the rig</source>
-        <translation type="unfinished"></translation>
+        <translation>Messaufbau kalibrieren</translation>
     </message>
     <message>
         <source>Calibration: capture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung: Aufnahme %1</translation>
     </message>
     <message>
         <source>Capture and detect</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnehmen und erkennen</translation>
     </message>
     <message numerus="yes">
         <source>Calibration: compute (%n view(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Kalibrierung: Berechnung (%n Ansicht)</numerusform>
+            <numerusform>Kalibrierung: Berechnung (%n Ansichten)</numerusform>
         </translation>
     </message>
     <message>
         <source>Calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrieren</translation>
     </message>
 </context>
 <context>
@@ -656,154 +663,154 @@ A new one is created at
     </message>
     <message>
         <source>Camera busy: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera belegt: %1</translation>
     </message>
     <message>
         <source> | in focus %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation> | scharf %1 %</translation>
     </message>
     <message>
         <source>Camera disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera getrennt</translation>
     </message>
     <message>
         <source>The camera stopped answering.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kamera antwortet nicht mehr.</translation>
     </message>
     <message>
         <source>Check the USB cable and that the camera is switched on and awake; it is reopened automatically, live view resumes by itself.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfen Sie das USB-Kabel und ob die Kamera eingeschaltet und aktiv ist; sie wird automatisch wieder geöffnet, die Live-Ansicht läuft von selbst weiter.</translation>
     </message>
     <message>
         <source>The camera cannot be opened</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kamera kann nicht geöffnet werden</translation>
     </message>
     <message>
         <source>Opening is retried every second while live view is on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Solange die Live-Ansicht eingeschaltet ist, wird das Öffnen jede Sekunde erneut versucht.</translation>
     </message>
     <message>
         <source>Live view stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Live-Ansicht angehalten</translation>
     </message>
     <message>
         <source>Peaking</source>
-        <translation type="unfinished"></translation>
+        <translation>Peaking</translation>
     </message>
     <message>
         <source>Focus peaking: tints the edges that are in focus</source>
-        <translation type="unfinished"></translation>
+        <translation>Fokus-Peaking: färbt die scharfen Kanten ein</translation>
     </message>
     <message>
         <source>Peaking threshold: edges stronger than this are tinted (lower shows more)</source>
-        <translation type="unfinished"></translation>
+        <translation>Peaking-Schwelle: Kanten, die stärker sind, werden eingefärbt (niedriger zeigt mehr)</translation>
     </message>
     <message>
         <source>Loupe</source>
-        <translation type="unfinished"></translation>
+        <translation>Lupe</translation>
     </message>
     <message>
         <source>Shows live-view pixels at 1:1 or 2:1; click or hover the point to inspect</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigt Pixel der Live-Ansicht im Maßstab 1:1 oder 2:1; zum Untersuchen auf den Punkt klicken oder darüber fahren</translation>
     </message>
     <message>
         <source>Settings</source>
-        <translation type="unfinished">Einstellungen</translation>
+        <translation>Einstellungen</translation>
     </message>
     <message>
         <source>The camera&apos;s own settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Die eigenen Einstellungen der Kamera</translation>
     </message>
     <message>
         <source>No grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Raster</translation>
     </message>
     <message>
         <source>Thirds</source>
-        <translation type="unfinished"></translation>
+        <translation>Drittelraster</translation>
     </message>
     <message>
         <source>Fine grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Feines Raster</translation>
     </message>
     <message>
         <source>Framing grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildaufteilungsraster</translation>
     </message>
     <message>
         <source>Loupe magnification</source>
-        <translation type="unfinished"></translation>
+        <translation>Lupenvergrößerung</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::CameraSettingsPanel</name>
     <message>
         <source>Reading the camera&apos;s settings...</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellungen der Kamera werden gelesen …</translation>
     </message>
     <message>
         <source>The settings cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Einstellungen können nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>Setting %1 to %2...</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird auf %2 gesetzt …</translation>
     </message>
     <message>
         <source>%1 is now %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist jetzt %2.</translation>
     </message>
     <message>
         <source>The camera did not take %1 = %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kamera hat %1 = %2 nicht übernommen: %3</translation>
     </message>
     <message>
         <source>Aperture</source>
-        <translation type="unfinished"></translation>
+        <translation>Blende</translation>
     </message>
     <message>
         <source>Shutter speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschlusszeit</translation>
     </message>
     <message>
         <source>ISO</source>
-        <translation type="unfinished"></translation>
+        <translation>ISO</translation>
     </message>
     <message>
         <source>White balance</source>
-        <translation type="unfinished"></translation>
+        <translation>Weißabgleich</translation>
     </message>
     <message>
         <source>Image format</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildformat</translation>
     </message>
     <message>
         <source>Capture target</source>
-        <translation type="unfinished"></translation>
+        <translation>Speicherziel</translation>
     </message>
     <message>
         <source>Focus mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Fokusmodus</translation>
     </message>
     <message>
         <source>unknown (not readable)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannt (nicht lesbar)</translation>
     </message>
     <message>
         <source>not offered (the simulated rig renders one fixed exposure)</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht angeboten (der simulierte Messaufbau erzeugt eine feste Belichtung)</translation>
     </message>
     <message>
         <source>not offered by this camera</source>
-        <translation type="unfinished"></translation>
+        <translation>von dieser Kamera nicht angeboten</translation>
     </message>
     <message>
         <source>Read-only on this camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei dieser Kamera schreibgeschützt</translation>
     </message>
     <message>
         <source>Read settings from the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellungen von der Kamera lesen</translation>
     </message>
 </context>
 <context>
@@ -890,94 +897,94 @@ A new one is created at
     </message>
     <message>
         <source>Captures are disabled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahmen sind deaktiviert: %1</translation>
     </message>
     <message numerus="yes">
         <source>Start a test (its ID), then capture its %n specimen(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Eine Prüfung starten (mit ihrer ID), dann ihre %n Probe aufnehmen.</numerusform>
+            <numerusform>Eine Prüfung starten (mit ihrer ID), dann ihre %n Proben aufnehmen.</numerusform>
         </translation>
     </message>
     <message>
         <source>Test %1: specimen %2 of %3 next.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung %1: als Nächstes Probe %2 von %3.</translation>
     </message>
     <message>
         <source>Test %1 has all %2 specimens; start the next test.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung %1 hat alle %2 Proben; starten Sie die nächste Prüfung.</translation>
     </message>
     <message>
         <source>Test %1 started (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung %1 gestartet (%2).</translation>
     </message>
     <message>
         <source>Specimen %1 has no stored capture to re-grade.</source>
-        <translation type="unfinished"></translation>
+        <translation>Für Probe %1 gibt es keine gespeicherte Aufnahme zum Neubewerten.</translation>
     </message>
     <message>
         <source>Specimen %1: re-grading its stored capture with the current model (the old result is kept).</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe %1: Die gespeicherte Aufnahme wird mit dem aktuellen Modell neu bewertet (das alte Ergebnis bleibt erhalten).</translation>
     </message>
     <message>
         <source>Re-grade the stored capture of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gespeicherte Aufnahme von %1 neu bewerten</translation>
     </message>
     <message>
         <source>Start a test first (Triplicate test: enter its ID, then Start test).</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst eine Prüfung starten (Dreifachprüfung: ID eingeben, dann „Prüfung starten“).</translation>
     </message>
     <message>
         <source>Test %1 has all its specimens; start the next test.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung %1 hat alle ihre Proben; starten Sie die nächste Prüfung.</translation>
     </message>
     <message>
         <source>Specimen %1: %2 repetitions queued (study %3); the spread is shown when all are graded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe %1: %2 Wiederholungen eingereiht (Studie %3); die Streuung wird angezeigt, sobald alle bewertet sind.</translation>
     </message>
     <message>
         <source>Specimen %1 (%2 of %3 of test %4): capturing, then grading.</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe %1 (%2 von %3 der Prüfung %4): wird aufgenommen, danach bewertet.</translation>
     </message>
     <message>
         <source>Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Modus</translation>
     </message>
     <message>
         <source>Capture:</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahme:</translation>
     </message>
     <message>
         <source>&amp;Test ID:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Prüf-ID:</translation>
     </message>
     <message>
         <source>&amp;Repetitions:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wiederholungen:</translation>
     </message>
     <message>
         <source>Single specimen</source>
-        <translation type="unfinished"></translation>
+        <translation>Einzelprobe</translation>
     </message>
     <message>
         <source>Triplicate test (3 specimens)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dreifachprüfung (3 Proben)</translation>
     </message>
     <message>
         <source>Repeatability study (same specimen N times)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederholbarkeitsstudie (dieselbe Probe N-mal)</translation>
     </message>
     <message>
         <source>Start test</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung starten</translation>
     </message>
     <message>
         <source>e.g. T-2026-001</source>
-        <translation type="unfinished"></translation>
+        <translation>z. B. T-2026-001</translation>
     </message>
     <message>
         <source>The specimen is placed on the table again before every repetition.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Probe wird vor jeder Wiederholung erneut auf den Tisch gelegt.</translation>
     </message>
 </context>
 <context>
@@ -1016,121 +1023,121 @@ A new one is created at
     </message>
     <message>
         <source>Re-grade %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 neu bewerten</translation>
     </message>
     <message>
         <source>Captures are disabled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufnahmen sind deaktiviert: %1</translation>
     </message>
     <message>
         <source>Specimen ID &quot;%1&quot; is already used in %2; every specimen needs its own ID. Scan or type a new ID, or re-grade the stored capture of &quot;%1&quot; with the current model.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Proben-ID „%1“ wird bereits in %2 verwendet; jede Probe braucht eine eigene ID. Scannen oder geben Sie eine neue ID ein, oder bewerten Sie die gespeicherte Aufnahme von „%1“ mit dem aktuellen Modell neu.</translation>
     </message>
     <message>
         <source>Enter a test ID first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst eine Prüf-ID eingeben.</translation>
     </message>
     <message>
         <source>Tests cannot be started: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfungen können nicht gestartet werden: %1</translation>
     </message>
     <message>
         <source>Test ID &quot;%1&quot; is already used; give the new test its own ID.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Prüf-ID „%1“ wird bereits verwendet; geben Sie der neuen Prüfung eine eigene ID.</translation>
     </message>
     <message>
         <source>A repeatability study needs at least 2 repetitions.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Wiederholbarkeitsstudie braucht mindestens 2 Wiederholungen.</translation>
     </message>
     <message>
         <source>Re-grading is disabled: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Neubewertung ist deaktiviert: %1</translation>
     </message>
     <message>
         <source>Specimen &quot;%1&quot; is being graded right now; wait until it is done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Probe „%1“ wird gerade bewertet; warten Sie, bis dies abgeschlossen ist.</translation>
     </message>
     <message>
         <source>Prepare re-grade %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Neubewertung %1 vorbereiten</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::ExportDialog</name>
     <message>
         <source>Export report</source>
-        <translation type="unfinished"></translation>
+        <translation>Bericht exportieren</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished">Von</translation>
+        <translation>Von</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished">bis</translation>
+        <translation>bis</translation>
     </message>
     <message>
         <source>any</source>
-        <translation type="unfinished">alle</translation>
+        <translation>alle</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="unfinished">Durchsuchen …</translation>
+        <translation>Durchsuchen …</translation>
     </message>
     <message>
         <source>Date range:</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitraum:</translation>
     </message>
     <message>
         <source>Lot:</source>
-        <translation type="unfinished">Charge:</translation>
+        <translation>Charge:</translation>
     </message>
     <message>
         <source>Method:</source>
-        <translation type="unfinished">Methode:</translation>
+        <translation>Methode:</translation>
     </message>
     <message>
         <source>Folder:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ordner:</translation>
     </message>
     <message>
         <source>File name (.pdf and .csv):</source>
-        <translation type="unfinished"></translation>
+        <translation>Dateiname (.pdf und .csv):</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportieren</translation>
     </message>
     <message>
         <source>Export to folder</source>
-        <translation type="unfinished"></translation>
+        <translation>In Ordner exportieren</translation>
     </message>
     <message>
         <source>Choose a folder and a file name first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst einen Ordner und einen Dateinamen wählen.</translation>
     </message>
     <message>
         <source>The date range ends before it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Zeitraum endet, bevor er beginnt.</translation>
     </message>
     <message>
         <source>Export report (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bericht exportieren (%1)</translation>
     </message>
     <message>
         <source>Exporting %1 (see the Jobs dock)...</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird exportiert (siehe Fenster „Aufträge“) …</translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) exported to %1 and %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Probe nach %1 und %2 exportiert</numerusform>
+            <numerusform>%n Proben nach %1 und %2 exportiert</numerusform>
         </translation>
     </message>
     <message>
         <source>The export was cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Export wurde abgebrochen.</translation>
     </message>
 </context>
 <context>
@@ -1208,27 +1215,27 @@ A new one is created at
     </message>
     <message>
         <source>Re-grade with current model</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit aktuellem Modell neu bewerten</translation>
     </message>
     <message>
         <source>Grades the selected capture again; its earlier result is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertet die ausgewählte Aufnahme erneut; ihr früheres Ergebnis bleibt erhalten.</translation>
     </message>
     <message>
         <source>Repeatability study...</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederholbarkeitsstudie …</translation>
     </message>
     <message>
         <source>Export report...</source>
-        <translation type="unfinished"></translation>
+        <translation>Bericht exportieren …</translation>
     </message>
     <message>
         <source>One PDF summary report and a CSV of the date range, lot and method chosen</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein PDF-Übersichtsbericht und eine CSV-Datei für den gewählten Zeitraum, die Charge und die Methode</translation>
     </message>
     <message>
         <source>Test / study</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung / Studie</translation>
     </message>
 </context>
 <context>
@@ -1313,38 +1320,38 @@ A new one is created at
     </message>
     <message>
         <source>Copying the left camera&apos;s settings to the right camera...</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellungen der linken Kamera werden auf die rechte Kamera übertragen …</translation>
     </message>
     <message>
         <source>The settings were not copied: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Einstellungen wurden nicht übertragen: %1</translation>
     </message>
     <message>
         <source>Neither camera offers settings that can be copied.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine der beiden Kameras bietet übertragbare Einstellungen.</translation>
     </message>
     <message numerus="yes">
         <source>%n setting(s) copied to the right camera</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Einstellung auf die rechte Kamera übertragen</numerusform>
+            <numerusform>%n Einstellungen auf die rechte Kamera übertragen</numerusform>
         </translation>
     </message>
     <message>
         <source>; not copied:</source>
-        <translation type="unfinished"></translation>
+        <translation>; nicht übertragen:</translation>
     </message>
     <message>
         <source>; both cameras now have the same settings.</source>
-        <translation type="unfinished"></translation>
+        <translation>; beide Kameras haben jetzt dieselben Einstellungen.</translation>
     </message>
     <message>
         <source>Same settings on both</source>
-        <translation type="unfinished"></translation>
+        <translation>Gleiche Einstellungen für beide</translation>
     </message>
     <message>
         <source>Copies the left camera&apos;s settings to the right camera where both offer them</source>
-        <translation type="unfinished"></translation>
+        <translation>Überträgt die Einstellungen der linken Kamera auf die rechte, soweit beide sie anbieten</translation>
     </message>
 </context>
 <context>
@@ -1485,301 +1492,301 @@ A new one is created at
     </message>
     <message>
         <source>&amp;Calibrate the Rig...</source>
-        <translation type="unfinished"></translation>
+        <translation>Messaufbau &amp;kalibrieren …</translation>
     </message>
     <message>
         <source>Calibrate both cameras and the pair with a printed target, step by step</source>
-        <translation type="unfinished"></translation>
+        <translation>Beide Kameras und das Kamerapaar Schritt für Schritt mit einer gedruckten Kalibriertafel kalibrieren</translation>
     </message>
     <message>
         <source>&amp;Grade Models...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Notenmodelle …</translation>
     </message>
     <message>
         <source>Installed grade models, their fit, and refitting them from rated specimens</source>
-        <translation type="unfinished"></translation>
+        <translation>Installierte Notenmodelle, ihre Anpassungsgüte und ihre Neuanpassung anhand bewerteter Proben</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::ModelsWindow</name>
     <message>
         <source>Refit to see the new model&apos;s cross-validated error here before it is activated.</source>
-        <translation type="unfinished"></translation>
+        <translation>Neu anpassen, um hier den kreuzvalidierten Fehler des neuen Modells zu sehen, bevor es aktiviert wird.</translation>
     </message>
     <message>
         <source>No usable active model for this scale: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein verwendbares aktives Modell für diese Skala: %1</translation>
     </message>
     <message>
         <source>unreadable: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht lesbar: %1</translation>
     </message>
     <message>
         <source>(legacy)</source>
-        <translation type="unfinished"></translation>
+        <translation>(Altformat)</translation>
     </message>
     <message>
         <source>active</source>
-        <translation type="unfinished"></translation>
+        <translation>aktiv</translation>
     </message>
     <message>
         <source>shipped</source>
-        <translation type="unfinished"></translation>
+        <translation>mitgeliefert</translation>
     </message>
     <message>
         <source>lab</source>
-        <translation type="unfinished"></translation>
+        <translation>Labor</translation>
     </message>
     <message>
         <source>File: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei: %1</translation>
     </message>
     <message>
         <source>Name: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Name: %1</translation>
     </message>
     <message>
         <source>Created: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Erstellt: %1</translation>
     </message>
     <message>
         <source>Training set: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Trainingsdatensatz: %1</translation>
     </message>
     <message>
         <source>Notes: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweise: %1</translation>
     </message>
     <message>
         <source>Reproduce: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproduzieren: %1</translation>
     </message>
     <message>
         <source>This file is not a usable model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Datei ist kein verwendbares Modell: %1</translation>
     </message>
     <message>
         <source>Specimen</source>
-        <translation type="unfinished">Probe</translation>
+        <translation>Probe</translation>
     </message>
     <message>
         <source>Source</source>
-        <translation type="unfinished"></translation>
+        <translation>Quelle</translation>
     </message>
     <message>
         <source>Observer %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Beobachter %1</translation>
     </message>
     <message>
         <source>Mean rating</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlere Bewertung</translation>
     </message>
     <message>
         <source>Grade</source>
-        <translation type="unfinished"></translation>
+        <translation>Note</translation>
     </message>
     <message>
         <source>(no rating)</source>
-        <translation type="unfinished"></translation>
+        <translation>(keine Bewertung)</translation>
     </message>
     <message>
         <source>(missing)</source>
-        <translation type="unfinished"></translation>
+        <translation>(fehlt)</translation>
     </message>
     <message>
         <source>There is no results database yet: grade specimens first, or import a feature CSV.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es gibt noch keine Ergebnisdatenbank: Bewerten Sie zuerst Proben oder importieren Sie eine Merkmals-CSV.</translation>
     </message>
     <message>
         <source>The results database cannot be read: %1</source>
-        <translation type="unfinished">Die Ergebnisdatenbank kann nicht gelesen werden: %1</translation>
+        <translation>Die Ergebnisdatenbank kann nicht gelesen werden: %1</translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) added; %1 already in the set.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Probe hinzugefügt; %1 bereits im Datensatz.</numerusform>
+            <numerusform>%n Proben hinzugefügt; %1 bereits im Datensatz.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) added: enter the three observers&apos; ratings.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Probe hinzugefügt: Geben Sie die Bewertungen der drei Beobachter ein.</numerusform>
+            <numerusform>%n Proben hinzugefügt: Geben Sie die Bewertungen der drei Beobachter ein.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n row(s) imported from %1.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Zeile aus %1 importiert.</numerusform>
+            <numerusform>%n Zeilen aus %1 importiert.</numerusform>
         </translation>
     </message>
     <message>
         <source>Cannot import %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht importiert werden: %2</translation>
     </message>
     <message numerus="yes">
         <source>%n specimen(s) of the active model added.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Probe des aktiven Modells hinzugefügt.</numerusform>
+            <numerusform>%n Proben des aktiven Modells hinzugefügt.</numerusform>
         </translation>
     </message>
     <message>
         <source>The active model&apos;s feature table &apos;%1&apos; is not available; import a CSV instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Merkmalstabelle „%1“ des aktiven Modells ist nicht verfügbar; importieren Sie stattdessen eine CSV-Datei.</translation>
     </message>
     <message>
         <source>Add measured specimens</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessene Proben hinzufügen</translation>
     </message>
     <message>
         <source>Lot</source>
-        <translation type="unfinished">Charge</translation>
+        <translation>Charge</translation>
     </message>
     <message>
         <source>Measured</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessen</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation type="unfinished">Methode</translation>
+        <translation>Methode</translation>
     </message>
     <message>
         <source>Select the specimens that observers rated:</source>
-        <translation type="unfinished"></translation>
+        <translation>Die von Beobachtern bewerteten Proben auswählen:</translation>
     </message>
     <message>
         <source>Import rated specimens</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertete Proben importieren</translation>
     </message>
     <message>
         <source>Feature tables (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmalstabellen (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>A refit is already running.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Neuanpassung läuft bereits.</translation>
     </message>
     <message>
         <source>Refitting in the job queue...</source>
-        <translation type="unfinished"></translation>
+        <translation>Neuanpassung in der Auftragswarteschlange …</translation>
     </message>
     <message>
         <source>An activation is already running.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Aktivierung läuft bereits.</translation>
     </message>
     <message>
         <source>Refit first: a model is activated only after its cross-validated error was shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst neu anpassen: Ein Modell wird erst aktiviert, nachdem sein kreuzvalidierter Fehler angezeigt wurde.</translation>
     </message>
     <message numerus="yes">
         <source>Refitted from %n specimen(s). Check the error above; the active model stays until you activate the new one.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Aus %n Probe neu angepasst. Prüfen Sie den Fehler oben; das aktive Modell bleibt, bis Sie das neue aktivieren.</numerusform>
+            <numerusform>Aus %n Proben neu angepasst. Prüfen Sie den Fehler oben; das aktive Modell bleibt, bis Sie das neue aktivieren.</numerusform>
         </translation>
     </message>
     <message>
         <source>Refit cancelled; the active model stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>Neuanpassung abgebrochen; das aktive Modell bleibt aktiv.</translation>
     </message>
     <message>
         <source>Cannot refit: %1 The active model stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>Neuanpassung nicht möglich: %1 Das aktive Modell bleibt aktiv.</translation>
     </message>
     <message>
         <source>Version %1 is active for new grades (%2); the previous model stays installed and can be activated again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Version %1 ist für neue Bewertungen aktiv (%2); das vorherige Modell bleibt installiert und kann wieder aktiviert werden.</translation>
     </message>
     <message>
         <source>Not activated: %1 The active model stays active.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht aktiviert: %1 Das aktive Modell bleibt aktiv.</translation>
     </message>
     <message>
         <source>Grade Models</source>
-        <translation type="unfinished"></translation>
+        <translation>Notenmodelle</translation>
     </message>
     <message>
         <source>Grade scale:</source>
-        <translation type="unfinished"></translation>
+        <translation>Notenskala:</translation>
     </message>
     <message>
         <source>Installed models</source>
-        <translation type="unfinished"></translation>
+        <translation>Installierte Modelle</translation>
     </message>
     <message>
         <source>Version</source>
-        <translation type="unfinished">Version</translation>
+        <translation>Version</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished">Status</translation>
+        <translation>Status</translation>
     </message>
     <message>
         <source>Origin</source>
-        <translation type="unfinished"></translation>
+        <translation>Herkunft</translation>
     </message>
     <message>
         <source>Created</source>
-        <translation type="unfinished"></translation>
+        <translation>Erstellt</translation>
     </message>
     <message>
         <source>Training rows</source>
-        <translation type="unfinished"></translation>
+        <translation>Trainingszeilen</translation>
     </message>
     <message>
         <source>Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Anpassung</translation>
     </message>
     <message>
         <source>Activate selected version</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählte Version aktivieren</translation>
     </message>
     <message>
         <source>Training set</source>
-        <translation type="unfinished"></translation>
+        <translation>Trainingsdatensatz</translation>
     </message>
     <message>
         <source>Add from history...</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus Verlauf hinzufügen …</translation>
     </message>
     <message>
         <source>Import CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV importieren …</translation>
     </message>
     <message>
         <source>Add active model&apos;s set</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz des aktiven Modells hinzufügen</translation>
     </message>
     <message>
         <source>Remove selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählte entfernen</translation>
     </message>
     <message>
         <source>Folds:</source>
-        <translation type="unfinished"></translation>
+        <translation>Folds:</translation>
     </message>
     <message>
         <source>Repeats:</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederholungen:</translation>
     </message>
     <message>
         <source>Whole grades only</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur ganze Noten</translation>
     </message>
     <message>
         <source>Refit</source>
-        <translation type="unfinished"></translation>
+        <translation>Neu anpassen</translation>
     </message>
     <message>
         <source>New model (not active)</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Modell (nicht aktiv)</translation>
     </message>
     <message>
         <source>Activate new model</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Modell aktivieren</translation>
     </message>
 </context>
 <context>
@@ -1828,97 +1835,97 @@ A new one is created at
     <name>fabricqa::ui::ProfileChart</name>
     <message>
         <source>Cross-section: switch the tool on and drag a line on the surface</source>
-        <translation type="unfinished"></translation>
+        <translation>Querschnitt: Werkzeug einschalten und eine Linie auf der Oberfläche ziehen</translation>
     </message>
     <message>
         <source>distance along the line (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand entlang der Linie (mm)</translation>
     </message>
     <message>
         <source>height (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe (mm)</translation>
     </message>
     <message>
         <source>Wrinkle amplitude (max - min): %1 mm over %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Knitteramplitude (max. – min.): %1 mm auf %2 mm</translation>
     </message>
     <message>
         <source>No known heights along this line</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine bekannten Höhen entlang dieser Linie</translation>
     </message>
 </context>
 <context>
     <name>fabricqa::ui::RepeatabilityDialog</name>
     <message>
         <source>Repeatability study %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederholbarkeitsstudie %1</translation>
     </message>
     <message>
         <source>Quantity</source>
-        <translation type="unfinished"></translation>
+        <translation>Größe</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>Mean</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittelwert</translation>
     </message>
     <message>
         <source>SD</source>
-        <translation type="unfinished"></translation>
+        <translation>SD</translation>
     </message>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>Spannweite</translation>
     </message>
     <message>
         <source>CV %</source>
-        <translation type="unfinished"></translation>
+        <translation>VK %</translation>
     </message>
     <message>
         <source>R/d2</source>
-        <translation type="unfinished"></translation>
+        <translation>R/d2</translation>
     </message>
     <message>
         <source>r = 2.8 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>r = 2,8 SD</translation>
     </message>
     <message>
         <source>Export PDF...</source>
-        <translation type="unfinished">PDF exportieren …</translation>
+        <translation>PDF exportieren …</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished">CSV exportieren …</translation>
+        <translation>CSV exportieren …</translation>
     </message>
     <message numerus="yes">
         <source>Specimen %1, %n repetition(s), re-placed before each. SD: sample standard deviation (the repeatability SD); R/d2: its estimate from the range; r: repeatability limit.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Probe %1, %n Wiederholung, vor jeder neu aufgelegt. SD: Stichproben-Standardabweichung (die Wiederhol-SD); R/d2: ihre Schätzung aus der Spannweite; r: Wiederholgrenze.</numerusform>
+            <numerusform>Probe %1, %n Wiederholungen, vor jeder neu aufgelegt. SD: Stichproben-Standardabweichung (die Wiederhol-SD); R/d2: ihre Schätzung aus der Spannweite; r: Wiederholgrenze.</numerusform>
         </translation>
     </message>
     <message>
         <source>Export PDF</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF exportieren</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished">CSV exportieren</translation>
+        <translation>CSV exportieren</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished">PDF (*.pdf)</translation>
+        <translation>PDF (*.pdf)</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished">CSV (*.csv)</translation>
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>Written to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschrieben nach %1</translation>
     </message>
 </context>
 <context>
@@ -2085,15 +2092,15 @@ A new one is created at
     </message>
     <message>
         <source>Re-graded with the current model; the earlier result is kept in the history.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit dem aktuellen Modell neu bewertet; das frühere Ergebnis bleibt im Verlauf erhalten.</translation>
     </message>
     <message>
         <source>%1: &lt;b&gt;%2&lt;/b&gt; (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &lt;b&gt;%2&lt;/b&gt; (%3)</translation>
     </message>
     <message>
         <source>Test %1 (%2 of %3 specimens graded): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfung %1 (%2 von %3 Proben bewertet): %4</translation>
     </message>
 </context>
 <context>
@@ -2175,167 +2182,167 @@ A new one is created at
     <name>fabricqa::ui::SurfaceViewer</name>
     <message>
         <source>3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht</translation>
     </message>
     <message>
         <source>Top</source>
-        <translation type="unfinished"></translation>
+        <translation>Oben</translation>
     </message>
     <message>
         <source>Oblique</source>
-        <translation type="unfinished"></translation>
+        <translation>Schräg</translation>
     </message>
     <message>
         <source>Side</source>
-        <translation type="unfinished"></translation>
+        <translation>Seite</translation>
     </message>
     <message>
         <source>Reset</source>
-        <translation type="unfinished"></translation>
+        <translation>Zurücksetzen</translation>
     </message>
     <message>
         <source>Link views</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansichten koppeln</translation>
     </message>
     <message>
         <source>The views of every 3D window with this on turn together (compare specimens)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Ansichten aller 3D-Fenster, bei denen dies eingeschaltet ist, drehen sich gemeinsam (Proben vergleichen)</translation>
     </message>
     <message>
         <source>Orthographic</source>
-        <translation type="unfinished"></translation>
+        <translation>Orthografisch</translation>
     </message>
     <message>
         <source>Height x</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe x</translation>
     </message>
     <message>
         <source>Vertical exaggeration (1x to 100x)</source>
-        <translation type="unfinished"></translation>
+        <translation>Überhöhung (1x bis 100x)</translation>
     </message>
     <message>
         <source>Colour by height</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach Höhe einfärben</translation>
     </message>
     <message>
         <source>Photo texture</source>
-        <translation type="unfinished"></translation>
+        <translation>Fototextur</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Colour range</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbbereich</translation>
     </message>
     <message>
         <source>Auto range</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatischer Bereich</translation>
     </message>
     <message>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzeigen</translation>
     </message>
     <message>
         <source>Wrinkle ridges</source>
-        <translation type="unfinished"></translation>
+        <translation>Knitterkämme</translation>
     </message>
     <message>
         <source>Wrinkle valleys</source>
-        <translation type="unfinished"></translation>
+        <translation>Knittertäler</translation>
     </message>
     <message>
         <source>Pills</source>
-        <translation type="unfinished"></translation>
+        <translation>Pills</translation>
     </message>
     <message>
         <source>Reference plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Referenzebene</translation>
     </message>
     <message>
         <source>Leveling surface</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgleichsfläche</translation>
     </message>
     <message>
         <source>Specimen boundary</source>
-        <translation type="unfinished"></translation>
+        <translation>Probenrand</translation>
     </message>
     <message>
         <source>Colour bar</source>
-        <translation type="unfinished"></translation>
+        <translation>Farbskala</translation>
     </message>
     <message>
         <source>Axes (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Achsen (mm)</translation>
     </message>
     <message>
         <source>Cross-section</source>
-        <translation type="unfinished"></translation>
+        <translation>Querschnitt</translation>
     </message>
     <message>
         <source>Drag a line on the surface to plot its height profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Linie auf der Oberfläche ziehen, um ihr Höhenprofil darzustellen</translation>
     </message>
     <message>
         <source>Screenshot...</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildschirmfoto …</translation>
     </message>
     <message>
         <source>Export surface...</source>
-        <translation type="unfinished"></translation>
+        <translation>Oberfläche exportieren …</translation>
     </message>
     <message>
         <source>Loading %p%</source>
-        <translation type="unfinished"></translation>
+        <translation>Lade %p%</translation>
     </message>
     <message>
         <source>Loading %1 ...</source>
-        <translation type="unfinished"></translation>
+        <translation>Lade %1 …</translation>
     </message>
     <message>
         <source>(not in the folder: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>(nicht im Ordner: %1)</translation>
     </message>
     <message>
         <source>%1 x %2 samples at %3 mm; shown every %4 (still), %5 (moving)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 x %2 Messpunkte im Abstand %3 mm; angezeigt mit Schrittweite %4 (ruhend), %5 (bewegt)</translation>
     </message>
     <message>
         <source>Point the surface to read x, y and height</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf die Oberfläche zeigen, um x, y und Höhe abzulesen</translation>
     </message>
     <message>
         <source>x %1 mm   y %2 mm   height %3 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1 mm   y %2 mm   Höhe %3 mm</translation>
     </message>
     <message>
         <source>Save screenshot</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
         <source>PNG image (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
         <source>Screenshot size</source>
-        <translation type="unfinished"></translation>
+        <translation>Größe des Bildschirmfotos</translation>
     </message>
     <message>
         <source>Width x height in pixels:</source>
-        <translation type="unfinished"></translation>
+        <translation>Breite x Höhe in Pixeln:</translation>
     </message>
     <message>
         <source>Screenshot</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildschirmfoto</translation>
     </message>
     <message>
         <source>Export surface</source>
-        <translation type="unfinished"></translation>
+        <translation>Oberfläche exportieren</translation>
     </message>
     <message>
         <source>PLY mesh (*.ply);;STL mesh (*.stl);;Wavefront OBJ (*.obj)</source>
-        <translation type="unfinished"></translation>
+        <translation>PLY-Netz (*.ply);;STL-Netz (*.stl);;Wavefront OBJ (*.obj)</translation>
     </message>
 </context>
 <context>
@@ -2397,7 +2404,7 @@ A new one is created at
     <name>fabricqa::ui::WorkflowLinks</name>
     <message>
         <source>Re-grading %1 with the current model (the earlier result is kept); see the Jobs dock.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird mit dem aktuellen Modell neu bewertet (das frühere Ergebnis bleibt erhalten); siehe Fenster „Aufträge“.</translation>
     </message>
 </context>
 </TS>
