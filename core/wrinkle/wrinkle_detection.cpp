@@ -15,6 +15,9 @@ namespace fabricqa {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// A Hessian direction is tested only if its curvature is at least this fraction of the stronger
+// one (two crossing wrinkles: comparable; along a wrinkle: nearly zero).
+constexpr double kMinCurvatureRatio = 0.3;
 
 // Least-squares plane h = a + b x + c y over valid pixels, refitted once without the samples
 // beyond 3 robust sigmas so that a few high creases do not tilt it.
@@ -339,67 +342,117 @@ WrinkleMap DetectWrinkleMap(const AnalysisGrid& grid, const WrinkleOptions& opti
     baseline = baseline(cv::Rect(0, 0, I.cols, I.rows)).clone();
   }
 
-  // Candidates: a local extremum across the quantized direction whose gradient at the crest is
+  // Where two wrinkles cross, the structure tensor follows the stronger one: near the crossing
+  // its "across" direction runs along the weaker wrinkle, which then fails the extremum test and
+  // is cut in two. The principal directions of the local Hessian separate the two curvatures, so
+  // a pixel is also tested across them; all the other conditions stay the same, so that
+  // a flat area or a flank still fails whichever direction is tried.
+  cv::Mat hxx, hxy, hyy;
+  {
+    const double s2 = 1.0 / (a * a);
+    cv::Sobel(I, hxx, CV_32F, 2, 0, 3, s2, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(I, hxy, CV_32F, 1, 1, 3, 0.25 * s2, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(I, hyy, CV_32F, 0, 2, 3, s2, 0, cv::BORDER_REPLICATE);
+    const double sigma_h = 1.0;
+    cv::GaussianBlur(hxx, hxx, {0, 0}, sigma_h);
+    cv::GaussianBlur(hxy, hxy, {0, 0}, sigma_h);
+    cv::GaussianBlur(hyy, hyy, {0, 0}, sigma_h);
+  }
+
+  // Candidates: a local extremum across the tested direction whose gradient at the crest is
   // below the hysteresis high threshold, and prominent on both sides at wrinkle scale: a flat
   // area has zero gradient too, but neither side of it is lower (or higher) by more than the noise.
   const double half_px = 0.5 * options.profile_length_mm / a;
   std::array<double, 3> radii{half_px / 3.0, 2.0 * half_px / 3.0, half_px};
   for (double& rr : radii) rr = std::max(rr, 2.0);
   cv::Mat candidate(I.size(), CV_8U, cv::Scalar(kWrinkleMapNone));
+  // Tests the pixel (c, r) for a crest across `angle`; on success returns the type and the
+  // gradient across the wrinkle at the crest.
+  auto test_crest = [&](int r, int c, double angle, float& g_crest) -> unsigned char {
+    int dx = 0, dy = 0;
+    QuantizedStep(angle, dx, dy);
+    const double nx = std::cos(angle), ny = std::sin(angle);
+    const float centre = I.at<float>(r, c);
+    const float n1 = I.at<float>(r + dy, c + dx), n2 = I.at<float>(r - dy, c - dx);
+    bool is_max = centre >= std::max(n1, n2);
+    bool is_min = centre <= std::min(n1, n2);
+    if (!is_max && !is_min) {
+      // The quantized step can be 22 deg off the true across direction; test that one too
+      // (bilinear, one pixel either side) so a crest at an in-between angle is not gapped.
+      float b1, b2;
+      if (Sample(I, grid.valid, c + nx, r + ny, b1) && Sample(I, grid.valid, c - nx, r - ny, b2)) {
+        is_max = centre >= std::max(b1, b2);
+        is_min = centre <= std::min(b1, b2);
+      }
+    }
+    if (!is_max && !is_min) return kWrinkleMapNone;
+    const float curvature = n1 - 2.f * centre + n2;
+    float offset = std::abs(curvature) > 1e-12f ? 0.5f * (n2 - n1) / curvature : 0.f;
+    offset = std::clamp(offset, -0.5f, 0.5f);
+    const int sx = offset >= 0 ? dx : -dx, sy = offset >= 0 ? dy : -dy;
+    const float f = std::abs(offset);
+    const float gxc = (1 - f) * gx.at<float>(r, c) + f * gx.at<float>(r + sy, c + sx);
+    const float gyc = (1 - f) * gy.at<float>(r, c) + f * gy.at<float>(r + sy, c + sx);
+    // Only the gradient across the wrinkle has to vanish: a ridge running down the flank of a
+    // larger wrinkle keeps that flank's slope along itself and is still a ridge.
+    g_crest = std::abs(static_cast<float>(gxc * nx + gyc * ny));
+    if (g_crest >= high) return kWrinkleMapNone;
+    double best = -1e30;
+    for (double rr : radii) {
+      float s1, s2;
+      if (!Sample(I, grid.valid, c + rr * nx, r + rr * ny, s1)) continue;
+      if (!Sample(I, grid.valid, c - rr * nx, r - rr * ny, s2)) continue;
+      const double prominence = is_max ? centre - std::max(s1, s2) : std::min(s1, s2) - centre;
+      best = std::max(best, prominence);
+    }
+    const double threshold = std::max(options.min_prominence_mm, options.noise_factor * noise.at<float>(r, c));
+    if (!baseline.empty()) {
+      const double level = baseline.at<float>(r, c);
+      const double beyond = is_max ? centre - level : level - centre;
+      if (beyond < options.min_level_fraction * best) return kWrinkleMapNone;
+    }
+    if (!(best >= threshold && best > 0)) return kWrinkleMapNone;
+    return is_max ? kWrinkleMapRidge : kWrinkleMapValley;
+  };
+  auto angle_apart = [](double a1, double a2) {
+    const double d = std::abs(std::remainder(a1 - a2, kPi));
+    return d > kPi / 8.0;
+  };
   cv::parallel_for_(cv::Range(1, std::max(1, I.rows - 1)), [&](const cv::Range& range) {
     for (int r = range.start; r < range.end; ++r) {
-      const float* ip = I.ptr<float>(r);
       const float* ap = out.across_rad.ptr<float>(r);
       const unsigned char* vp = inner.ptr<unsigned char>(r);
       unsigned char* cp = candidate.ptr<unsigned char>(r);
       for (int c = 1; c < I.cols - 1; ++c) {
         if (!vp[c]) continue;
-        int dx = 0, dy = 0;
-        QuantizedStep(ap[c], dx, dy);
-        const float centre = ip[c];
-        const float n1 = I.at<float>(r + dy, c + dx), n2 = I.at<float>(r - dy, c - dx);
-        bool is_max = centre >= std::max(n1, n2);
-        bool is_min = centre <= std::min(n1, n2);
-        if (!is_max && !is_min) {
-          // The quantized step can be 22 deg off the true across direction; test that one too
-          // (bilinear, one pixel either side) so a crest at an in-between angle is not gapped.
-          float b1, b2;
-          if (Sample(I, grid.valid, c + std::cos(ap[c]), r + std::sin(ap[c]), b1) &&
-              Sample(I, grid.valid, c - std::cos(ap[c]), r - std::sin(ap[c]), b2)) {
-            is_max = centre >= std::max(b1, b2);
-            is_min = centre <= std::min(b1, b2);
+        float g_crest = 0;
+        unsigned char kind = test_crest(r, c, ap[c], g_crest);
+        if (kind == kWrinkleMapNone && options.hessian_directions) {
+          // Across each principal direction of the Hessian whose curvature has the crest's sign
+          // (negative: ridge, positive: valley) and is not negligible next to the other one:
+          // along a wrinkle the curvature is tiny, and testing across it would make every bump
+          // in the wrinkle's amplitude a short crest across the wrinkle.
+          const double xx = hxx.at<float>(r, c), xy = hxy.at<float>(r, c), yy = hyy.at<float>(r, c);
+          const double theta = 0.5 * std::atan2(2.0 * xy, xx - yy);  // eigenvector of lambda_1
+          const double mean = 0.5 * (xx + yy);
+          const double radius = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy);
+          const double lambda_1 = mean + radius, lambda_2 = mean - radius;
+          const double strongest = std::max(std::abs(lambda_1), std::abs(lambda_2));
+          const double angles[2] = {theta, theta + 0.5 * kPi};
+          const double lambdas[2] = {lambda_1, lambda_2};
+          const int order[2] = {std::abs(lambda_1) >= std::abs(lambda_2) ? 0 : 1,
+                                std::abs(lambda_1) >= std::abs(lambda_2) ? 1 : 0};
+          for (int k : order) {
+            if (std::abs(lambdas[k]) < kMinCurvatureRatio * strongest || !angle_apart(angles[k], ap[c])) continue;
+            kind = test_crest(r, c, angles[k], g_crest);
+            if ((kind == kWrinkleMapRidge && lambdas[k] >= 0) || (kind == kWrinkleMapValley && lambdas[k] <= 0)) {
+              kind = kWrinkleMapNone;
+            }
+            if (kind != kWrinkleMapNone) break;
           }
         }
-        if (!is_max && !is_min) continue;
-        const float curvature = n1 - 2.f * centre + n2;
-        float offset = std::abs(curvature) > 1e-12f ? 0.5f * (n2 - n1) / curvature : 0.f;
-        offset = std::clamp(offset, -0.5f, 0.5f);
-        const int sx = offset >= 0 ? dx : -dx, sy = offset >= 0 ? dy : -dy;
-        const float f = std::abs(offset);
-        const float gxc = (1 - f) * gx.at<float>(r, c) + f * gx.at<float>(r + sy, c + sx);
-        const float gyc = (1 - f) * gy.at<float>(r, c) + f * gy.at<float>(r + sy, c + sx);
-        // Only the gradient across the wrinkle has to vanish: a ridge running down the flank of a
-        // larger wrinkle keeps that flank's slope along itself and is still a ridge.
-        const float g_crest = std::abs(gxc * std::cos(ap[c]) + gyc * std::sin(ap[c]));
-        if (g_crest >= high) continue;
-        const double nx = std::cos(ap[c]), ny = std::sin(ap[c]);
-        double best = -1e30;
-        for (double rr : radii) {
-          float s1, s2;
-          if (!Sample(I, grid.valid, c + rr * nx, r + rr * ny, s1)) continue;
-          if (!Sample(I, grid.valid, c - rr * nx, r - rr * ny, s2)) continue;
-          const double prominence = is_max ? centre - std::max(s1, s2) : std::min(s1, s2) - centre;
-          best = std::max(best, prominence);
-        }
-        const double threshold = std::max(options.min_prominence_mm,
-                                          options.noise_factor * noise.at<float>(r, c));
-        if (!baseline.empty()) {
-          const double level = baseline.at<float>(r, c);
-          const double beyond = is_max ? centre - level : level - centre;
-          if (beyond < options.min_level_fraction * best) continue;
-        }
-        if (best >= threshold && best > 0) {
-          cp[c] = is_max ? kWrinkleMapRidge : kWrinkleMapValley;
+        if (kind != kWrinkleMapNone) {
+          cp[c] = kind;
           crest_gradient.at<float>(r, c) = g_crest;
         }
       }

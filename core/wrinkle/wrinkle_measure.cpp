@@ -164,7 +164,10 @@ WrinkleResult MeasureWrinkles(const HeightMap& map, const WrinkleOptions& option
   std::vector<Traced> traced;
   for (WrinkleType type : {WrinkleType::kRidge, WrinkleType::kValley}) {
     const unsigned char kind = type == WrinkleType::kRidge ? kWrinkleMapRidge : kWrinkleMapValley;
-    for (auto& chain : TraceWrinkleChains(wmap.type == kind)) {
+    const double gap_px = options.link_gap_mm / grid.spacing_mm;
+    const int spur_px = std::max(3, static_cast<int>(std::lround(options.min_spur_mm / grid.spacing_mm)));
+    for (auto& chain :
+         LinkChains(TraceWrinkleChains(wmap.type == kind, spur_px), gap_px, options.link_angle_deg)) {
       if (chain.size() < 2) continue;
       traced.push_back({type, SmoothChain(chain)});
     }

@@ -24,6 +24,9 @@ void WrinkleOptions::Check() const {
   CheckOption(noise_factor >= 0, "noise_factor", "non-negative");
   CheckOption(min_level_fraction >= 0 && min_level_fraction <= 1, "min_level_fraction", "in [0, 1]");
   CheckOption(baseline_block_mm >= 2 && baseline_block_mm <= 1000, "baseline_block_mm", "in [2, 1000] mm");
+  CheckOption(link_gap_mm >= 0 && link_gap_mm <= 50, "link_gap_mm", "in [0, 50] mm");
+  CheckOption(min_spur_mm >= 0 && min_spur_mm <= 50, "min_spur_mm", "in [0, 50] mm");
+  CheckOption(link_angle_deg >= 0 && link_angle_deg <= 90, "link_angle_deg", "in [0, 90] deg");
   CheckOption(profile_smoothing_mm >= 0 && profile_smoothing_mm <= 5, "profile_smoothing_mm", "in [0, 5] mm");
 }
 
@@ -55,6 +58,12 @@ void WrinkleOptions::Describe(OptionSet& set) {
   set.Add("min_level_fraction", &min_level_fraction,
           "a ridge (valley) must stand above (below) the fabric level by this fraction of its prominence "
           "(0: off)", 0.0, 1.0);
+  set.Add("hessian_directions", &hessian_directions,
+          "also test for a crest across the local Hessian's principal directions (crossing wrinkles)");
+  set.Add("link_gap_mm", &link_gap_mm, "join polyline ends of one type closer than this (mm; 0: off)", 0.0, 50.0);
+  set.Add("link_angle_deg", &link_angle_deg, "... when their directions agree within this angle (deg)", 0.0, 90.0);
+  set.Add("min_spur_mm", &min_spur_mm, "branches from a junction to a free end shorter than this are dropped (mm)",
+          0.0, 50.0);
   set.Add("baseline_block_mm", &baseline_block_mm, "block size of the median fabric level (mm)", 2.0, 1000.0);
   set.Add("profile_smoothing_mm", &profile_smoothing_mm,
           "Gaussian sigma applied before reading profiles (mm)", 0.0, 5.0);

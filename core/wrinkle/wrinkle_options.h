@@ -46,6 +46,9 @@ struct WrinkleOptions {
   // half the profile length, by at least this much and by noise_factor times the local noise.
   // This is what keeps flat areas, whose gradient also vanishes, out of the wrinkle map.
   double min_prominence_mm = 0.05;
+  // Also test for a crest across the principal directions of the local Hessian, not only across
+  // the structure tensor's direction (which follows the stronger of two crossing wrinkles).
+  bool hessian_directions = true;
   double noise_factor = 4.0;
   // ...and a ridge (valley) must stand above (below) the fabric level, taken as the median of
   // blocks of baseline_block_mm, by at least min_level_fraction of that prominence: the crest
@@ -56,6 +59,14 @@ struct WrinkleOptions {
   // Profiles are read from the full-resolution map smoothed by this Gaussian (sigma) so that
   // stereo noise does not inflate max - min.
   double profile_smoothing_mm = 0.15;
+  // Traced polylines of one type are joined where an end meets another end (or a junction)
+  // within link_gap_mm and both continue each other within link_angle_deg: a wrinkle is not two
+  // because its crest dips below the thresholds for a millimetre or another wrinkle crosses it.
+  double link_gap_mm = 3.0;
+  // Branches shorter than this between a junction and a free end are dropped: the forks a
+  // wrinkle's tapered tip leaves in the wrinkle map, not wrinkles.
+  double min_spur_mm = 4.0;
+  double link_angle_deg = 30.0;
   // Subtract the least-squares plane first: a tilted specimen is not a wrinkle.
   bool remove_tilt = true;
 

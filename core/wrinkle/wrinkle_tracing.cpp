@@ -1,5 +1,6 @@
 #include "core/wrinkle/wrinkle_tracing.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -137,6 +138,91 @@ std::vector<std::vector<cv::Point>> TraceWrinkleChains(const cv::Mat& mask, int 
   }
   for (auto& chain : chains) {
     for (cv::Point& p : chain) p -= cv::Point(1, 1);  // undo the padding
+  }
+  return chains;
+}
+
+std::vector<std::vector<cv::Point>> LinkChains(std::vector<std::vector<cv::Point>> chains, double max_gap_px,
+                                               double max_angle_deg, int direction_px) {
+  if (max_gap_px <= 0 || chains.size() < 2) return chains;
+  const double cos_max = std::cos(max_angle_deg * 3.14159265358979323846 / 180.0);
+  struct End {
+    int chain;
+    bool at_back;
+    cv::Point2d pos, out;  // outward unit direction
+  };
+  auto end_of = [&](int i, bool back) {
+    const auto& ch = chains[i];
+    const int n = static_cast<int>(ch.size());
+    const int k = std::min(direction_px, n - 1);
+    const cv::Point2d tip = back ? cv::Point2d(ch[n - 1]) : cv::Point2d(ch[0]);
+    const cv::Point2d inner = back ? cv::Point2d(ch[n - 1 - k]) : cv::Point2d(ch[k]);
+    cv::Point2d d = tip - inner;
+    const double len = cv::norm(d);
+    return End{i, back, tip, len > 0 ? d / len : cv::Point2d(0, 0)};
+  };
+  struct Pair {
+    double cost;
+    int a, b;  // indices into ends
+  };
+  // Joins repeat until no pair is left: each join makes a new chain whose ends are re-evaluated.
+  for (int round = 0; round < 64; ++round) {
+    std::vector<End> ends;
+    for (int i = 0; i < static_cast<int>(chains.size()); ++i) {
+      if (chains[i].size() < 2) continue;
+      ends.push_back(end_of(i, false));
+      ends.push_back(end_of(i, true));
+    }
+    std::vector<Pair> pairs;
+    for (int i = 0; i < static_cast<int>(ends.size()); ++i) {
+      for (int j = i + 1; j < static_cast<int>(ends.size()); ++j) {
+        const End& ea = ends[i];
+        const End& eb = ends[j];
+        if (ea.chain == eb.chain) continue;
+        const cv::Point2d gap = eb.pos - ea.pos;
+        const double dist = cv::norm(gap);
+        if (dist > max_gap_px) continue;
+        const double straight = -ea.out.dot(eb.out);
+        if (straight < cos_max) continue;
+        // The gap must lie ahead of both ends, sideways by at most 3/4 of the largest gap: near
+        // a crossing the crest of each wrinkle bends towards the other one, and the junction's
+        // middle segment may have gone to the other wrinkle, so the ends are offset sideways.
+        const double lateral_max = std::max(1.5, 0.75 * max_gap_px);
+        if (ea.out.dot(gap) < -1.0 || -eb.out.dot(gap) < -1.0) continue;
+        if (std::abs(ea.out.cross(gap)) > lateral_max || std::abs(eb.out.cross(gap)) > lateral_max) continue;
+        pairs.push_back({(1.0 - straight) + 0.01 * dist, i, j});
+      }
+    }
+    if (pairs.empty()) break;
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.cost < y.cost; });
+    std::vector<unsigned char> used(chains.size(), 0);
+    bool joined = false;
+    for (const Pair& p : pairs) {
+      const End& ea = ends[p.a];
+      const End& eb = ends[p.b];
+      if (used[ea.chain] || used[eb.chain]) continue;
+      used[ea.chain] = used[eb.chain] = 1;
+      std::vector<cv::Point> first = std::move(chains[ea.chain]);
+      std::vector<cv::Point> second = std::move(chains[eb.chain]);
+      if (!ea.at_back) std::reverse(first.begin(), first.end());
+      if (eb.at_back) std::reverse(second.begin(), second.end());
+      // Straight pixel line across the gap (none when the ends touch or coincide).
+      const cv::Point from = first.back(), to = second.front();
+      if (from != to) {
+        cv::LineIterator it(from, to, 8);
+        for (int k = 0; k < it.count; ++k, ++it) {
+          const cv::Point q = it.pos();
+          if (q != from && q != to) first.push_back(q);
+        }
+      }
+      const auto start = from == to ? second.begin() + 1 : second.begin();
+      first.insert(first.end(), start, second.end());
+      chains[ea.chain] = std::move(first);
+      chains[eb.chain].clear();
+      joined = true;
+    }
+    chains.erase(std::remove_if(chains.begin(), chains.end(), [](const auto& c) { return c.empty(); }), chains.end());
+    if (!joined) break;
   }
   return chains;
 }

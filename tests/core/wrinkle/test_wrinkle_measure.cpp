@@ -84,6 +84,65 @@ TEST(MeasureWrinkles, TroughBetweenTwoCloseRidgesIsNoValley) {
   EXPECT_GE(ghost.valley_count, 1);  // what the test removes
 }
 
+// Where a weak ridge crosses a strong one, the direction across the strong ridge runs along the
+// weak one near the crossing; testing crests across that direction alone cut the weak ridge in
+// two there (and tracing split both at the junction). Each ridge must come out as ONE polyline
+// that runs through the crossing and covers it from well before to well after.
+TEST(MeasureWrinkles, CrossingRidgesOfDifferentAmplitudeAreEachOneContinuousPolyline) {
+  SyntheticSurfaceSpec spec;
+  spec.spacing_mm = 0.25;
+  spec.noise_mm = 0.02;
+  const cv::Point2d crossing(60, 45);
+  // Strong ridge along u; weak ridge at 60 deg to it, both through `crossing`.
+  const cv::Point2d weak_dir(std::cos(60.0 * 3.14159265358979 / 180.0), std::sin(60.0 * 3.14159265358979 / 180.0));
+  spec.wrinkles = {Ridge({10, 45}, {110, 45}, 1.2, 4.0), Ridge(crossing - 40.0 * weak_dir, crossing + 40.0 * weak_dir, 0.4, 3.0)};
+  const SyntheticSurface s = MakeSyntheticSurface(spec);
+  const WrinkleResult r = MeasureWrinkles(s.map);
+  PrintSummary("crossing", r, MatchWrinkles(r.wrinkles, s.truth, 2.0));
+  for (std::size_t t = 0; t < s.truth.size(); ++t) {
+    const cv::Point2d a = s.truth[t].points_mm[0], d = s.truth[t].points_mm[1] - a;
+    const double len = cv::norm(d);
+    const cv::Point2d along = d / len;
+    const double at_crossing = (crossing - a).dot(along);
+    // The longest stretch of the truth (position along it) that a single detected ridge covers
+    // without leaving the truth line by more than 2 mm.
+    double best_from = 0, best_to = -1;
+    for (const Wrinkle& w : r.wrinkles) {
+      if (w.type != WrinkleType::kRidge) continue;
+      double from = 1e9, to = -1e9;
+      int near = 0;
+      for (const cv::Point2d& p : w.points_mm) {
+        const double u = (p - a).dot(along);
+        const double off = std::abs((p - a).cross(along));
+        if (off > 2.0 || u < 0 || u > len) continue;
+        ++near;
+        from = std::min(from, u);
+        to = std::max(to, u);
+      }
+      if (near > 0 && to - from > best_to - best_from) {
+        best_from = from;
+        best_to = to;
+      }
+    }
+    SCOPED_TRACE("truth ridge " + std::to_string(t));
+    EXPECT_LT(best_from, at_crossing - 15.0);
+    EXPECT_GT(best_to, at_crossing + 15.0);
+  }
+  // The weak ridge's polyline does not turn into the strong one at the crossing, nor the reverse:
+  // every ridge polyline stays within 2 mm of one truth line over (nearly) its whole length.
+  for (const Wrinkle& w : r.wrinkles) {
+    if (w.type != WrinkleType::kRidge || w.length_mm < 10) continue;
+    int best_on = 0;
+    for (const TruthWrinkle& t : s.truth) {
+      const cv::Point2d a = t.points_mm[0], along = (t.points_mm[1] - a) / cv::norm(t.points_mm[1] - a);
+      int on = 0;
+      for (const cv::Point2d& p : w.points_mm) on += std::abs((p - a).cross(along)) <= 2.0 ? 1 : 0;
+      best_on = std::max(best_on, on);
+    }
+    EXPECT_GE(best_on, 0.9 * static_cast<double>(w.points_mm.size())) << "wrinkle " << w.id << " length " << w.length_mm;
+  }
+}
+
 TEST(WrinkleObjectMatch, CountsWrinklesHalfCoveredAsMatched) {
   Wrinkle half, off;
   half.type = off.type = WrinkleType::kRidge;
