@@ -15,6 +15,16 @@ std::string CameraIdentity::Key() const {
   return serial.empty() ? backend + ":" + port : serial;
 }
 
+Json CameraIdentityJson(const CameraIdentity& id) {
+  Json j = Json::MakeObject();
+  j["backend"] = id.backend;
+  j["model"] = id.model;
+  j["serial"] = id.serial;
+  j["port"] = id.port;
+  j["simulated"] = id.is_simulated;
+  return j;
+}
+
 const char* CameraEventKindName(CameraEventKind kind) {
   switch (kind) {
     case CameraEventKind::kDisconnected: return "disconnected";

@@ -16,6 +16,8 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "core/common/json.h"
+
 namespace fabricqa {
 
 struct CameraIdentity {
@@ -30,6 +32,10 @@ struct CameraIdentity {
   // Serial if known, else backend + port (a camera without a serial is only known by its port).
   std::string Key() const;
 };
+
+// {"backend", "model", "serial", "port", "simulated"}: the camera as detection lists, capture
+// sidecars and pair results all name it, so the three read alike.
+Json CameraIdentityJson(const CameraIdentity& identity);
 
 // One decoded live-view (preview) frame.
 struct LiveFrame {

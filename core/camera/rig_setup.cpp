@@ -27,16 +27,6 @@ std::pair<std::shared_ptr<CameraDevice>, std::shared_ptr<CameraDevice>> CreateRi
   ThrowUsage("unknown device '" + choice + "'; use gphoto2 or folder:PATH");
 }
 
-Json CameraIdentityJson(const CameraIdentity& id) {
-  Json j = Json::MakeObject();
-  j["backend"] = id.backend;
-  j["model"] = id.model;
-  j["serial"] = id.serial;
-  j["port"] = id.port;
-  j["simulated"] = id.is_simulated;
-  return j;
-}
-
 Json DetectedCamerasJson() {
   GphotoBackend backend;
   Json devices = Json::MakeArray();

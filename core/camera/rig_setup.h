@@ -20,7 +20,6 @@ std::pair<std::shared_ptr<CameraDevice>, std::shared_ptr<CameraDevice>> CreateRi
 // {"backend": "gphoto2", "count": N, "devices": [{model, port, serial, live_view, error}], "hint"}.
 Json DetectedCamerasJson();
 
-Json CameraIdentityJson(const CameraIdentity& identity);
 Json PairCaptureJson(const PairCaptureResult& result);
 
 }  // namespace fabricqa

@@ -41,20 +41,10 @@ void CaptureSide(CameraDevice& camera, TriggerGate& gate, SideOutcome* out) {
   party.Abandon();
 }
 
-Json CameraJson(const CameraIdentity& id) {
-  Json j = Json::MakeObject();
-  j["backend"] = id.backend;
-  j["model"] = id.model;
-  j["serial"] = id.serial;
-  j["port"] = id.port;
-  j["simulated"] = id.is_simulated;
-  return j;
-}
-
 Json SideJson(const SideCapture& side) {
   Json j = Json::MakeObject();
   j["file"] = side.saved ? Json(fs::path(side.path).filename().string()) : Json(nullptr);
-  j["camera"] = CameraJson(side.camera);
+  j["camera"] = CameraIdentityJson(side.camera);
   j["original_name"] = side.original_name;
   j["bytes"] = side.bytes;
   j["exif_time"] = side.exif_time.empty() ? Json(nullptr) : Json(side.exif_time);
