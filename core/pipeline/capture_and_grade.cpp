@@ -3,13 +3,54 @@
 #include <filesystem>
 
 #include "core/common/atomic_file.h"
+#include "core/common/clock.h"
 #include "core/common/error.h"
+#include "core/pipeline/simulated_rig.h"
 
 namespace fabricqa {
 
 std::string ReadSidecar(const PairCaptureResult& capture) {
   if (capture.sidecar_path.empty() || !std::filesystem::exists(capture.sidecar_path)) return {};
   return ReadFileBytes(capture.sidecar_path);
+}
+
+RigIdentityForCalibration RigIdentity(const StereoRig& rig, const SimulatedRig* simulated) {
+  RigIdentityForCalibration id;
+  id.left_serial = rig.left().Identity().serial;
+  id.right_serial = rig.right().Identity().serial;
+  id.simulated = simulated != nullptr;
+  if (simulated) id.image_size = simulated->Calibration().image_size;
+  return id;
+}
+
+StereoCalibration SimulatedExactCalibration(const SimulatedRig& simulated) {
+  StereoCalibration c = simulated.Calibration();
+  c.meta.id = "simulated-rig-" + std::to_string(c.image_size.width);
+  c.meta.source = "simulated rig (exact)";
+  c.meta.created_utc = UtcNowIso8601();
+  return c;
+}
+
+CaptureCalibration ChooseRigCalibration(const StereoRig& rig, const SimulatedRig* simulated,
+                                        const std::string& calibrations_dir, const std::string& explicit_path,
+                                        const CalibrationCheckOptions& options,
+                                        std::chrono::system_clock::time_point now) {
+  const RigIdentityForCalibration identity = RigIdentity(rig, simulated);
+  if (explicit_path.empty()) {
+    std::optional<StereoCalibration> exact;
+    if (simulated) exact = SimulatedExactCalibration(*simulated);
+    return ChooseCaptureCalibration(calibrations_dir, identity, exact, now, options);
+  }
+  options.Check();
+  CaptureCalibration out;
+  out.calibration = ReadCalibration(explicit_path);  // a named file that does not read is the user's error
+  out.calibration.Validate(explicit_path);
+  out.path = explicit_path;
+  out.check = CheckCaptureCalibration(out.calibration, "", identity, now, options, /*explicit_calibration=*/true);
+  if (!out.check.refused() && !identity.image_size.empty() && identity.image_size != out.calibration.image_size) {
+    out.calibration = out.calibration.ForImageSize(identity.image_size);
+  }
+  return out;
 }
 
 CaptureAndGradeResult CaptureAndGrade(StereoRig& rig, CaptureAndGradeRequest request, const GradeOptions& options,

@@ -1,0 +1,1 @@
+fabricqa_add_test(test_capture_calibration SOURCES test_capture_calibration.cpp DEPS fabricqa::pipeline)
