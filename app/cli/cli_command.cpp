@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "core/common/error.h"
+#include "core/surface/height_map.h"
 
 namespace fabricqa::cli {
 namespace {
@@ -94,6 +96,38 @@ void CliArgs::RejectUnknown() const {
 
 void PrintSummary(const Json& summary) {
   std::cout << summary.Dump(2) << std::endl;
+}
+
+std::vector<std::string> SplitCommaList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::filesystem::path CreateOutputFolder(const std::string& out) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) ThrowBadInput("cannot create the output folder '" + out + "': " + ec.message());
+  return std::filesystem::path(out);
+}
+
+Json HeightMapInputJson(const std::string& height_path, const std::string& json_path, const HeightMap& map) {
+  Json input = Json::MakeObject();
+  input["height"] = height_path;
+  input["height_json"] = json_path;
+  input["size"] = std::vector<int>{map.cols(), map.rows()};
+  input["spacing_mm"] = map.spacing_mm;
+  return input;
+}
+
+Json TimingsJson(const std::vector<std::pair<std::string, double>>& timings_ms) {
+  Json timings = Json::MakeObject();
+  for (const auto& [stage, ms] : timings_ms) timings[stage] = ms;
+  return timings;
 }
 
 }  // namespace fabricqa::cli

@@ -2,13 +2,19 @@
 // A fabricqa-cli subcommand. Each command lives in its own cmd_<name>.cpp and registers itself
 // with FABRICQA_CLI_COMMAND; main.cpp dispatches, prints help, and turns exceptions into the
 // `error:` line and exit codes of CONTRACTS.md.
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/json.h"
 #include "core/common/option_set.h"
+
+namespace fabricqa {
+struct HeightMap;
+}
 
 namespace fabricqa::cli {
 
@@ -50,6 +56,19 @@ struct CommandRegistrar {
 
 // Prints the one-object JSON summary on stdout.
 void PrintSummary(const Json& summary);
+
+// "a,b,,c" -> {"a", "b", "c"}: the comma lists of flags such as --features.
+std::vector<std::string> SplitCommaList(const std::string& text);
+
+// Creates --out DIR (and its parents) for a command that writes several files into it; throws
+// Error(kBadInput) naming the folder if that fails.
+std::filesystem::path CreateOutputFolder(const std::string& out);
+
+// The "input" object of a measurement's JSON file: which height map it read and its grid.
+Json HeightMapInputJson(const std::string& height_path, const std::string& json_path, const HeightMap& map);
+
+// The "timings_ms" object of a summary: one entry per stage, in the order the stages ran.
+Json TimingsJson(const std::vector<std::pair<std::string, double>>& timings_ms);
 
 }  // namespace fabricqa::cli
 

@@ -69,9 +69,7 @@ int RunMatch(CliArgs& args) {
   summary["disparity_searched"] = std::vector<int>{min_d, max_d};
   summary["pyramid_levels"] = result.levels;
   summary["vertical_disparity_mean_px"] = cv::mean(result.vertical_disparity)[0];
-  Json timings = Json::MakeObject();
-  for (const auto& [stage, ms] : result.timings_ms) timings[stage] = ms;
-  summary["timings_ms"] = timings;
+  summary["timings_ms"] = TimingsJson(result.timings_ms);
   summary["disparity"] = out_path;
   if (!confidence_path.empty()) summary["confidence"] = confidence_path;
   PrintSummary(summary);

@@ -93,21 +93,13 @@ int RunPilling(CliArgs& args) {
     grade["confidence"] = p.confidence;
     grade["model"] = fuzzing_path;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) ThrowBadInput("cannot create the output folder '" + out + "': " + ec.message());
-  const auto dir = std::filesystem::path(out);
+  const std::filesystem::path dir = CreateOutputFolder(out);
   Json full = Json::MakeObject();
   full["pilling"] = pilling;
   if (fuzzing) full["fuzzing"] = fuzzing_json;
   full["pills"] = ClustersJson(result, false);
   full["clusters"] = ClustersJson(result, true);
-  Json input = Json::MakeObject();
-  input["height"] = height_path;
-  input["height_json"] = json_path;
-  input["size"] = std::vector<int>{map.cols(), map.rows()};
-  input["spacing_mm"] = map.spacing_mm;
-  full["input"] = input;
+  full["input"] = HeightMapInputJson(height_path, json_path, map);
   WriteFileAtomically((dir / "pilling.json").string(), full.Dump(2) + "\n");
   WriteFileAtomically((dir / "pilling_overlay.json").string(), PillingOverlayJson(result).Dump(1) + "\n");
   WritePfm((dir / "leveled.pfm").string(), result.leveled_mm);
@@ -122,9 +114,7 @@ int RunPilling(CliArgs& args) {
   if (fuzzing) summary["fuzzing"] = fuzzing_json;
   summary["pills"] = static_cast<int>(full["pills"].size());
   summary["specimen_area_cm2"] = result.analysed_area_cm2;
-  Json timings = Json::MakeObject();
-  for (const auto& [name, ms] : result.timings_ms) timings[name] = ms;
-  summary["timings_ms"] = timings;
+  summary["timings_ms"] = TimingsJson(result.timings_ms);
   summary["out"] = out;
   if (!append.empty()) summary["appended_to"] = append;
   PrintSummary(summary);

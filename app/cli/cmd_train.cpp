@@ -1,7 +1,5 @@
 // `fabricqa-cli train-pilling`: a pilling / fuzzing grade model from graded specimens.
 // `fabricqa-cli evaluate-pilling`: the thesis' repeated cross-validation of such a model.
-#include <sstream>
-
 #include "app/cli/cli_command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -12,16 +10,6 @@
 
 namespace fabricqa::cli {
 namespace {
-
-std::vector<std::string> SplitNames(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 std::uint32_t ParseSeed(const std::string& text) {
   try {
@@ -66,7 +54,7 @@ TrainingFlags ReadTrainingFlags(CliArgs& args, const std::string& projection_def
   std::string defaults;
   for (const auto& n : DefaultModelFeatures(f.train.scale)) defaults += (defaults.empty() ? "" : ",") + n;
   if (f.features_text.empty()) f.features_text = defaults;
-  f.table = ReadFeatureTable(csv).Select(SplitNames(f.features_text));
+  f.table = ReadFeatureTable(csv).Select(SplitCommaList(f.features_text));
   f.cv.Check();
   f.train.Check();
   return f;

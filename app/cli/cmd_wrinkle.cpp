@@ -1,7 +1,6 @@
 // `fabricqa-cli wrinkle`: wrinkles and the AATCC TM124 grade of a height map (METHOD.md §4).
 // `fabricqa-cli wrinkle-model`: refit / inspect / activate the grade model.
 #include <filesystem>
-#include <sstream>
 
 #include <opencv2/core.hpp>
 
@@ -16,16 +15,6 @@
 
 namespace fabricqa::cli {
 namespace {
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 std::string ActiveModelPath() { return ModelRegistry().ActivePath("tm124"); }
 
@@ -59,19 +48,11 @@ int RunWrinkle(CliArgs& args) {
   });
   const SmoothnessGrade grade = GradeSmoothness(model, SmoothnessFeaturesOf(result));
 
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) ThrowBadInput("cannot create the output folder '" + out + "': " + ec.message());
-  const auto dir = std::filesystem::path(out);
+  const std::filesystem::path dir = CreateOutputFolder(out);
   Json full = WrinkleResultJson(result);
   full["grade"] = SmoothnessGradeJson(model, grade);
   full["model_file"] = used_model_path;
-  Json input = Json::MakeObject();
-  input["height"] = height_path;
-  input["height_json"] = json_path;
-  input["size"] = std::vector<int>{map.cols(), map.rows()};
-  input["spacing_mm"] = map.spacing_mm;
-  full["input"] = input;
+  full["input"] = HeightMapInputJson(height_path, json_path, map);
   WriteFileAtomically((dir / "wrinkles.json").string(), full.Dump(2) + "\n");
   WriteFileAtomically((dir / "wrinkle_overlay.json").string(), WrinkleOverlayJson(result).Dump(1) + "\n");
   // The wrinkle map on the analysis grid, for a quick look: ridges white, valleys grey.
@@ -85,9 +66,7 @@ int RunWrinkle(CliArgs& args) {
   wrinkle["grade"] = SmoothnessGradeJson(model, grade);
   summary["wrinkle"] = wrinkle;
   summary["specimen_area_cm2"] = result.specimen_area_cm2;
-  Json timings = Json::MakeObject();
-  for (const auto& [name, ms] : result.timings_ms) timings[name] = ms;
-  summary["timings_ms"] = timings;
+  summary["timings_ms"] = TimingsJson(result.timings_ms);
   summary["out"] = out;
   PrintSummary(summary);
   return 0;
@@ -118,7 +97,7 @@ int RunWrinkleModel(CliArgs& args) {
   const std::string notes = args.Optional("notes", "");
   args.RejectUnknown();
   const auto specimens = ReadSmoothnessSpecimensCsv(csv);
-  SmoothnessModel model = FitSmoothnessModel(specimens, SplitList(features_text), name, source);
+  SmoothnessModel model = FitSmoothnessModel(specimens, SplitCommaList(features_text), name, source);
   model.notes = notes;
   model.reproduce = "fabricqa-cli wrinkle-model --fit --specimens " + csv + " --features " + features_text +
                     " --name " + name + " --source '" + source + "'" +
