@@ -423,12 +423,9 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       cv::resize(lr_ok, m, size, 0, 0, cv::INTER_NEAREST);
       lr_ok = m;
     }
-    cv::Mat warped;
-    WarpRight(pr[l], d_up, vertical, warped);
     ls = ComputeWindowStats(pl[l], opt.window_px);
     if (static_cast<double>(size.area()) > opt.phase2_max_pixels) {
-      NarrowFitResult fit = NarrowFit(pl[l], ls, warped, d_up, lr_ok, opt);
-      warped.release();
+      NarrowFitResult fit = NarrowFit(pl[l], ls, pr[l], d_up, vertical, lr_ok, opt);
       d_up.release();
       if (use_plane) {
         ClampToPlaneBand(level_plane, level_relief, fit.disparity, fit.good);
@@ -449,6 +446,8 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       report(done / total_share, "level " + std::to_string(l) + " done");
       continue;
     }
+    cv::Mat warped;
+    WarpRight(pr[l], d_up, vertical, warped);
     BandResult band = MatchBand(pl[l], ls, warped, d_up, lr_ok, opt);
     if (l > 0 && opt.vertical_search_px > 0.0) {
       // Limit in this level's pixels, with room for the estimate to overshoot while it settles.

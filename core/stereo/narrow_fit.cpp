@@ -2,45 +2,142 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/stereo/phase1.h"
+#include "core/stereo/warp.h"
 
 namespace fabricqa::stereo {
+namespace {
 
-NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
-                          const cv::Mat& d_up, const cv::Mat& lr_ok, const MatchOptions& opt) {
+// Row sums the NCC at shifts -1, 0, +1 needs: the resampled right image W, W^2, and the left
+// image times W one column right, in place and one column left.
+enum Channel { kW, kW2, kProdMinus, kProdCentre, kProdPlus, kChannels };
+
+// The border rule of cv::BORDER_REFLECT_101, which the image-wide box filters use.
+inline int Reflect101(int i, int n) {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) {
+    if (i < 0) i = -i;
+    if (i >= n) i = 2 * n - 2 - i;
+  }
+  return i;
+}
+
+// Window sums along a row (window k = 2r + 1, mirrored ends) of `raw` into `out`.
+void RowBoxSum(const float* raw, int w, int r, float* pad, float* out) {
+  for (int i = -r; i < w + r; ++i) pad[i + r] = raw[Reflect101(i, w)];
+  for (int x = 0; x < w; ++x) out[x] = pad[x];
+  for (int t = 1; t <= 2 * r; ++t) {
+    const float* p = pad + t;
+    for (int x = 0; x < w; ++x) out[x] += p[x];
+  }
+}
+
+}  // namespace
+
+NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
+                          const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
+                          const MatchOptions& opt) {
   const int w = left.cols, h = left.rows;
-  const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
-  cv::Mat rho[3], product, box;
-  for (int k = 0; k < 3; ++k) NccAtShift(left, ls, warped, ws, k - 1, 0, opt.window_px, rho[k], product, box);
-  product.release();
-  box.release();
+  const int r = opt.window_px / 2, k = 2 * r + 1;
+  const float norm = 1.0f / static_cast<float>(k * k);
+  constexpr float kMinStd = 1e-3f;  // ComputeWindowStats' default: flatter windows give NCC 0
   NarrowFitResult out;
-  out.rho_centre = rho[1];
+  out.rho_centre.create(left.size(), CV_32F);
   out.disparity.create(left.size(), CV_32F);
   out.good.create(left.size(), CV_8U);
   out.model.mu = out.disparity;  // the model's centre is the estimate itself
   out.model.inv_k.create(left.size(), CV_32F);
   out.model.rho0.create(left.size(), CV_32F);
   const float sigma_t = static_cast<float>(opt.sigma_t), rho_t = static_cast<float>(opt.rho_t);
+  // One streaming pass per stripe: each source row is resampled once, its window sums along the
+  // row go to a ring of k + 1 rows, and each output row sums k of them. Nothing image-sized is
+  // held besides the outputs (the whole-image version made ten 40 MB temporaries at 10 Mpx,
+  // and first-touching fresh memory is a large part of the cost on this VM).
   ParallelRows(h, [&](int y0, int y1) {
+    const int slots = k + 1;
+    std::vector<float> ring(static_cast<size_t>(slots) * kChannels * w);
+    std::vector<int> ring_row(slots, -1);
+    std::vector<float> warped(w), raw(static_cast<size_t>(kChannels) * w), pad(w + 2 * r);
+    std::vector<float> sums(static_cast<size_t>(kChannels) * w), mw(w), iw(w);
+    std::vector<const float*> rows(k);
+    auto row_sums = [&](int j) -> const float* {
+      const int slot = j % slots;
+      float* dst = ring.data() + static_cast<size_t>(slot) * kChannels * w;
+      if (ring_row[slot] == j) return dst;
+      WarpRightRow(right, d_up, vertical, j, warped.data());
+      const float* l = left.ptr<float>(j);
+      const float* q = warped.data();
+      float* c_w = raw.data() + static_cast<size_t>(kW) * w;
+      float* c_w2 = raw.data() + static_cast<size_t>(kW2) * w;
+      float* c_m = raw.data() + static_cast<size_t>(kProdMinus) * w;
+      float* c_c = raw.data() + static_cast<size_t>(kProdCentre) * w;
+      float* c_p = raw.data() + static_cast<size_t>(kProdPlus) * w;
+      for (int x = 0; x < w; ++x) {
+        c_w[x] = q[x];
+        c_w2[x] = q[x] * q[x];
+        c_c[x] = l[x] * q[x];
+      }
+      // Outside the overlap the product is 0, as in NccAtShift.
+      for (int x = 0; x + 1 < w; ++x) c_m[x] = l[x] * q[x + 1];
+      c_m[w - 1] = 0.0f;
+      c_p[0] = 0.0f;
+      for (int x = 1; x < w; ++x) c_p[x] = l[x] * q[x - 1];
+      for (int c = 0; c < kChannels; ++c) {
+        RowBoxSum(raw.data() + static_cast<size_t>(c) * w, w, r, pad.data(),
+                  dst + static_cast<size_t>(c) * w);
+      }
+      ring_row[slot] = j;
+      return dst;
+    };
     for (int y = y0; y < y1; ++y) {
-      const float* rm = rho[0].ptr<float>(y);
-      const float* rc = rho[1].ptr<float>(y);
-      const float* rp = rho[2].ptr<float>(y);
+      for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
+      for (int c = 0; c < kChannels; ++c) {
+        float* s = sums.data() + static_cast<size_t>(c) * w;
+        const size_t off = static_cast<size_t>(c) * w;
+        const float* first = rows[0] + off;
+        for (int x = 0; x < w; ++x) s[x] = first[x];
+        for (int t = 1; t < k; ++t) {
+          const float* src = rows[t] + off;
+          for (int x = 0; x < w; ++x) s[x] += src[x];
+        }
+      }
+      const float* s_w = sums.data() + static_cast<size_t>(kW) * w;
+      const float* s_w2 = sums.data() + static_cast<size_t>(kW2) * w;
+      const float* s_m = sums.data() + static_cast<size_t>(kProdMinus) * w;
+      const float* s_c = sums.data() + static_cast<size_t>(kProdCentre) * w;
+      const float* s_p = sums.data() + static_cast<size_t>(kProdPlus) * w;
+      for (int x = 0; x < w; ++x) {
+        const float m = s_w[x] * norm;
+        const float sd = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
+        mw[x] = m;
+        iw[x] = sd > kMinStd ? 1.0f / sd : 0.0f;
+      }
+      const float* ml = ls.mean.ptr<float>(y);
+      const float* il = ls.inv_std.ptr<float>(y);
       const float* sd = ls.std.ptr<float>(y);
       const uchar* lr = lr_ok.ptr<uchar>(y);
       const float* du = d_up.ptr<float>(y);
       float* d = out.disparity.ptr<float>(y);
+      float* rho_c = out.rho_centre.ptr<float>(y);
       uchar* good = out.good.ptr<uchar>(y);
       float* ik = out.model.inv_k.ptr<float>(y);
       float* r0 = out.model.rho0.ptr<float>(y);
+      auto ncc = [&](float box, int x, int partner) {
+        return std::clamp((box * norm - ml[x] * mw[partner]) * il[x] * iw[partner], -1.0f, 1.0f);
+      };
       for (int x = 0; x < w; ++x) {
+        // Shift -1 pairs x with resampled column x + 1, shift +1 with x - 1 (NccAtShift's rule).
+        const float rm = x + 1 < w ? ncc(s_m[x], x, x + 1) : 0.0f;
+        const float rc = ncc(s_c[x], x, x);
+        const float rp = x > 0 ? ncc(s_p[x], x, x - 1) : 0.0f;
+        rho_c[x] = rc;
         // Shift k of the resampled image is disparity d_up + k (1 - dD/dx): the resampling
         // followed the estimate's slope.
-        const bool ok = lr[x] && sd[x] > sigma_t && rc[x] > rho_t && rc[x] >= rm[x] && rc[x] >= rp[x] &&
+        const bool ok = lr[x] && sd[x] > sigma_t && rc > rho_t && rc >= rm && rc >= rp &&
                         x - du[x] >= 0.0f && x - du[x] <= static_cast<float>(w - 1);
         good[x] = ok ? 255 : 0;
         if (!ok) {
@@ -51,7 +148,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::
         }
         const float slope = 0.5f * (du[std::min(x + 1, w - 1)] - du[std::max(x - 1, 0)]);
         const float f = std::clamp(1.0f - slope, 0.5f, 1.5f);
-        const PeakFit fit = FitGaussian(rm[x], rc[x], rp[x]);
+        const PeakFit fit = FitGaussian(rm, rc, rp);
         d[x] = du[x] + fit.offset * f;
         ik[x] = std::clamp(fit.inv_k / (f * f), 0.02f, 4.0f);
         r0[x] = fit.rho0;

@@ -22,9 +22,11 @@ struct NarrowFitResult {
   cv::Mat rho_centre; // NCC at d_up: within half a pixel of the result, for the verification
 };
 
-// left: this level's left image with its window stats; warped: the right image resampled at
-// d_up (WarpRight); lr_ok: the coarse left-right check, upsampled (CV_8U).
-NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& warped,
-                          const cv::Mat& d_up, const cv::Mat& lr_ok, const MatchOptions& options);
+// left: this level's left image with its window stats; right: this level's right image, resampled
+// inside along d_up and `vertical` (may be empty) as WarpRight does; lr_ok: the coarse left-right
+// check, upsampled (CV_8U).
+NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& right,
+                          const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
+                          const MatchOptions& options);
 
 }  // namespace fabricqa::stereo

@@ -29,41 +29,43 @@ inline float Row4(const float* row, int w, int i0, const float* wx) {
 
 }  // namespace
 
+void WarpRightRow(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& vertical, int y,
+                  float* o) {
+  const int w = right.cols, h = right.rows;
+  const bool has_v = !vertical.empty();
+  const float* d = disparity.ptr<float>(y);
+  const float* v = has_v ? vertical.ptr<float>(y) : nullptr;
+  const float* row = right.ptr<float>(y);
+  for (int x = 0; x < w; ++x) {
+    const float xs = std::clamp(static_cast<float>(x) - d[x], -2.0f, static_cast<float>(w + 1));
+    const float fx = std::floor(xs);
+    float wx[4];
+    CubicWeights(xs - fx, wx);
+    const int i0 = static_cast<int>(fx);
+    if (!has_v || v[x] == 0.0f) {
+      o[x] = Row4(row, w, i0, wx);
+      continue;
+    }
+    const float ys = std::clamp(static_cast<float>(y) + v[x], 0.0f, static_cast<float>(h - 1));
+    const float fy = std::floor(ys);
+    float wy[4];
+    CubicWeights(ys - fy, wy);
+    const int j0 = static_cast<int>(fy);
+    float s = 0.0f;
+    for (int k = 0; k < 4; ++k) {
+      s += wy[k] * Row4(right.ptr<float>(std::clamp(j0 - 1 + k, 0, h - 1)), w, i0, wx);
+    }
+    o[x] = s;
+  }
+}
+
 void WarpRight(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& vertical,
                cv::Mat& out) {
   CV_Assert(right.type() == CV_32F && disparity.type() == CV_32F &&
             disparity.size() == right.size());
-  const int w = right.cols, h = right.rows;
   out.create(right.size(), CV_32F);
-  const bool has_v = !vertical.empty();
-  ParallelRows(h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* d = disparity.ptr<float>(y);
-      const float* v = has_v ? vertical.ptr<float>(y) : nullptr;
-      float* o = out.ptr<float>(y);
-      const float* row = right.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        const float xs = std::clamp(static_cast<float>(x) - d[x], -2.0f, static_cast<float>(w + 1));
-        const float fx = std::floor(xs);
-        float wx[4];
-        CubicWeights(xs - fx, wx);
-        const int i0 = static_cast<int>(fx);
-        if (!has_v || v[x] == 0.0f) {
-          o[x] = Row4(row, w, i0, wx);
-          continue;
-        }
-        const float ys = std::clamp(static_cast<float>(y) + v[x], 0.0f, static_cast<float>(h - 1));
-        const float fy = std::floor(ys);
-        float wy[4];
-        CubicWeights(ys - fy, wy);
-        const int j0 = static_cast<int>(fy);
-        float s = 0.0f;
-        for (int k = 0; k < 4; ++k) {
-          s += wy[k] * Row4(right.ptr<float>(std::clamp(j0 - 1 + k, 0, h - 1)), w, i0, wx);
-        }
-        o[x] = s;
-      }
-    }
+  ParallelRows(right.rows, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) WarpRightRow(right, disparity, vertical, y, out.ptr<float>(y));
   });
 }
 

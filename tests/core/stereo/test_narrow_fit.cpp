@@ -1,0 +1,90 @@
+// The level without phase 2: the streaming narrow fit against the whole-image NCC it replaces,
+// and the matcher's accuracy when its finest level takes that path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+#include "core/stereo/evaluate.h"
+#include "core/stereo/matcher.h"
+#include "core/stereo/narrow_fit.h"
+#include "core/stereo/ncc.h"
+#include "core/stereo/synthetic_pair.h"
+#include "core/stereo/warp.h"
+
+namespace fabricqa::stereo {
+namespace {
+
+SyntheticPair Plane(std::uint64_t seed, double vertical_px = 0.0) {
+  SyntheticPlaneSpec spec;
+  spec.size = cv::Size(320, 240);
+  spec.d0 = 12.3;
+  spec.dx = 0.01;
+  spec.dy = 0.005;
+  spec.vertical_px = vertical_px;
+  spec.seed = seed;
+  return MakeSlantedPlanePair(spec);
+}
+
+TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
+  const SyntheticPair p = Plane(21, 0.3);
+  cv::Mat left, right;
+  p.left.convertTo(left, CV_32F);
+  p.right.convertTo(right, CV_32F);
+  // An estimate 0.3 px off the truth with a wave in it, a vertical offset, and a few rows
+  // without vertical offset: every branch of the resampling.
+  cv::Mat d_up = p.disparity.clone(), vertical(left.size(), CV_32F);
+  for (int y = 0; y < d_up.rows; ++y) {
+    for (int x = 0; x < d_up.cols; ++x) {
+      d_up.at<float>(y, x) += 0.3f * std::sin(0.05f * x);
+      vertical.at<float>(y, x) = y < 10 ? 0.0f : 0.3f;
+    }
+  }
+  MatchOptions opt;
+  const WindowStats ls = ComputeWindowStats(left, opt.window_px);
+  cv::Mat lr_ok(left.size(), CV_8U, cv::Scalar(255));
+  const NarrowFitResult fit = NarrowFit(left, ls, right, d_up, vertical, lr_ok, opt);
+
+  cv::Mat warped, rho[3], product, box;
+  WarpRight(right, d_up, vertical, warped);
+  const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
+  for (int k = 0; k < 3; ++k) {
+    NccAtShift(left, ls, warped, ws, k - 1, 0, opt.window_px, rho[k], product, box);
+  }
+  EXPECT_LT(cv::norm(fit.rho_centre, rho[1], cv::NORM_INF), 1e-3);
+  // The peak test uses all three shifts: where the whole-image NCC has a clear peak at the
+  // centre the streaming pass must call the pixel good, and the reverse.
+  int disagree = 0, clear = 0;
+  for (int y = 0; y < left.rows; ++y) {
+    for (int x = 1; x + 1 < left.cols; ++x) {
+      const float c = rho[1].at<float>(y, x);
+      const float margin = c - std::max(rho[0].at<float>(y, x), rho[2].at<float>(y, x));
+      if (std::abs(margin) < 1e-3f || std::abs(c - static_cast<float>(opt.rho_t)) < 1e-3f) continue;
+      const bool expect_good = margin > 0 && c > opt.rho_t && ls.std.at<float>(y, x) > opt.sigma_t &&
+                               x - d_up.at<float>(y, x) >= 0.0f;
+      ++clear;
+      if (expect_good != (fit.good.at<uchar>(y, x) != 0)) ++disagree;
+    }
+  }
+  EXPECT_GT(clear, left.total() / 2);
+  EXPECT_EQ(disagree, 0);
+  EXPECT_GT(cv::countNonZero(fit.good), static_cast<int>(left.total() / 2));
+}
+
+TEST(NarrowFit, FinestLevelWithoutPhase2StaysSubPixel) {
+  const SyntheticPair p = Plane(22);
+  MatchOptions o;
+  o.phase2_max_pixels = 2e4;  // level 0 (77 kpx) takes the narrow fit, the coarser ones phase 2
+  o.min_coarse_px = 40;
+  MatchResult r = Match(p.left, p.right, 6, 24, o);
+  cv::Mat mask(p.left.size(), CV_8U, cv::Scalar(255));
+  mask.colRange(0, 30).setTo(0);
+  const DisparityErrors e = EvaluateDisparity(r.disparity, p.disparity, mask, {0.5});
+  EXPECT_GT(r.valid_fraction, 0.9);
+  EXPECT_LT(e.rms, 0.15);
+  EXPECT_LT(e.bad_percent[0], 1.0);
+}
+
+}  // namespace
+}  // namespace fabricqa::stereo
