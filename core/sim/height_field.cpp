@@ -130,9 +130,8 @@ double HeightField::Refine(const cv::Vec3d& o, const cv::Vec3d& d, double a, dou
   return 0.5 * (a + b);
 }
 
-bool HeightField::MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, const Tile& tile, double s0, double s1,
-                            double& hit) const {
-  const double horizontal = std::hypot(d[0], d[1]);
+bool HeightField::MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, double horizontal, const Tile& tile, double s0,
+                            double s1, double& hit) const {
   const double rate = d[2] + tile.slope * horizontal;  // fastest closing speed of ray and surface
   const double min_step = horizontal > 1e-12 ? 0.5 * spacing_ / horizontal : kInf;
   double s = s0;
@@ -193,6 +192,7 @@ double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d) const {
   double sx = next_boundary(tx, step_x, o[0], d[0], x0), sy = next_boundary(ty, step_y, o[1], d[1], y0);
   const double dsx = std::abs(d[0]) < 1e-15 ? kInf : tile_mm / std::abs(d[0]);
   const double dsy = std::abs(d[1]) < 1e-15 ? kInf : tile_mm / std::abs(d[1]);
+  const double horizontal = std::hypot(d[0], d[1]);  // once per ray, not per tile
   double s = s_in;
   while (s < s_out) {
     const double s_exit = std::min({sx, sy, s_out});
@@ -202,7 +202,7 @@ double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d) const {
       const double a = std::max(s, s_at_height(tile.max_h));
       const double b = std::min(s_exit, s_at_height(tile.min_h));
       double hit = 0;
-      if (a <= b && MarchTile(o, d, tile, a, b, hit)) return hit;
+      if (a <= b && MarchTile(o, d, horizontal, tile, a, b, hit)) return hit;
     }
     s = s_exit;
     if (sx < sy) {

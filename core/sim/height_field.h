@@ -32,7 +32,8 @@ class HeightField {
   struct Tile {
     float min_h, max_h, slope;  // bounds of the interpolant over the tile
   };
-  bool MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, const Tile& tile, double s0, double s1,
+  // horizontal: |(d_x, d_y)| of the ray.
+  bool MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, double horizontal, const Tile& tile, double s0, double s1,
                  double& hit) const;
   double Refine(const cv::Vec3d& o, const cv::Vec3d& d, double above, double below) const;
 

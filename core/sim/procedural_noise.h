@@ -4,6 +4,7 @@
 // function of position and seed, so any pixel can be rendered in any order).
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace fabricqa::sim {
 
@@ -52,6 +53,29 @@ inline float ValueNoise(double x, double y, uint64_t seed) {
   return top + (bottom - top) * sy;
 }
 
+// ValueNoise() that remembers the lattice cell it last hashed: the N x N samples of a pixel and
+// its neighbours mostly fall into the same cell of each octave, so the four hashes are reused.
+// Same values as ValueNoise(); one cache per octave and thread.
+struct LatticeCellCache {
+  int64_t ix = std::numeric_limits<int64_t>::min(), iy = std::numeric_limits<int64_t>::min();
+  uint64_t seed = 0;
+  float a = 0, b = 0, c = 0, d = 0;
+};
+
+inline float ValueNoise(double x, double y, uint64_t seed, LatticeCellCache& cache) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
+  if (ix != cache.ix || iy != cache.iy || seed != cache.seed) {
+    cache.ix = ix, cache.iy = iy, cache.seed = seed;
+    cache.a = LatticeValue(ix, iy, seed), cache.b = LatticeValue(ix + 1, iy, seed);
+    cache.c = LatticeValue(ix, iy + 1, seed), cache.d = LatticeValue(ix + 1, iy + 1, seed);
+  }
+  const float tx = static_cast<float>(x - fx), ty = static_cast<float>(y - fy);
+  const float sx = tx * tx * (3.0f - 2.0f * tx), sy = ty * ty * (3.0f - 2.0f * ty);
+  const float top = cache.a + (cache.b - cache.a) * sx, bottom = cache.c + (cache.d - cache.c) * sx;
+  return top + (bottom - top) * sy;
+}
+
 // Weight of a detail of the given wavelength when one sample covers footprint: 1 while the
 // detail is resolved (wavelength >= 4 footprints), fading to 0 at 2 footprints (Nyquist).
 inline float DetailWeight(double wavelength, double footprint) {
@@ -68,7 +92,10 @@ inline float DetailWeight(double wavelength, double footprint) {
 // truth and the rendered surface stay the same function.
 inline double FastSin(double x) {
   constexpr double kTwoPi = 6.283185307179586, kInvTwoPi = 0.15915494309189535, kPi = 3.141592653589793;
-  x -= kTwoPi * std::nearbyint(x * kInvTwoPi);  // [-pi, pi]
+  // Round to nearest (even), as std::nearbyint in the default rounding mode, without its
+  // library call: adding 1.5 * 2^52 leaves no fraction bits (exact for |x| < 2^51).
+  constexpr double kRound = 6755399441055744.0;
+  x -= kTwoPi * ((x * kInvTwoPi + kRound) - kRound);  // [-pi, pi]
   if (x > 0.5 * kPi) x = kPi - x;
   else if (x < -0.5 * kPi) x = -kPi - x;       // [-pi/2, pi/2], sin(pi - x) = sin(x)
   const double x2 = x * x;

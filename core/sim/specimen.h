@@ -76,6 +76,8 @@ struct TruthWrinkle {
   double arc_radius_mm = 0, arc_mid_rad = 0, arc_half_rad = 0;
 };
 
+struct AlbedoCaches;  // per-thread texture caches (specimen_albedo.cpp)
+
 class Specimen {
  public:
   const SpecimenSpec& spec() const { return spec_; }
@@ -138,7 +140,7 @@ class Specimen {
   std::vector<std::vector<int>> pill_cells_, fuzz_cells_;
   const std::vector<int>* PillCell(double x, double y) const;
   const std::vector<int>* FuzzCell(double x, double y) const;
-  cv::Vec3f FabricAlbedo(double u, double v, double footprint) const;
+  cv::Vec3f FabricAlbedo(double u, double v, double footprint, AlbedoCaches& caches) const;
 };
 
 // The table around the specimen: a matte grey board with faint texture.

@@ -14,37 +14,87 @@ constexpr double kPi = 3.14159265358979323846;
 
 cv::Vec3f Mix(const cv::Vec3f& a, const cv::Vec3f& b, float t) { return a + (b - a) * t; }
 
+// Every DetailWeight the textures use, for one footprint. The renderer asks for N x N samples
+// of one pixel with the same footprint, and neighbouring pixels mostly share it too, so the
+// weights are worked out once per footprint (and per yarn period) instead of per sample:
+// the same numbers, without ~10 divisions and branches per sample.
+struct FootprintWeights {
+  double footprint = -1, period = -1;
+  float fibre[4];
+  float yarn, denim_fine, knit_mottle, denim_fine_slub, dark_mottle, pill_mottle, table_coarse, table_fine;
+};
+
+constexpr double kFibreWavelengths[] = {0.4, 0.2, 0.1, 0.05};
+constexpr float kFibreWeights[] = {0.35f, 0.3f, 0.2f, 0.15f};
+
+const FootprintWeights& WeightsFor(double footprint, double period, FootprintWeights& w) {
+  if (w.footprint == footprint && w.period == period) return w;
+  w.footprint = footprint;
+  w.period = period;
+  for (int o = 0; o < 4; ++o) w.fibre[o] = kFibreWeights[o] * DetailWeight(kFibreWavelengths[o], footprint);
+  w.yarn = DetailWeight(0.5 * period, footprint);
+  w.denim_fine = DetailWeight(period, footprint);
+  w.knit_mottle = DetailWeight(1.5, footprint);
+  w.denim_fine_slub = DetailWeight(0.3, footprint);
+  w.dark_mottle = DetailWeight(1.5, footprint);
+  w.pill_mottle = DetailWeight(0.08, footprint);
+  w.table_coarse = DetailWeight(0.6, footprint);
+  w.table_fine = DetailWeight(0.15, footprint);
+  return w;
+}
+
 // Fibre noise: four octaves (0.4 .. 0.05 mm), alternately elongated along u and v like fibres
 // lying in warp and weft yarns.
-float FibreNoise(double u, double v, double footprint, uint64_t seed) {
-  static constexpr double kWavelengths[] = {0.4, 0.2, 0.1, 0.05};
-  static constexpr float kWeights[] = {0.35f, 0.3f, 0.2f, 0.15f};
+float FibreNoise(double u, double v, const FootprintWeights& weights, uint64_t seed, LatticeCellCache* cells) {
   float n = 0;
   for (int o = 0; o < 4; ++o) {
-    const float w = kWeights[o] * DetailWeight(kWavelengths[o], footprint);
+    const float w = weights.fibre[o];
     if (w == 0) continue;
-    const double l = kWavelengths[o];
-    n += w * (o % 2 == 0 ? ValueNoise(u / (2.5 * l), v / l, seed + o) : ValueNoise(u / l, v / (2.5 * l), seed + o));
+    const double l = kFibreWavelengths[o];
+    n += w * (o % 2 == 0 ? ValueNoise(u / (2.5 * l), v / l, seed + o, cells[o])
+                                : ValueNoise(u / l, v / (2.5 * l), seed + o, cells[o]));
   }
   return n;
 }
 
 }  // namespace
 
-cv::Vec3f TableAlbedo(double x, double y, double footprint, uint64_t seed) {
+// Per thread. The library is built with -fPIC, where a thread_local costs a __tls_get_addr
+// call per access; initial-exec makes it a plain %fs-relative load (the library is linked into
+// executables, never dlopen'ed).
+struct AlbedoCaches {
+  FootprintWeights fabric_weights, table_weights;
+  LatticeCellCache fibre[4], texture[3], table[3];
+};
+
+namespace {
+
+[[gnu::tls_model("initial-exec")]] thread_local AlbedoCaches t_albedo_caches;
+
+cv::Vec3f TableAlbedo(double x, double y, double footprint, uint64_t seed, AlbedoCaches& caches) {
   // A matte grey board: faint blotches and a fine grain, enough to see it, too little to
   // compete with the fabric.
   seed ^= 0x7AB1Eull;
-  float n = 0.05f * ValueNoise(x / 6.0, y / 6.0, seed);
-  n += 0.04f * DetailWeight(0.6, footprint) * ValueNoise(x / 0.6, y / 0.6, seed + 1);
-  n += 0.04f * DetailWeight(0.15, footprint) * ValueNoise(x / 0.15, y / 0.15, seed + 2);
+  const FootprintWeights& w = WeightsFor(footprint, -1, caches.table_weights);
+  LatticeCellCache* cells = caches.table;
+  float n = 0.05f * ValueNoise(x / 6.0, y / 6.0, seed, cells[0]);
+  n += 0.04f * w.table_coarse * ValueNoise(x / 0.6, y / 0.6, seed + 1, cells[1]);
+  n += 0.04f * w.table_fine * ValueNoise(x / 0.15, y / 0.15, seed + 2, cells[2]);
   const float g = 0.30f * (1.0f + n);
   return {g, g, 0.97f * g};
 }
 
-cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
+}  // namespace
+
+cv::Vec3f TableAlbedo(double x, double y, double footprint, uint64_t seed) {
+  return TableAlbedo(x, y, footprint, seed, t_albedo_caches);
+}
+
+cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint, AlbedoCaches& caches) const {
   const double period = relief_period_mm_;
-  const float yarn_weight = DetailWeight(0.5 * period, footprint);
+  const FootprintWeights& w = WeightsFor(footprint, period, caches.fabric_weights);
+  LatticeCellCache* cells = caches.texture;  // the texture's own noises (at most three)
+  const float yarn_weight = w.yarn;
   // Yarn crowns catch more light than the interstices: brightness follows the relief's main
   // term (the full relief costs three more sines per sample for no visible difference).
   const double k = 2 * kPi / period;
@@ -58,7 +108,7 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
     }
     crown *= yarn_weight;
   }
-  const float fibre = FibreNoise(u, v, footprint, albedo_seed_);
+  const float fibre = FibreNoise(u, v, w, albedo_seed_, caches.fibre);
   cv::Vec3f base;
   float crown_contrast = 0.12f, fibre_contrast = 0.15f;
   switch (texture_) {
@@ -68,29 +118,29 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
     case 2:  // knit: heather grey, strongly mottled
       base = {0.45f, 0.46f, 0.50f};
       fibre_contrast = 0.25f;
-      base *= 1.0f + 0.12f * DetailWeight(1.5, footprint) * ValueNoise(u / 1.5, v / 0.6, albedo_seed_ + 11);
+      base *= 1.0f + 0.12f * w.knit_mottle * ValueNoise(u / 1.5, v / 0.6, albedo_seed_ + 11, cells[0]);
       break;
     case 3: {  // denim: indigo warp floats over white weft on the twill diagonal, slubby warp
       const cv::Vec3f warp(0.06f, 0.12f, 0.30f), weft(0.70f, 0.70f, 0.66f);
       const double m = 0.5 + 0.5 * FastSin(k * (u + 0.5 * v));
-      const float fine = DetailWeight(period, footprint);
+      const float fine = w.denim_fine;
       // Mostly indigo; the white weft peeks through irregularly, so the twill lines are not a
       // clean grating (which would make stereo matching ambiguous along them).
-      const float irregular = 0.25f * ValueNoise(u / 0.8, v / 0.8, albedo_seed_ + 22);
+      const float irregular = 0.25f * ValueNoise(u / 0.8, v / 0.8, albedo_seed_ + 22, cells[0]);
       const float warp_fraction =
           static_cast<float>(SmoothStep(0.0, 0.5, m + irregular)) * fine + 0.8f * (1 - fine);
       base = Mix(weft, warp, warp_fraction);
-      base *= 1.0f + 0.2f * ValueNoise(u / 0.6, v / 8.0, albedo_seed_ + 21) +
-              0.1f * DetailWeight(0.3, footprint) * ValueNoise(u / 0.3, v / 3.0, albedo_seed_ + 23);
+      base *= 1.0f + 0.2f * ValueNoise(u / 0.6, v / 8.0, albedo_seed_ + 21, cells[1]) +
+              0.1f * w.denim_fine_slub * ValueNoise(u / 0.3, v / 3.0, albedo_seed_ + 23, cells[2]);
       fibre_contrast = 0.25f;
       break;
     }
     case 4: {  // print: multi-colour motifs on an off-white ground
       base = {0.82f, 0.80f, 0.75f};
       const float edge = static_cast<float>(0.03 + 0.02 * footprint);  // field units per edge
-      const float m = ValueNoise(u / 9.0, v / 9.0, albedo_seed_ + 31) +
-                      0.5f * ValueNoise(u / 4.5, v / 4.5, albedo_seed_ + 32);
-      const float spots = ValueNoise(u / 2.2, v / 2.2, albedo_seed_ + 33);
+      const float m = ValueNoise(u / 9.0, v / 9.0, albedo_seed_ + 31, cells[0]) +
+                      0.5f * ValueNoise(u / 4.5, v / 4.5, albedo_seed_ + 32, cells[1]);
+      const float spots = ValueNoise(u / 2.2, v / 2.2, albedo_seed_ + 33, cells[2]);
       base = Mix(base, {0.70f, 0.12f, 0.10f}, static_cast<float>(SmoothStep(0.35 - edge, 0.35 + edge, m)));
       base = Mix(base, {0.08f, 0.10f, 0.35f}, static_cast<float>(SmoothStep(0.35 - edge, 0.35 + edge, -m)));
       base = Mix(base, {0.85f, 0.70f, 0.10f}, static_cast<float>(SmoothStep(0.55 - edge, 0.55 + edge, spots)));
@@ -101,7 +151,7 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
       base = {0.055f, 0.05f, 0.06f};
       crown_contrast = 0.35f;
       fibre_contrast = 0.45f;
-      base *= 1.0f + 0.15f * DetailWeight(1.5, footprint) * ValueNoise(u / 1.5, v / 1.5, albedo_seed_ + 41);
+      base *= 1.0f + 0.15f * w.dark_mottle * ValueNoise(u / 1.5, v / 1.5, albedo_seed_ + 41, cells[0]);
       break;
     default:  // plain weave: white cotton
       base = {0.78f, 0.76f, 0.72f};
@@ -111,10 +161,11 @@ cv::Vec3f Specimen::FabricAlbedo(double u, double v, double footprint) const {
 }
 
 cv::Vec3f Specimen::Albedo(double x, double y, double footprint) const {
-  if (!Contains(x, y)) return TableAlbedo(x, y, footprint, albedo_seed_);
+  AlbedoCaches& caches = t_albedo_caches;
+  if (!Contains(x, y)) return TableAlbedo(x, y, footprint, albedo_seed_, caches);
   const double px = x - texture_shift_mm_.x, py = y - texture_shift_mm_.y;
   const double u = texture_cos_ * px + texture_sin_ * py, v = -texture_sin_ * px + texture_cos_ * py;
-  cv::Vec3f a = FabricAlbedo(u, v, footprint);
+  cv::Vec3f a = FabricAlbedo(u, v, footprint, caches);
   if (const std::vector<int>* cell = PillCell(x, y)) {
     // Pills are tangles of loose fibre: their own tone and a fine mottle.
     for (int i : *cell) {
@@ -122,7 +173,7 @@ cv::Vec3f Specimen::Albedo(double x, double y, double footprint) const {
       const double r2 = (x - p.center_mm.x) * (x - p.center_mm.x) + (y - p.center_mm.y) * (y - p.center_mm.y);
       if (r2 >= p.radius_mm * p.radius_mm) continue;
       const float inside = static_cast<float>(SmoothStep(0, 0.4, 1.0 - std::sqrt(r2) / p.radius_mm));
-      const float mottle = 0.2f * DetailWeight(0.08, footprint) *
+      const float mottle = 0.2f * WeightsFor(footprint, relief_period_mm_, caches.fabric_weights).pill_mottle *
                            ValueNoise(x / 0.08, y / 0.08, albedo_seed_ + 100 + static_cast<uint64_t>(i));
       a *= 1.0f + inside * (static_cast<float>(pill_tone_[i]) - 1.0f + mottle);
     }
