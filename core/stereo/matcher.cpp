@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include <sys/resource.h>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -40,17 +42,33 @@ class ThreadScope {
   bool active_;
 };
 
+// Process CPU time (all threads), ms: on a shared machine the wall time of a stage also measures
+// the neighbours, so the log gives both.
+double ProcessCpuMs() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+         (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
 class StageClock {
  public:
-  explicit StageClock(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
+  explicit StageClock(std::vector<std::pair<std::string, double>>& out)
+      : out_(out), cpu_start_(ProcessCpuMs()) {}
   void Lap(const std::string& stage) {
     out_.emplace_back(stage, watch_.ElapsedMs());
     watch_.Restart();
+    const double cpu = ProcessCpuMs();
+    cpu_text_ << " " << stage << "=" << static_cast<long>(cpu - cpu_start_);
+    cpu_start_ = cpu;
   }
+  std::string CpuText() const { return cpu_text_.str(); }
 
  private:
   std::vector<std::pair<std::string, double>>& out_;
   Stopwatch watch_;
+  double cpu_start_;
+  std::ostringstream cpu_text_;
 };
 
 std::string SizeText(const cv::Mat& m) {
@@ -369,15 +387,16 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   bool use_plane = false;
   if (opt.plane_relief_px > 0.0) {
     const double relief = opt.plane_relief_px / scale;
-    double share = 0.0;
-    use_plane = FitDisparityPlane(p1.model.mu, p1.good, std::max(relief, 1.0), 0.3, plane, &share);
+    double plane_share = 0.0;
+    use_plane = FitDisparityPlane(p1.model.mu, p1.good, std::max(relief, 1.0), 0.3, plane,
+                                  &plane_share);
     if (use_plane) {
       p1 = MatchFullRange(pl[coarse], ls, pr[coarse], d_lo, d_hi, opt, result.method, &plane,
                           relief + 1.0);
-      FQA_LOG_INFO << "stereo: flat set-up prior, plane through " << share * 100.0
+      FQA_LOG_INFO << "stereo: flat set-up prior, plane through " << plane_share * 100.0
                    << " % of the coarse matches, good after the prior search " << p1.good_fraction;
     } else {
-      FQA_LOG_INFO << "stereo: no plane holds the coarse matches (best " << share * 100.0
+      FQA_LOG_INFO << "stereo: no plane holds the coarse matches (best " << plane_share * 100.0
                    << " %); matching without the flat set-up prior";
     }
     if (p1.good_fraction <= 0.0) use_plane = false;
@@ -423,10 +442,12 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       cv::resize(lr_ok, m, size, 0, 0, cv::INTER_NEAREST);
       lr_ok = m;
     }
-    ls = ComputeWindowStats(pl[l], opt.window_px);
     if (static_cast<double>(size.area()) > opt.phase2_max_pixels) {
-      NarrowFitResult fit = NarrowFit(pl[l], ls, pr[l], d_up, vertical, lr_ok, opt);
+      NarrowFitResult fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt);
       d_up.release();
+      // Only the std is used from here on (verification); the NCC at the result is known.
+      ls = WindowStats{};
+      ls.std = fit.left_std;
       if (use_plane) {
         ClampToPlaneBand(level_plane, level_relief, fit.disparity, fit.good);
         fit.model.rho0.setTo(0.0f, fit.good == 0);
@@ -446,6 +467,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       report(done / total_share, "level " + std::to_string(l) + " done");
       continue;
     }
+    ls = ComputeWindowStats(pl[l], opt.window_px);
     cv::Mat warped;
     WarpRight(pr[l], d_up, vertical, warped);
     BandResult band = MatchBand(pl[l], ls, warped, d_up, lr_ok, opt);
@@ -589,7 +611,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   report(1.0, "done");
   FQA_LOG_INFO << "stereo match " << w << " x " << h << " (" << SubpixelMethodName(result.method)
                << ", " << levels << " levels): valid " << result.valid_fraction << ", "
-               << total << " ms";
+               << total << " ms; CPU ms per stage:" << clock.CpuText();
   return result;
 }
 

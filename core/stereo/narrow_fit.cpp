@@ -12,9 +12,9 @@
 namespace fabricqa::stereo {
 namespace {
 
-// Row sums the NCC at shifts -1, 0, +1 needs: the resampled right image W, W^2, and the left
-// image times W one column right, in place and one column left.
-enum Channel { kW, kW2, kProdMinus, kProdCentre, kProdPlus, kChannels };
+// Row sums the NCC at shifts -1, 0, +1 needs: the left image L, L^2, the resampled right image
+// W, W^2, and L times W one column right, in place and one column left.
+enum Channel { kL, kL2, kW, kW2, kProdMinus, kProdCentre, kProdPlus, kChannels };
 
 // The border rule of cv::BORDER_REFLECT_101, which the image-wide box filters use.
 inline int Reflect101(int i, int n) {
@@ -38,7 +38,7 @@ void RowBoxSum(const float* raw, int w, int r, float* pad, float* out) {
 
 }  // namespace
 
-NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
+NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
                           const MatchOptions& opt) {
   const int w = left.cols, h = left.rows;
@@ -52,6 +52,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::
   out.model.mu = out.disparity;  // the model's centre is the estimate itself
   out.model.inv_k.create(left.size(), CV_32F);
   out.model.rho0.create(left.size(), CV_32F);
+  out.left_std.create(left.size(), CV_32F);
   const float sigma_t = static_cast<float>(opt.sigma_t), rho_t = static_cast<float>(opt.rho_t);
   // One streaming pass per stripe: each source row is resampled once, its window sums along the
   // row go to a ring of k + 1 rows, and each output row sums k of them. Nothing image-sized is
@@ -62,7 +63,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::
     std::vector<float> ring(static_cast<size_t>(slots) * kChannels * w);
     std::vector<int> ring_row(slots, -1);
     std::vector<float> warped(w), raw(static_cast<size_t>(kChannels) * w), pad(w + 2 * r);
-    std::vector<float> sums(static_cast<size_t>(kChannels) * w), mw(w), iw(w);
+    std::vector<float> sums(static_cast<size_t>(kChannels) * w), mw(w), iw(w), ml(w), il(w);
     std::vector<const float*> rows(k);
     auto row_sums = [&](int j) -> const float* {
       const int slot = j % slots;
@@ -71,12 +72,16 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::
       WarpRightRow(right, d_up, vertical, j, warped.data());
       const float* l = left.ptr<float>(j);
       const float* q = warped.data();
+      float* c_l = raw.data() + static_cast<size_t>(kL) * w;
+      float* c_l2 = raw.data() + static_cast<size_t>(kL2) * w;
       float* c_w = raw.data() + static_cast<size_t>(kW) * w;
       float* c_w2 = raw.data() + static_cast<size_t>(kW2) * w;
       float* c_m = raw.data() + static_cast<size_t>(kProdMinus) * w;
       float* c_c = raw.data() + static_cast<size_t>(kProdCentre) * w;
       float* c_p = raw.data() + static_cast<size_t>(kProdPlus) * w;
       for (int x = 0; x < w; ++x) {
+        c_l[x] = l[x];
+        c_l2[x] = l[x] * l[x];
         c_w[x] = q[x];
         c_w2[x] = q[x] * q[x];
         c_c[x] = l[x] * q[x];
@@ -105,20 +110,25 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& ls, const cv::
           for (int x = 0; x < w; ++x) s[x] += src[x];
         }
       }
+      const float* s_l = sums.data() + static_cast<size_t>(kL) * w;
+      const float* s_l2 = sums.data() + static_cast<size_t>(kL2) * w;
       const float* s_w = sums.data() + static_cast<size_t>(kW) * w;
       const float* s_w2 = sums.data() + static_cast<size_t>(kW2) * w;
       const float* s_m = sums.data() + static_cast<size_t>(kProdMinus) * w;
       const float* s_c = sums.data() + static_cast<size_t>(kProdCentre) * w;
       const float* s_p = sums.data() + static_cast<size_t>(kProdPlus) * w;
+      float* sd = out.left_std.ptr<float>(y);
       for (int x = 0; x < w; ++x) {
         const float m = s_w[x] * norm;
-        const float sd = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
+        const float s_dev = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
         mw[x] = m;
-        iw[x] = sd > kMinStd ? 1.0f / sd : 0.0f;
+        iw[x] = s_dev > kMinStd ? 1.0f / s_dev : 0.0f;
+        const float lm = s_l[x] * norm;
+        const float l_dev = std::sqrt(std::max(s_l2[x] * norm - lm * lm, 0.0f));
+        ml[x] = lm;
+        il[x] = l_dev > kMinStd ? 1.0f / l_dev : 0.0f;
+        sd[x] = l_dev;
       }
-      const float* ml = ls.mean.ptr<float>(y);
-      const float* il = ls.inv_std.ptr<float>(y);
-      const float* sd = ls.std.ptr<float>(y);
       const uchar* lr = lr_ok.ptr<uchar>(y);
       const float* du = d_up.ptr<float>(y);
       float* d = out.disparity.ptr<float>(y);

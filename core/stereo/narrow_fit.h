@@ -20,12 +20,13 @@ struct NarrowFitResult {
   cv::Mat good;       // CV_8U, 255 = the centre was the peak and passed sigma_t / rho_t
   PeakModel model;    // the Gaussian at good matches (rho0 = 0 elsewhere)
   cv::Mat rho_centre; // NCC at d_up: within half a pixel of the result, for the verification
+  cv::Mat left_std;   // CV_32F, std of each left window (WindowStats::std, computed on the way)
 };
 
-// left: this level's left image with its window stats; right: this level's right image, resampled
+// left: this level's left image (its window stats are computed in the same pass); right: this level's right image, resampled
 // inside along d_up and `vertical` (may be empty) as WarpRight does; lr_ok: the coarse left-right
 // check, upsampled (CV_8U).
-NarrowFitResult NarrowFit(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& right,
+NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
                           const MatchOptions& options);
 

@@ -44,7 +44,7 @@ TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
   MatchOptions opt;
   const WindowStats ls = ComputeWindowStats(left, opt.window_px);
   cv::Mat lr_ok(left.size(), CV_8U, cv::Scalar(255));
-  const NarrowFitResult fit = NarrowFit(left, ls, right, d_up, vertical, lr_ok, opt);
+  const NarrowFitResult fit = NarrowFit(left, right, d_up, vertical, lr_ok, opt);
 
   cv::Mat warped, rho[3], product, box;
   WarpRight(right, d_up, vertical, warped);
@@ -53,6 +53,7 @@ TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
     NccAtShift(left, ls, warped, ws, k - 1, 0, opt.window_px, rho[k], product, box);
   }
   EXPECT_LT(cv::norm(fit.rho_centre, rho[1], cv::NORM_INF), 1e-3);
+  EXPECT_LT(cv::norm(fit.left_std, ls.std, cv::NORM_INF), 1e-3);
   // The peak test uses all three shifts: where the whole-image NCC has a clear peak at the
   // centre the streaming pass must call the pixel good, and the reverse.
   int disagree = 0, clear = 0;
