@@ -32,6 +32,9 @@ HeightField::HeightField(cv::Mat heights, cv::Point2d origin_mm, double spacing_
   if (heights_.type() != CV_32FC1 || heights_.rows < 8 || heights_.cols < 8 || !(spacing_mm > 0)) {
     ThrowUsage("height field: needs a float grid of at least 8 x 8 samples and a positive spacing");
   }
+  // Height() runs ~7 times per ray: keep Mat::step1() (an out-of-line OpenCV call) out of it.
+  data_ = heights_.ptr<float>(0);
+  step_ = heights_.step1();
   // Bounds of the interpolant per tile. A cell's patch uses samples -1 .. +2 around it. Along
   // one axis the Catmull-Rom curve departs from the chord between its two middle samples by at
   // most 1/8 of the largest second difference there; the tensor product adds the other axis'
@@ -89,8 +92,8 @@ double HeightField::Height(double x, double y, double* dhdx, double* dhdy) const
   double wx[4], wy[4];
   CatmullRom(gx - fx, wx);
   CatmullRom(gy - fy, wy);
-  const std::size_t step = heights_.step1();
-  const float* p = heights_.ptr<float>(iy - 1) + (ix - 1);
+  const std::size_t step = step_;
+  const float* p = data_ + static_cast<std::size_t>(iy - 1) * step + (ix - 1);
   double rows[4];
   for (int r = 0; r < 4; ++r, p += step) rows[r] = wx[0] * p[0] + wx[1] * p[1] + wx[2] * p[2] + wx[3] * p[3];
   const double h = wy[0] * rows[0] + wy[1] * rows[1] + wy[2] * rows[2] + wy[3] * rows[3];
@@ -98,7 +101,7 @@ double HeightField::Height(double x, double y, double* dhdx, double* dhdy) const
     double dx[4], dy[4];
     CatmullRomDerivative(gx - fx, dx);
     CatmullRomDerivative(gy - fy, dy);
-    const float* q = heights_.ptr<float>(iy - 1) + (ix - 1);
+    const float* q = data_ + static_cast<std::size_t>(iy - 1) * step + (ix - 1);
     double gxs = 0;
     for (int r = 0; r < 4; ++r, q += step) gxs += wy[r] * (dx[0] * q[0] + dx[1] * q[1] + dx[2] * q[2] + dx[3] * q[3]);
     *dhdx = gxs * inv_spacing_;

@@ -38,6 +38,8 @@ class HeightField {
   double Refine(const cv::Vec3d& o, const cv::Vec3d& d, double above, double below) const;
 
   cv::Mat heights_;
+  const float* data_ = nullptr;  // heights_'s samples, row pitch step_ floats
+  std::size_t step_ = 0;
   cv::Point2d origin_;
   double spacing_ = 1;
   double inv_spacing_ = 1;
