@@ -220,19 +220,21 @@ BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& 
 // where a fit through integer shifts keeps a bias that depends on the window content.
 // centre_rho: the NCC at `disparity` when already known (else empty). only: CV_32S map, refit
 // only where it is 0 (empty = everywhere).
-void RefitModel(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
+void RefitModel(const cv::Mat& left, const cv::Mat& right,
                 const cv::Mat& disparity, const cv::Mat& vertical, const cv::Mat& good,
                 const cv::Mat& centre_rho, const cv::Mat& only, float step,
                 const MatchOptions& opt, PeakModel& model, cv::Mat& init) {
   const int w = left.cols, h = left.rows;
-  cv::Mat rho[3], product, box, shifted, warped;
-  if (!centre_rho.empty()) rho[1] = centre_rho;
-  for (int k = 0; k < 3; ++k) {
-    if (k == 1 && !centre_rho.empty()) continue;
-    shifted = disparity + static_cast<double>((k - 1) * step);
-    WarpRight(right, shifted, vertical, warped);
-    const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
-    NccAtShift(left, ls, warped, ws, 0, 0, opt.window_px, rho[k], product, box);
+  cv::Mat rho[3];
+  std::vector<cv::Mat> sampled;
+  if (!centre_rho.empty()) {
+    NccAlongDisparity(left, right, disparity, vertical, {-step, step}, opt.window_px, sampled);
+    rho[0] = sampled[0];
+    rho[1] = centre_rho;
+    rho[2] = sampled[1];
+  } else {
+    NccAlongDisparity(left, right, disparity, vertical, {-step, 0.0f, step}, opt.window_px, sampled);
+    for (int k = 0; k < 3; ++k) rho[k] = sampled[k];
   }
   if (init.empty()) init = disparity.clone();
   const float rho_t = static_cast<float>(opt.rho_t);
@@ -480,7 +482,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     // Where the band's winner is the upsampled estimate itself, the peak lies within a pixel of
     // it: fit the model to NCC sampled at d_up and d_up +/- refit_step_px instead of the
     // integer shifts.
-    RefitModel(pl[l], ls, pr[l], d_up, vertical, band.good, band.rho_centre, band.best_shift,
+    RefitModel(pl[l], pr[l], d_up, vertical, band.good, band.rho_centre, band.best_shift,
                static_cast<float>(opt.refit_step_px), opt, band.model, band.init);
     if (use_plane) {
       // A band winner off the plane is a false match: not in M, the estimate clamped.
@@ -498,7 +500,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     for (int pass = 0; pass < opt.refits_per_level; ++pass) {
       cv::Mat current, init;
       BsplineEvaluate(control, current);
-      RefitModel(pl[l], ls, pr[l], current, vertical, good, cv::Mat(), cv::Mat(),
+      RefitModel(pl[l], pr[l], current, vertical, good, cv::Mat(), cv::Mat(),
                  static_cast<float>(opt.refit_step_px), opt, model, init);
       control = init;
       BsplinePrefilter(control);

@@ -69,7 +69,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       const int slot = j % slots;
       float* dst = ring.data() + static_cast<size_t>(slot) * kChannels * w;
       if (ring_row[slot] == j) return dst;
-      WarpRightRow(right, d_up, vertical, j, warped.data());
+      WarpRightRow(right, d_up.ptr<float>(j), vertical, j, warped.data());
       const float* l = left.ptr<float>(j);
       const float* q = warped.data();
       float* c_l = raw.data() + static_cast<size_t>(kL) * w;
@@ -166,6 +166,88 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
     }
   });
   return out;
+}
+
+}  // namespace fabricqa::stereo
+
+namespace fabricqa::stereo {
+
+void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
+                       const cv::Mat& vertical, const std::vector<float>& offsets, int window_px,
+                       std::vector<cv::Mat>& rho) {
+  const int w = left.cols, h = left.rows, n = static_cast<int>(offsets.size());
+  const int r = window_px / 2, k = 2 * r + 1;
+  const float norm = 1.0f / static_cast<float>(k * k);
+  constexpr float kMinStd = 1e-3f;
+  const int channels = 2 + 3 * n;  // L, L^2, then W, W^2, L W per offset
+  rho.resize(n);
+  for (auto& m : rho) m.create(left.size(), CV_32F);
+  ParallelRows(h, [&](int y0, int y1) {
+    const int slots = k + 1;
+    const size_t plane = static_cast<size_t>(w);
+    std::vector<float> ring(static_cast<size_t>(slots) * channels * plane);
+    std::vector<int> ring_row(slots, -1);
+    std::vector<float> raw(channels * plane), pad(w + 2 * r), sums(channels * plane);
+    std::vector<float> shifted(w), warped(w), ml(w), il(w);
+    std::vector<const float*> rows(k);
+    auto row_sums = [&](int j) -> const float* {
+      const int slot = j % slots;
+      float* dst = ring.data() + static_cast<size_t>(slot) * channels * plane;
+      if (ring_row[slot] == j) return dst;
+      const float* l = left.ptr<float>(j);
+      const float* d = disparity.ptr<float>(j);
+      for (int x = 0; x < w; ++x) {
+        raw[x] = l[x];
+        raw[plane + x] = l[x] * l[x];
+      }
+      for (int o = 0; o < n; ++o) {
+        for (int x = 0; x < w; ++x) shifted[x] = d[x] + offsets[o];
+        WarpRightRow(right, shifted.data(), vertical, j, warped.data());
+        float* c_w = raw.data() + (2 + 3 * o) * plane;
+        float* c_w2 = c_w + plane;
+        float* c_p = c_w2 + plane;
+        for (int x = 0; x < w; ++x) {
+          const float q = warped[x];
+          c_w[x] = q;
+          c_w2[x] = q * q;
+          c_p[x] = l[x] * q;
+        }
+      }
+      for (int c = 0; c < channels; ++c) RowBoxSum(raw.data() + c * plane, w, r, pad.data(), dst + c * plane);
+      ring_row[slot] = j;
+      return dst;
+    };
+    for (int y = y0; y < y1; ++y) {
+      for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
+      for (int c = 0; c < channels; ++c) {
+        float* s = sums.data() + c * plane;
+        const float* first = rows[0] + c * plane;
+        for (int x = 0; x < w; ++x) s[x] = first[x];
+        for (int t = 1; t < k; ++t) {
+          const float* src = rows[t] + c * plane;
+          for (int x = 0; x < w; ++x) s[x] += src[x];
+        }
+      }
+      for (int x = 0; x < w; ++x) {
+        const float m = sums[x] * norm;
+        const float sd = std::sqrt(std::max(sums[plane + x] * norm - m * m, 0.0f));
+        ml[x] = m;
+        il[x] = sd > kMinStd ? 1.0f / sd : 0.0f;
+      }
+      for (int o = 0; o < n; ++o) {
+        const float* s_w = sums.data() + (2 + 3 * o) * plane;
+        const float* s_w2 = s_w + plane;
+        const float* s_p = s_w2 + plane;
+        float* out = rho[o].ptr<float>(y);
+        for (int x = 0; x < w; ++x) {
+          const float m = s_w[x] * norm;
+          const float sd = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
+          const float iw = sd > kMinStd ? 1.0f / sd : 0.0f;
+          out[x] = std::clamp((s_p[x] * norm - ml[x] * m) * il[x] * iw, -1.0f, 1.0f);
+        }
+      }
+    }
+  });
 }
 
 }  // namespace fabricqa::stereo

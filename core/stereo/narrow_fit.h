@@ -7,6 +7,8 @@
 // next to it; a 10 Mpx level then costs one resampling and three NCC passes instead of the band
 // search, the fractional re-fits and 2 x 15 descent iterations (measured: ~85 % of the time of a
 // full-resolution match). Textureless or ambiguous pixels keep the upsampled estimate.
+#include <vector>
+
 #include <opencv2/core/mat.hpp>
 
 #include "core/stereo/match_options.h"
@@ -29,5 +31,12 @@ struct NarrowFitResult {
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
                           const MatchOptions& options);
+
+// NCC of each left window with the right image resampled at disparity + offsets[i] (and
+// `vertical`, may be empty), i.e. NccAtShift at shift 0 on WarpRight's output, for every offset in
+// one streaming pass without image-sized temporaries. rho[i]: CV_32F, the left image's size.
+void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
+                       const cv::Mat& vertical, const std::vector<float>& offsets, int window_px,
+                       std::vector<cv::Mat>& rho);
 
 }  // namespace fabricqa::stereo

@@ -29,11 +29,9 @@ inline float Row4(const float* row, int w, int i0, const float* wx) {
 
 }  // namespace
 
-void WarpRightRow(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& vertical, int y,
-                  float* o) {
+void WarpRightRow(const cv::Mat& right, const float* d, const cv::Mat& vertical, int y, float* o) {
   const int w = right.cols, h = right.rows;
   const bool has_v = !vertical.empty();
-  const float* d = disparity.ptr<float>(y);
   const float* v = has_v ? vertical.ptr<float>(y) : nullptr;
   const float* row = right.ptr<float>(y);
   for (int x = 0; x < w; ++x) {
@@ -65,7 +63,7 @@ void WarpRight(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& ve
             disparity.size() == right.size());
   out.create(right.size(), CV_32F);
   ParallelRows(right.rows, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) WarpRightRow(right, disparity, vertical, y, out.ptr<float>(y));
+    for (int y = y0; y < y1; ++y) WarpRightRow(right, disparity.ptr<float>(y), vertical, y, out.ptr<float>(y));
   });
 }
 

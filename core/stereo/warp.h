@@ -11,9 +11,9 @@ namespace fabricqa::stereo {
 void WarpRight(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& vertical,
                cv::Mat& out);
 
-// One row y of WarpRight into out_row (right.cols floats), for passes that consume the resampled
-// image row by row instead of holding all of it.
-void WarpRightRow(const cv::Mat& right, const cv::Mat& disparity, const cv::Mat& vertical, int y,
+// One row y of WarpRight (disparity_row: that row of the disparity, right.cols floats) into
+// out_row, for passes that consume the resampled image row by row instead of holding all of it.
+void WarpRightRow(const cv::Mat& right, const float* disparity_row, const cv::Mat& vertical, int y,
                   float* out_row);
 
 }  // namespace fabricqa::stereo

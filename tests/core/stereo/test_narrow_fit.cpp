@@ -73,6 +73,27 @@ TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
   EXPECT_GT(cv::countNonZero(fit.good), static_cast<int>(left.total() / 2));
 }
 
+TEST(NarrowFit, NccAlongDisparityMatchesResamplingThenNcc) {
+  const SyntheticPair p = Plane(23, 0.4);
+  cv::Mat left, right;
+  p.left.convertTo(left, CV_32F);
+  p.right.convertTo(right, CV_32F);
+  cv::Mat d = p.disparity + 0.2, vertical(left.size(), CV_32F, cv::Scalar(0.4));
+  const std::vector<float> offsets = {-0.25f, 0.0f, 0.5f};
+  std::vector<cv::Mat> rho;
+  NccAlongDisparity(left, right, d, vertical, offsets, 5, rho);
+  ASSERT_EQ(rho.size(), offsets.size());
+  const WindowStats ls = ComputeWindowStats(left, 5);
+  for (size_t i = 0; i < offsets.size(); ++i) {
+    cv::Mat warped, expected, product, box;
+    WarpRight(right, d + offsets[i], vertical, warped);
+    NccAtShift(left, ls, warped, ComputeWindowStats(warped, 5), 0, 0, 5, expected, product, box);
+    EXPECT_LT(cv::norm(rho[i], expected, cv::NORM_INF), 1e-3) << "offset " << offsets[i];
+  }
+  // The true disparity (offset -0.2) correlates better than 0.7 px off it.
+  EXPECT_GT(cv::mean(rho[0])[0], cv::mean(rho[2])[0] + 0.05);
+}
+
 TEST(NarrowFit, FinestLevelWithoutPhase2StaysSubPixel) {
   const SyntheticPair p = Plane(22);
   MatchOptions o;
