@@ -6,6 +6,8 @@
 
 #include "app/cli/cli_command.h"
 #include "app/cli/specimen_flags.h"
+#include "core/calib/calibration_check.h"
+#include "core/calib/calibration_store.h"
 #include "core/calib/stereo_calibration.h"
 #include "core/camera/rig_setup.h"
 #include "core/common/clock.h"
@@ -50,6 +52,8 @@ int RunCaptureGrade(CliArgs& args) {
   OptionSet set("grade");
   options.Describe(set);
   request.grade.report.Describe(set);
+  CalibrationCheckOptions check_options;
+  check_options.Describe(set);
   args.Bind(set);
   args.Bind(sim_set);
   args.Bind(specimen_set);
@@ -60,6 +64,7 @@ int RunCaptureGrade(CliArgs& args) {
     ThrowUsage("--seed expects a whole number, got '" + seed + "'");
   }
   options.Check();
+  check_options.Check();
 
   std::unique_ptr<SimulatedRig> simulated;
   std::shared_ptr<CameraDevice> a, b;
@@ -68,20 +73,26 @@ int RunCaptureGrade(CliArgs& args) {
     simulated->Place(specimen);
     a = simulated->left_device();
     b = simulated->right_device();
-    request.calibration = simulated->Calibration();
-    request.calibration.meta.id = "simulated-rig-" + std::to_string(simulated->Calibration().image_size.width);
-    request.calibration.meta.source = "simulated rig (exact)";
-    request.calibration.meta.created_utc = UtcNowIso8601();
+  } else {
+    std::tie(a, b) = CreateRigDevices(device);
+  }
+  StereoRig rig(a, b, (fs::path(session) / "rig.json").string());
+  // The same rule as the GUI's Capture & Grade: the active stored calibration of these cameras
+  // (checked for age, serials and image size), the simulated rig's exact one when none is stored;
+  // --calib names the file instead.
+  const CaptureCalibration chosen =
+      ChooseRigCalibration(rig, simulated.get(), DefaultCalibrationsDir(), calib_path_arg, check_options);
+  if (chosen.check.refused()) ThrowBadInput(chosen.check.refusal);
+  if (!chosen.check.note.empty()) FQA_LOG_INFO << chosen.check.note;
+  for (const std::string& warning : chosen.check.warnings) FQA_LOG_WARNING << "calibration: " << warning;
+  request.calibration = chosen.calibration;
+  request.calibration_path = chosen.path;
+  if (request.calibration_path.empty()) {
+    // The exact calibration of the simulated rig, next to the pair it belongs to.
     fs::create_directories(session);
     request.calibration_path = (fs::path(session) / "calib.yaml").string();
     WriteCalibration(request.calibration_path, request.calibration);
-  } else {
-    if (calib_path_arg.empty()) ThrowUsage("a real rig needs its calibration: --calib calib.yaml");
-    std::tie(a, b) = CreateRigDevices(device);
-    request.calibration = ReadCalibration(calib_path_arg);
-    request.calibration_path = calib_path_arg;
   }
-  StereoRig rig(a, b, (fs::path(session) / "rig.json").string());
   auto models = std::make_shared<const GradeModels>(GradeModels::Load(options));
   const CaptureAndGradeResult result = CaptureAndGrade(rig, request, options, models, [](double f, const std::string& s) {
     FQA_LOG_INFO << "capture & grade " << static_cast<int>(100 * f) << " % " << s;
@@ -92,6 +103,9 @@ int RunCaptureGrade(CliArgs& args) {
   summary["right"] = result.capture.right.path;
   summary["trigger_skew_ms"] = result.capture.skew_ms;
   summary["specimen_id"] = request.grade.specimen.code;
+  summary["calibration_id"] = request.calibration.meta.id;
+  summary["calibration"] = request.calibration_path;
+  if (!chosen.check.warnings.empty()) summary["calibration_warnings"] = chosen.check.warnings;
   if (simulated) summary["simulated"] = true;
   PrintSummary(summary);
   return 0;
@@ -104,7 +118,11 @@ FABRICQA_CLI_COMMAND(
     std::string("[--device simulated|gphoto2|folder:PATH] [--calib calib.yaml] [--out SESSION_DIR] [--db DB]\n"
                 "       [--pdf P.pdf] [--csv C.csv] [specimen fields] [simulated specimen options] [options]\n\n"
                 "The simulated rig (default) places a simulated specimen (--texture, --wrinkle-severity,\n"
-                "--pilling-grade, --seed) and captures it at --scale (default 0.5); a real rig needs --calib.\n"
+                "--pilling-grade, --seed) and captures it at --scale (default 0.5).\n"
+                "The calibration is the active one saved by Tools > Calibrate the Rig / calibrate for these\n"
+                "cameras (warned when older than --max-calibration-age-days or made with other serials; a real\n"
+                "rig without one is refused); the simulated rig without one uses its exact calibration.\n"
+                "--calib calib.yaml uses that file instead.\n"
                 "The pair's files and sidecar are written to the session folder before anything is computed.\n") +
         kSpecimenFlagsHelp,
     RunCaptureGrade);
