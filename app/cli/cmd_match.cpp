@@ -14,18 +14,10 @@ namespace fabricqa::cli {
 namespace {
 
 int ParseDisparity(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long v = 0;
-  try {
-    v = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) {
-    ThrowUsage("--" + flag + " expects a whole number of pixels, got '" + text + "'");
-  }
-  if (v < -100000 || v > 100000) ThrowUsage("--" + flag + " is out of range: " + text);
-  return static_cast<int>(v);
+  const std::optional<long> v = ParseWholeNumber(text);
+  if (!v) ThrowUsage("--" + flag + " expects a whole number of pixels, got '" + text + "'");
+  if (*v < -100000 || *v > 100000) ThrowUsage("--" + flag + " is out of range: " + text);
+  return static_cast<int>(*v);
 }
 
 int RunMatch(CliArgs& args) {

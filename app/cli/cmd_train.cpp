@@ -1,5 +1,8 @@
 // `fabricqa-cli train-pilling`: a pilling / fuzzing grade model from graded specimens.
 // `fabricqa-cli evaluate-pilling`: the thesis' repeated cross-validation of such a model.
+#include <limits>
+#include <optional>
+
 #include "app/cli/cli_command.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -22,13 +25,11 @@ std::uint32_t ParseSeed(const std::string& text) {
 }
 
 int ParseCount(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
+  const std::optional<long> v = ParseWholeNumber(text);
+  if (!v || *v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max()) {
+    ThrowUsage("--" + flag + " must be an integer, got '" + text + "'");
   }
-  ThrowUsage("--" + flag + " must be an integer, got '" + text + "'");
+  return static_cast<int>(*v);
 }
 
 // The flags both commands share.

@@ -29,6 +29,18 @@ void RequireNewName(const std::vector<OptionInfo>& options, const std::string& n
 
 }  // namespace
 
+std::optional<long> ParseWholeNumber(const std::string& text) {
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || text.empty()) return std::nullopt;
+  return v;
+}
+
 std::string OptionValueText(const OptionInfo& info) {
   switch (info.kind) {
     case OptionInfo::Kind::kDouble: return FormatNumber(*std::get<double*>(info.target));
@@ -101,21 +113,13 @@ void OptionSet::Set(const std::string& name, const std::string& text) {
       break;
     }
     case OptionInfo::Kind::kInt: {
-      std::size_t used = 0;
-      long v = 0;
-      try {
-        v = std::stol(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || text.empty()) {
-        ThrowUsage("option '" + flag + "' expects a whole number, got '" + text + "'");
-      }
-      if (v < info->min || v > info->max) {
+      const std::optional<long> v = ParseWholeNumber(text);
+      if (!v) ThrowUsage("option '" + flag + "' expects a whole number, got '" + text + "'");
+      if (*v < info->min || *v > info->max) {
         ThrowUsage("option '" + flag + "' must be in [" + FormatNumber(info->min) + ", " +
                    FormatNumber(info->max) + "], got " + text);
       }
-      *std::get<int*>(info->target) = static_cast<int>(v);
+      *std::get<int*>(info->target) = static_cast<int>(*v);
       break;
     }
     case OptionInfo::Kind::kBool: {

@@ -4,6 +4,7 @@
 // GUI turns into settings keys and dialog widgets, and what --help prints. No field is named in
 // two places.
 #include <functional>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -51,5 +52,9 @@ class OptionSet {
 };
 
 std::string OptionValueText(const OptionInfo& info);
+
+// The whole number `text` spells out to its end ("12", "-3"), or nullopt ("", "1.5", "7x", too
+// large for a long). Integer options and command-line numbers share it so they accept the same.
+std::optional<long> ParseWholeNumber(const std::string& text);
 
 }  // namespace fabricqa
