@@ -110,9 +110,8 @@ double HeightField::Height(double x, double y, double* dhdx, double* dhdy) const
   return h;
 }
 
-double HeightField::Refine(const cv::Vec3d& o, const cv::Vec3d& d, double a, double b) const {
+double HeightField::Refine(const cv::Vec3d& o, const cv::Vec3d& d, double a, double b, double ga, double gb) const {
   auto gap = [&](double s) { return -(o[2] + s * d[2]) - Height(o[0] + s * d[0], o[1] + s * d[1]); };
-  double ga = gap(a), gb = gap(b);
   if (gb == 0) return b;
   int side = 0;
   for (int it = 0; it < 60 && b - a > 1e-5; ++it) {
@@ -147,7 +146,7 @@ bool HeightField::MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, double horiz
     const double next = std::min(s1, s + std::max(g / rate, min_step));
     const double gn = -(o[2] + next * d[2]) - Height(o[0] + next * d[0], o[1] + next * d[1]);
     if (gn <= 0) {
-      hit = Refine(o, d, s, next);
+      hit = Refine(o, d, s, next, g, gn);
       return true;
     }
     s = next;

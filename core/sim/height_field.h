@@ -35,7 +35,9 @@ class HeightField {
   // horizontal: |(d_x, d_y)| of the ray.
   bool MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, double horizontal, const Tile& tile, double s0, double s1,
                  double& hit) const;
-  double Refine(const cv::Vec3d& o, const cv::Vec3d& d, double above, double below) const;
+  // g_above, g_below: the gaps the march already evaluated at both ends (saves two Height()s).
+  double Refine(const cv::Vec3d& o, const cv::Vec3d& d, double above, double below, double g_above,
+                double g_below) const;
 
   cv::Mat heights_;
   const float* data_ = nullptr;  // heights_'s samples, row pitch step_ floats
