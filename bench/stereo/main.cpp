@@ -4,6 +4,7 @@
 //
 //   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-middlebury]
 //                         [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]
+//                         [--refits-per-level N] [--iterations N]
 #include <sys/resource.h>
 
 #include <fstream>
@@ -125,6 +126,8 @@ void PrintMiddlebury(const std::string& data_dir) {
 
 // --phase2-max-pixels: the large plane's matcher setting (negative = the default).
 double g_phase2_max_pixels = -1;
+// --refits-per-level / --iterations: the same for the phase-2 schedule (negative = the default).
+int g_refits_per_level = -1, g_iterations = -1;
 
 void PrintLarge(double scale, bool baselines, int reps) {
   SyntheticPlaneSpec spec;
@@ -165,6 +168,8 @@ void PrintLarge(double scale, bool baselines, int reps) {
     MatchOptions o;
     o.method = m;
     if (g_phase2_max_pixels >= 0) o.phase2_max_pixels = g_phase2_max_pixels;
+    if (g_refits_per_level >= 0) o.refits_per_level = g_refits_per_level;
+    if (g_iterations >= 0) o.iterations_per_level = g_iterations;
     for (int rep = 0; rep < (m == "proposed" ? reps : 1); ++rep) {
       const double cpu0 = CpuMs();
       Stopwatch watch;
@@ -206,9 +211,12 @@ int main(int argc, char** argv) {
     else if (a == "--skip-middlebury") middlebury = false;
     else if (a == "--skip-baselines-large") baselines = false;
     else if (a == "--phase2-max-pixels" && i + 1 < argc) g_phase2_max_pixels = std::stod(argv[++i]);
+    else if (a == "--refits-per-level" && i + 1 < argc) g_refits_per_level = std::stoi(argv[++i]);
+    else if (a == "--iterations" && i + 1 < argc) g_iterations = std::stoi(argv[++i]);
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
-                   "[--skip-middlebury] [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]\n";
+                   "[--skip-middlebury] [--skip-baselines-large] [--reps N] [--phase2-max-pixels N] [--refits-per-level N] "
+                   "[--iterations N]\n";
       return 2;
     }
   }

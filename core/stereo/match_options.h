@@ -34,7 +34,8 @@ struct MatchOptions {
   int min_coarse_px = 48;         // smallest side of the coarsest level
   int band_px = 4;                // finer levels search +/- band_px around the upsampled estimate
   // Beyond the thesis: the data term is re-fitted at fractional disparities around the refined
-  // estimate (right image resampled at d and d +/- refit_step_px), then refined again.
+  // estimate (right image resampled at d and d +/- refit_step_px), then refined again (not at a
+  // level followed by a narrow-fit level, which samples the peak again anyway).
   int refits_per_level = 1;
   // Beyond the thesis, for speed: levels with more pixels than this skip phase 2 and only fit the
   // correlation peak next to the upsampled estimate (core/stereo/narrow_fit.h).
