@@ -15,13 +15,12 @@ namespace fabricqa::cli {
 namespace {
 
 std::uint32_t ParseSeed(const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const unsigned long v = std::stoul(text, &used);
-    if (used == text.size()) return static_cast<std::uint32_t>(v);
-  } catch (const std::exception&) {
+  // The shared strict parser: std::stoul would take "-1" and wrap it to 4294967295.
+  const std::optional<long> v = ParseWholeNumber(text);
+  if (!v || *v < 0 || *v > static_cast<long>(std::numeric_limits<std::uint32_t>::max())) {
+    ThrowUsage("--seed must be a non-negative integer, got '" + text + "'");
   }
-  ThrowUsage("--seed must be a non-negative integer, got '" + text + "'");
+  return static_cast<std::uint32_t>(*v);
 }
 
 int ParseCount(const std::string& flag, const std::string& text) {
