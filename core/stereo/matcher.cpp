@@ -153,9 +153,9 @@ struct BandResult {
 // the right image resampled along that estimate (so each window follows the current surface and
 // the peak is sampled at fractional disparities).
 BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
-                     const cv::Mat& d_up, const cv::Mat& lr_ok, const MatchOptions& opt) {
+                     const WindowStats& ws, const cv::Mat& d_up, const cv::Mat& lr_ok,
+                     const MatchOptions& opt) {
   const int w = left.cols, h = left.rows, band = opt.band_px;
-  const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
   ShiftTracker track;
   track.Reset(left.size());
   BandResult out;
@@ -270,9 +270,9 @@ void RefitModel(const cv::Mat& left, const cv::Mat& right,
 // Gaussian fit per good pixel, then a wide weighted average (the residual comes from the
 // calibration and varies slowly over the image).
 void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
-                    const BandResult& band, double limit, int window_px, cv::Mat& vertical) {
+                    const WindowStats& ws, const BandResult& band, double limit, int window_px,
+                    cv::Mat& vertical) {
   const int w = left.cols, h = left.rows;
-  const WindowStats ws = ComputeWindowStats(warped, window_px);
   cv::Mat up, down, product, box;
   NccAtShift(left, ls, warped, ws, 0, -1, window_px, up, product, box);
   NccAtShift(left, ls, warped, ws, 0, 1, window_px, down, product, box);
@@ -472,11 +472,13 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     ls = ComputeWindowStats(pl[l], opt.window_px);
     cv::Mat warped;
     WarpRight(pr[l], d_up, vertical, warped);
-    BandResult band = MatchBand(pl[l], ls, warped, d_up, lr_ok, opt);
+    // One set of window stats of the resampled image for the band and the vertical search.
+    const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
+    BandResult band = MatchBand(pl[l], ls, warped, ws, d_up, lr_ok, opt);
     if (l > 0 && opt.vertical_search_px > 0.0) {
       // Limit in this level's pixels, with room for the estimate to overshoot while it settles.
       const double limit = opt.vertical_search_px / (1 << l) * 1.5 + 0.25;
-      UpdateVertical(pl[l], ls, warped, band, limit, opt.window_px, vertical);
+      UpdateVertical(pl[l], ls, warped, ws, band, limit, opt.window_px, vertical);
     }
     warped.release();
     // Where the band's winner is the upsampled estimate itself, the peak lies within a pixel of
