@@ -11,3 +11,4 @@ fabricqa_add_test(test_ui_camera_preview
   SOURCES test_camera_preview.cpp ${PROJECT_SOURCE_DIR}/tests/core/camera/scripted_gphoto_api.cpp ui_test_main.h
   DEPS fabricqa::ui fabricqa::camera QT)
 fabricqa_add_test(test_ui_calib_wizard SOURCES test_calib_wizard.cpp ui_test_main.h DEPS fabricqa::ui fabricqa::ui_calib QT TIMEOUT 600)
+fabricqa_add_test(test_ui_capture_calibration SOURCES test_capture_calibration.cpp ui_test_main.h DEPS fabricqa::ui QT TIMEOUT 600)

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "core/common/error.h"
+#include "core/common/log.h"
 #include "ui/capture/capture_session.h"
 #include "ui/capture/live_preview.h"
 #include "core/pipeline/simulated_rig.h"
@@ -142,7 +143,13 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+  calibration_banner_ = new QLabel(this);
+  calibration_banner_->setObjectName(QStringLiteral("calibrationBanner"));
+  calibration_banner_->setWordWrap(true);
+  calibration_banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
   auto* left = new QVBoxLayout;
+  left->addWidget(calibration_banner_);
   left->addWidget(specimen_box_);
   left->addWidget(mode_box_);
   if (sim_box_) left->addWidget(sim_box_);
@@ -168,6 +175,18 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   connect(test_edit_, &QLineEdit::returnPressed, this, [this] { startTest(test_edit_->text().trimmed()); });
   connect(regrade_button_, &QPushButton::clicked, this, [this] { regradeRefusedSpecimen(); });
   loadDefaults();
+  {
+    CalibrationCheckOptions check;
+    check.max_calibration_age_days =
+        settings_.value(Key("max_calibration_age_days"), check.max_calibration_age_days).toDouble();
+    check.refuse_expired_calibration =
+        settings_.value(Key("refuse_expired_calibration"), check.refuse_expired_calibration).toBool();
+    try {
+      session_.setCalibrationCheck(check);
+    } catch (const Error& e) {
+      FQA_LOG_WARNING << "setting " << kGroup << "max_calibration_age_days ignored: " << e.what();
+    }
+  }
   retranslateUi();
   updateModeWidgets();
   if (!session_.readOnlyReason().isEmpty()) {
@@ -267,9 +286,50 @@ std::optional<sim::SpecimenSpec> CapturePanel::simulatedSpecimen() const {
   return spec;
 }
 
+void CapturePanel::refreshCalibration() {
+  CaptureCalibration chosen;
+  try {
+    chosen = session_.captureCalibration();
+  } catch (const Error& e) {
+    chosen.check.refusal = e.what();  // e.g. an explicit setting that no longer validates
+  }
+  const CalibrationCheck& check = chosen.check;
+  QString text;
+  QString style;
+  if (check.refused()) {
+    text = tr("Captures are refused: %1").arg(QString::fromStdString(check.refusal));
+    style = QStringLiteral("background: #fde7e9; color: #b00020; font-weight: bold; padding: 6px;");
+  } else {
+    const QString id = QString::fromStdString(chosen.calibration.meta.id);
+    if (check.source == CalibrationSource::kSimulatedExact) {
+      text = tr("Calibration: %1 (%2)").arg(id, QString::fromStdString(check.note));
+    } else if (check.age_days >= 0) {
+      text = tr("Calibration: %1, %n day(s) old", nullptr, static_cast<int>(check.age_days)).arg(id);
+    } else {
+      text = tr("Calibration: %1").arg(id);
+    }
+    for (const std::string& warning : check.warnings) {
+      text += QStringLiteral("\n") + tr("Warning: %1").arg(QString::fromStdString(warning));
+    }
+    style = check.warnings.empty() ? QStringLiteral("color: #444; padding: 2px;")
+                                   : QStringLiteral("background: #fff4ce; color: #5c4400; padding: 6px;");
+  }
+  calibration_banner_->setText(text);
+  calibration_banner_->setStyleSheet(style);
+  calibration_banner_->setProperty("refused", check.refused());
+  calibration_banner_->setProperty("warnings", static_cast<int>(check.warnings.size()));
+  calibration_banner_->setProperty("calibrationId", QString::fromStdString(chosen.calibration.meta.id));
+}
+
+void CapturePanel::showEvent(QShowEvent* event) {
+  refreshCalibration();
+  QWidget::showEvent(event);
+}
+
 bool CapturePanel::captureAndGrade() {
   const SpecimenRecord s = specimen();
   regrade_button_->hide();
+  refreshCalibration();
   const QString problem = session_.checkSpecimenCode(s.code);
   if (!problem.isEmpty()) {
     showStatus(problem, true);
@@ -373,7 +433,10 @@ void CapturePanel::showStatus(const QString& text, bool error) {
 }
 
 void CapturePanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslateUi();
+  if (event->type() == QEvent::LanguageChange) {
+    retranslateUi();
+    refreshCalibration();
+  }
   QWidget::changeEvent(event);
 }
 

@@ -35,6 +35,11 @@ class CapturePanel : public QWidget {
   std::optional<sim::SpecimenSpec> simulatedSpecimen() const;
   LivePreview* livePreview() const { return preview_; }
   QLabel* statusLabel() const { return status_; }
+  // The calibration banner: which calibration the next capture uses, its warnings, or why
+  // captures are refused. Read again from the calibration store by refreshCalibration() (on
+  // show and before every capture, so a calibration just saved by the wizard is picked up).
+  QLabel* calibrationBanner() const { return calibration_banner_; }
+  void refreshCalibration();
   void setSpecimenCode(const QString& code);
 
   // What the button does. Returns false (and says why in the panel) when nothing was started.
@@ -62,6 +67,7 @@ class CapturePanel : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void loadDefaults();
@@ -104,6 +110,7 @@ class CapturePanel : public QWidget {
   QPushButton* regrade_button_;
   QPushButton* capture_button_;
   QLabel* status_;
+  QLabel* calibration_banner_;
   LivePreview* preview_;
 };
 

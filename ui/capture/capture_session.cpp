@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/calib/calibration_store.h"
 #include "core/calib/stereo_calibration.h"
 #include "core/camera/rig_assignment.h"
 #include "core/camera/stereo_rig.h"
@@ -12,6 +13,7 @@
 #include "core/common/log.h"
 #include "core/common/paths.h"
 #include "core/grade/model_registry.h"
+#include "core/pipeline/capture_and_grade.h"
 #include "core/pipeline/grade_job.h"
 #include "core/pipeline/simulated_rig.h"
 #include "core/store/results_store.h"
@@ -43,6 +45,8 @@ std::pair<std::string, std::string> DateAndTime(const std::string& iso) {
 
 struct CaptureStep {
   std::string session_dir, left, right, calib, sidecar_json, captured_utc;
+  StereoCalibration calibration;  // chosen when the capture was queued
+  bool write_calib = false;       // the simulated rig's exact calibration: written beside the pair
   bool complete = false;
 };
 
@@ -98,6 +102,35 @@ CaptureSession::~CaptureSession() = default;
 bool CaptureSession::simulated() const { return shared_->sim_rig != nullptr; }
 StereoRig& CaptureSession::rig() const { return *shared_->rig; }
 std::shared_ptr<SimulatedRig> CaptureSession::simulatedRig() const { return shared_->sim_rig; }
+
+std::string CaptureSession::calibrationsDir() const {
+  return options_.calibrations_dir.empty() ? DefaultCalibrationsDir() : options_.calibrations_dir;
+}
+
+void CaptureSession::setCalibrationCheck(const CalibrationCheckOptions& options) {
+  options.Check();
+  options_.calibration_check = options;
+}
+
+CaptureCalibration CaptureSession::captureCalibration() const {
+  return ChooseRigCalibration(*shared_->rig, shared_->sim_rig.get(), calibrationsDir(), "",
+                              options_.calibration_check);
+}
+
+CaptureCalibration CaptureSession::calibrationToCapture(const std::string& code) const {
+  CaptureCalibration chosen = captureCalibration();
+  if (chosen.check.refused()) {
+    FQA_LOG_WARNING << "specimen " << code << ": capture refused: " << chosen.check.refusal;
+    ThrowBadInput(chosen.check.refusal);
+  }
+  if (!chosen.check.note.empty()) FQA_LOG_INFO << "specimen " << code << ": " << chosen.check.note;
+  for (const std::string& warning : chosen.check.warnings) {
+    FQA_LOG_WARNING << "specimen " << code << ": calibration warning: " << warning;
+  }
+  FQA_LOG_INFO << "specimen " << code << ": calibration " << chosen.calibration.meta.id
+               << (chosen.path.empty() ? std::string() : " (" + chosen.path + ")");
+  return chosen;
+}
 
 std::string CaptureSession::dbPath() const {
   return options_.db_path.empty() ? ResultsStore::DefaultPath() : options_.db_path;
@@ -210,9 +243,10 @@ JobId CaptureSession::start(const SpecimenRecord& specimen, const std::optional<
   const QString problem = checkSpecimenCode(specimen.code);
   if (!problem.isEmpty()) ThrowBadInput(problem.toStdString());
   if (simulated) simulated->Check();
+  const CaptureCalibration calibration = calibrationToCapture(specimen.code);
   const JobNames names{CaptureJobName(specimen.code).toStdString(), GradeJobName(specimen.code).toStdString(),
                        specimen.code, ""};
-  return submitCapture(specimen, simulated, target, "", specimen.code, names);
+  return submitCapture(specimen, simulated, target, "", specimen.code, names, calibration);
 }
 
 sim::SpecimenSpec CaptureSession::Replaced(const sim::SpecimenSpec& base, int index) {
@@ -233,6 +267,7 @@ std::string CaptureSession::startRepeatability(const SpecimenRecord& specimen,
   const QString problem = checkSpecimenCode(specimen.code);
   if (!problem.isEmpty()) ThrowBadInput(problem.toStdString());
   if (simulated) simulated->Check();
+  const CaptureCalibration calibration = calibrationToCapture(specimen.code);
   std::string stamp = UtcNowIso8601().substr(0, 19);
   stamp.erase(std::remove_if(stamp.begin(), stamp.end(), [](char c) { return c == '-' || c == ':'; }), stamp.end());
   const std::string study = "RS-" + specimen.code + "-" + stamp;
@@ -243,7 +278,7 @@ std::string CaptureSession::startRepeatability(const SpecimenRecord& specimen,
                          (GradeJobName(specimen.code) + of).toStdString(), specimen.code, study};
     std::optional<sim::SpecimenSpec> placed;
     if (simulated) placed = Replaced(*simulated, i);
-    submitCapture(specimen, placed, {}, study, specimen.code + "#" + std::to_string(i + 1), names);
+    submitCapture(specimen, placed, {}, study, specimen.code + "#" + std::to_string(i + 1), names, calibration);
   }
   FQA_LOG_INFO << "repeatability study " << study << ": " << repetitions << " captures of " << specimen.code << " queued";
   return study;
@@ -289,7 +324,7 @@ JobId CaptureSession::regrade(std::int64_t capture_id, const std::string& specim
 
 JobId CaptureSession::submitCapture(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
                                     const CaptureTarget& target, const std::string& study, const std::string& key,
-                                    const JobNames& names) {
+                                    const JobNames& names, const CaptureCalibration& calibration) {
   const std::string captured_utc = UtcNowIso8601();
   const auto [date, time] = DateAndTime(captured_utc);
   const std::string sessions = options_.sessions_dir.empty() ? SessionsDir() : options_.sessions_dir;
@@ -306,22 +341,26 @@ JobId CaptureSession::submitCapture(const SpecimenRecord& specimen, const std::o
   auto step = std::make_shared<CaptureStep>();
   step->session_dir = session_dir;
   step->captured_utc = captured_utc;
+  step->calibration = calibration.calibration;
+  step->calib = calibration.path;
+  step->write_calib = calibration.path.empty();
   capture.stages.push_back({"capture", 3, [shared = shared_, step, simulated, specimen](JobContext& ctx) {
                               std::lock_guard lock(shared->capture_mutex);
                               fs::create_directories(step->session_dir);
-                              StereoCalibration calibration = shared->sim_rig->Calibration();
                               if (simulated) shared->sim_rig->Place(*simulated);
                               ctx.Progress(0.1, "releasing both shutters");
-                              PairCaptureRequest request{step->session_dir, "", calibration.meta.id};
+                              PairCaptureRequest request{step->session_dir, "", step->calibration.meta.id};
                               const PairCaptureResult pair = shared->rig->CapturePair(request);
                               if (!pair.complete) ThrowMeasurement(pair.message);
                               step->left = pair.left.path;
                               step->right = pair.right.path;
                               step->complete = pair.complete;
                               step->sidecar_json = ReadFileBytes(pair.sidecar_path);
-                              // The exact calibration of the simulated rig, next to the pair it belongs to.
-                              step->calib = (fs::path(step->session_dir) / "calib.yaml").string();
-                              WriteCalibration(step->calib, calibration);
+                              if (step->write_calib) {
+                                // The exact calibration of the simulated rig, next to the pair it belongs to.
+                                step->calib = (fs::path(step->session_dir) / "calib.yaml").string();
+                                WriteCalibration(step->calib, step->calibration);
+                              }
                               FQA_LOG_INFO << "specimen " << specimen.code << ": pair saved in " << step->session_dir;
                             }});
   capture.stages.push_back({"queue grading", 0.2, [queue = &queue_, shared = shared_, step, specimen, db_path, target,
@@ -338,7 +377,7 @@ JobId CaptureSession::submitCapture(const SpecimenRecord& specimen, const std::o
                               input.left_path = step->left;
                               input.right_path = step->right;
                               input.calibration_path = step->calib;
-                              input.calibration = ReadCalibration(step->calib);
+                              input.calibration = step->calibration;
                               input.out_dir = (fs::path(step->session_dir) / "result").string();
                               input.db_path = db_path;
                               input.specimen = specimen;

@@ -14,6 +14,7 @@
 #include <map>
 #include <string>
 
+#include "core/calib/calibration_check.h"
 #include "core/jobs/job_queue.h"
 #include "core/pipeline/grade_specimen.h"
 #include "core/sim/specimen.h"
@@ -36,6 +37,9 @@ struct CaptureSessionOptions {
   // Set when the database could only be opened read-only: why (shown to the operator); captures
   // and re-grades are refused while it is set.
   std::string read_only_reason;
+  std::string calibrations_dir;   // the calibration store; empty: DefaultCalibrationsDir()
+  // Settings capture/max_calibration_age_days and capture/refuse_expired_calibration.
+  CalibrationCheckOptions calibration_check;
 };
 
 // Where a capture's result goes besides its own specimen record.
@@ -74,9 +78,17 @@ class CaptureSession : public QObject {
   // Why nothing can be stored (the database is read-only), or empty.
   QString readOnlyReason() const { return QString::fromStdString(options_.read_only_reason); }
 
+  // The calibration a capture would use now (calibration_check.h): the store's active record
+  // for the rig's cameras, else on the simulated rig its exact one; the check says what to warn
+  // about or why a capture is refused. Reads the store each time (the wizard may have saved one).
+  CaptureCalibration captureCalibration() const;
+  void setCalibrationCheck(const CalibrationCheckOptions& options);
+  std::string calibrationsDir() const;
+
   // Queues the capture of `specimen` (the simulated rig first places `simulated`). Throws
-  // Error(kBadInput) with the operator's message when the specimen ID cannot be used. Returns
-  // the capture job's id.
+  // Error(kBadInput) with the operator's message when the specimen ID cannot be used or the
+  // calibration check refuses the capture (its warnings go to the log). Returns the capture
+  // job's id.
   JobId start(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
               const CaptureTarget& target = {});
 
@@ -116,7 +128,9 @@ class CaptureSession : public QObject {
   struct JobNames;
   JobId submitCapture(const SpecimenRecord& specimen, const std::optional<sim::SpecimenSpec>& simulated,
                       const CaptureTarget& target, const std::string& study, const std::string& key,
-                      const JobNames& names);
+                      const JobNames& names, const CaptureCalibration& calibration);
+  // The calibration for a capture about to be queued; throws Error(kBadInput) when refused.
+  CaptureCalibration calibrationToCapture(const std::string& code) const;
   void studyEnded(const std::string& study, bool failed);
 
   JobQueue& queue_;
