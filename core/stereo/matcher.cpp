@@ -157,14 +157,8 @@ BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& 
                      const MatchOptions& opt) {
   const int w = left.cols, h = left.rows, band = opt.band_px;
   ShiftTracker track;
-  track.Reset(left.size());
   BandResult out;
-  cv::Mat rho, product, box;
-  for (int s = -band; s <= band; ++s) {
-    NccAtShift(left, ls, warped, ws, s, 0, opt.window_px, rho, product, box);
-    track.Add(s, rho);
-    if (s == 0) out.rho_centre = rho.clone();
-  }
+  SearchBand(left, ls, warped, ws, band, opt.window_px, track, out.rho_centre);
   out.best_shift = track.best_shift;
   out.good.create(left.size(), CV_8U);
   out.init.create(left.size(), CV_32F);

@@ -251,3 +251,83 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
 }
 
 }  // namespace fabricqa::stereo
+
+namespace fabricqa::stereo {
+
+void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
+                const WindowStats& ws, int band, int window_px, ShiftTracker& track,
+                cv::Mat& rho_centre) {
+  const int w = left.cols, h = left.rows, n = 2 * band + 1;
+  const int r = window_px / 2, k = 2 * r + 1;
+  const float norm = 1.0f / static_cast<float>(k * k);
+  track.Reset(left.size());
+  rho_centre.create(left.size(), CV_32F);
+  ParallelRows(h, [&](int y0, int y1) {
+    const int slots = k + 1;
+    const size_t plane = static_cast<size_t>(w);
+    std::vector<float> ring(static_cast<size_t>(slots) * n * plane);
+    std::vector<int> ring_row(slots, -1);
+    std::vector<float> raw(plane), pad(w + 2 * r), sums(plane);
+    std::vector<const float*> rows(k);
+    auto row_sums = [&](int j) -> const float* {
+      const int slot = j % slots;
+      float* dst = ring.data() + static_cast<size_t>(slot) * n * plane;
+      if (ring_row[slot] == j) return dst;
+      const float* l = left.ptr<float>(j);
+      const float* q = warped.ptr<float>(j);
+      for (int i = 0; i < n; ++i) {
+        const int s = i - band;
+        // NccAtShift's rule: the product is 0 where x - s leaves the image.
+        const int x0 = std::clamp(s, 0, w), x1 = std::clamp(w + s, 0, w);
+        for (int x = 0; x < x0; ++x) raw[x] = 0.0f;
+        for (int x = x0; x < x1; ++x) raw[x] = l[x] * q[x - s];
+        for (int x = x1; x < w; ++x) raw[x] = 0.0f;
+        RowBoxSum(raw.data(), w, r, pad.data(), dst + i * plane);
+      }
+      ring_row[slot] = j;
+      return dst;
+    };
+    for (int y = y0; y < y1; ++y) {
+      for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
+      const float* ml = ls.mean.ptr<float>(y);
+      const float* il = ls.inv_std.ptr<float>(y);
+      const float* mr = ws.mean.ptr<float>(y);
+      const float* ir = ws.inv_std.ptr<float>(y);
+      int* bs = track.best_shift.ptr<int>(y);
+      float* br = track.best_rho.ptr<float>(y);
+      float* rb = track.rho_before.ptr<float>(y);
+      float* ra = track.rho_after.ptr<float>(y);
+      float* lr = track.last_rho.ptr<float>(y);
+      float* rc = rho_centre.ptr<float>(y);
+      for (int i = 0; i < n; ++i) {
+        const int s = i - band;
+        const size_t off = i * plane;
+        const float* first = rows[0] + off;
+        for (int x = 0; x < w; ++x) sums[x] = first[x];
+        for (int t = 1; t < k; ++t) {
+          const float* src = rows[t] + off;
+          for (int x = 0; x < w; ++x) sums[x] += src[x];
+        }
+        const int x0 = std::clamp(s, 0, w), x1 = std::clamp(w + s, 0, w);
+        for (int x = 0; x < w; ++x) {
+          const float v = x >= x0 && x < x1
+                              ? std::clamp((sums[x] * norm - ml[x] * mr[x - s]) * il[x] * ir[x - s],
+                                           -1.0f, 1.0f)
+                              : 0.0f;
+          // ShiftTracker::Add, fused.
+          if (bs[x] == s - 1 && br[x] > -2.0f) ra[x] = v;
+          if (v > br[x]) {
+            br[x] = v;
+            bs[x] = s;
+            rb[x] = lr[x];
+            ra[x] = -2.0f;
+          }
+          lr[x] = v;
+          if (s == 0) rc[x] = v;
+        }
+      }
+    }
+  });
+}
+
+}  // namespace fabricqa::stereo

@@ -39,4 +39,12 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
                        const cv::Mat& vertical, const std::vector<float>& offsets, int window_px,
                        std::vector<cv::Mat>& rho);
 
+// The band search of a finer level: NCC at the integer column shifts -band..band of the resampled
+// right image `warped` (window stats ws), winner-take-all into `track` (as NccAtShift +
+// ShiftTracker::Add over the shifts in order) and the NCC at shift 0 into rho_centre, in one
+// streaming pass.
+void SearchBand(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& warped,
+                const WindowStats& warped_stats, int band, int window_px, ShiftTracker& track,
+                cv::Mat& rho_centre);
+
 }  // namespace fabricqa::stereo

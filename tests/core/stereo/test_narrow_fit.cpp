@@ -94,6 +94,38 @@ TEST(NarrowFit, NccAlongDisparityMatchesResamplingThenNcc) {
   EXPECT_GT(cv::mean(rho[0])[0], cv::mean(rho[2])[0] + 0.05);
 }
 
+TEST(NarrowFit, SearchBandMatchesShiftByShiftTracking) {
+  const SyntheticPair p = Plane(24);
+  cv::Mat left, right;
+  p.left.convertTo(left, CV_32F);
+  p.right.convertTo(right, CV_32F);
+  // An estimate 1.6 px off: the winners lie at shift 2 mostly, a few at 1.
+  cv::Mat warped, d = p.disparity - 1.6;
+  WarpRight(right, d, cv::Mat(), warped);
+  const WindowStats ls = ComputeWindowStats(left, 5), ws = ComputeWindowStats(warped, 5);
+  ShiftTracker streamed, expected;
+  cv::Mat centre;
+  SearchBand(left, ls, warped, ws, 4, 5, streamed, centre);
+  expected.Reset(left.size());
+  cv::Mat rho, product, box, expected_centre;
+  for (int s = -4; s <= 4; ++s) {
+    NccAtShift(left, ls, warped, ws, s, 0, 5, rho, product, box);
+    expected.Add(s, rho);
+    if (s == 0) expected_centre = rho.clone();
+  }
+  EXPECT_LT(cv::norm(centre, expected_centre, cv::NORM_INF), 1e-3);
+  EXPECT_LT(cv::norm(streamed.best_rho, expected.best_rho, cv::NORM_INF), 1e-3);
+  // Ties within float noise may pick the other shift (and so other neighbours); there must be
+  // next to none, and the neighbours agree wherever the winner does.
+  cv::Mat differ = streamed.best_shift != expected.best_shift;
+  EXPECT_LT(cv::countNonZero(differ), static_cast<int>(left.total() / 1000));
+  const cv::Mat same = streamed.best_shift == expected.best_shift;
+  EXPECT_LT(cv::norm(streamed.rho_before, expected.rho_before, cv::NORM_INF, same), 1e-3);
+  EXPECT_LT(cv::norm(streamed.rho_after, expected.rho_after, cv::NORM_INF, same), 1e-3);
+  cv::Mat at_two = streamed.best_shift == 2;
+  EXPECT_GT(cv::countNonZero(at_two), static_cast<int>(left.total() / 2));
+}
+
 TEST(NarrowFit, FinestLevelWithoutPhase2StaysSubPixel) {
   const SyntheticPair p = Plane(22);
   MatchOptions o;
