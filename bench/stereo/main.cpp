@@ -4,7 +4,12 @@
 //
 //   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-middlebury]
 //                         [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]
-//                         [--refits-per-level N] [--iterations N]
+//                         [--refits-per-level N] [--iterations N] [--retain-heap]
+//
+// --retain-heap: glibc keeps freed memory in the heap (no mmap per large block, no trim), so a
+// buffer freed by one stage is reused by the next without first-touch page faults, which cost
+// ~100 ms of CPU per 40 MB on this VM. A process setting (mallopt), for the application's main().
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <fstream>
@@ -213,10 +218,14 @@ int main(int argc, char** argv) {
     else if (a == "--phase2-max-pixels" && i + 1 < argc) g_phase2_max_pixels = std::stod(argv[++i]);
     else if (a == "--refits-per-level" && i + 1 < argc) g_refits_per_level = std::stoi(argv[++i]);
     else if (a == "--iterations" && i + 1 < argc) g_iterations = std::stoi(argv[++i]);
+    else if (a == "--retain-heap") {
+      mallopt(M_MMAP_MAX, 0);
+      mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    }
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
                    "[--skip-middlebury] [--skip-baselines-large] [--reps N] [--phase2-max-pixels N] [--refits-per-level N] "
-                   "[--iterations N]\n";
+                   "[--iterations N] [--retain-heap]\n";
       return 2;
     }
   }
