@@ -11,6 +11,9 @@ namespace fabricqa::calib_internal {
 // Fraction of pixels >= level inside the convex hull of `outline` grown by `grow` about its
 // centroid (whole image when outline is empty).
 double SaturatedFraction(const cv::Mat& grey, const std::vector<cv::Point2f>& outline, double grow, int level);
+// Fraction of pixels >= level inside the dark circles of a circle-target detection (their inner
+// 80 %, sized from the nearest neighbour's distance and the circle diameter in mm).
+double SaturatedCircleFraction(const cv::Mat& grey, const TargetDetection& d, double diameter_mm, int level);
 // Reverses a grid's point order if needed so the first point is leftmost (or topmost).
 void CanonicalGridOrder(std::vector<cv::Point2f>& points);
 // Fills quality.usable / reason from edge width and over-exposure.

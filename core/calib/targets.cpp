@@ -243,6 +243,33 @@ double SaturatedFraction(const cv::Mat& grey, const std::vector<cv::Point2f>& ou
   return double(cv::countNonZero(saturated)) / total;
 }
 
+double SaturatedCircleFraction(const cv::Mat& grey, const TargetDetection& d, double diameter_mm, int level) {
+  cv::Mat mask = cv::Mat::zeros(grey.size(), CV_8U);
+  const std::size_t n = d.image_points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // The local image scale from the nearest neighbour on the target (px per mm), so tilted
+    // views and both planes of the two-plane target get their own circle size.
+    double best_mm = 0, best_px = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const cv::Point3f dm = d.object_points[j] - d.object_points[i];
+      const double mm = std::sqrt(double(dm.dot(dm)));
+      if (mm > 0 && (best_mm == 0 || mm < best_mm)) {
+        best_mm = mm;
+        best_px = cv::norm(d.image_points[j] - d.image_points[i]);
+      }
+    }
+    if (best_mm <= 0) continue;
+    // 0.8 of the radius: the inside of the circle, without the edge band that blur shares with the paper.
+    const int radius = std::max(1, cvRound(0.8 * 0.5 * diameter_mm * best_px / best_mm));
+    cv::circle(mask, cv::Point(cvRound(d.image_points[i].x), cvRound(d.image_points[i].y)), radius, 255, cv::FILLED);
+  }
+  const int total = cv::countNonZero(mask);
+  if (total == 0) return 0;
+  cv::Mat saturated = (grey >= level) & mask;
+  return double(cv::countNonZero(saturated)) / total;
+}
+
 void CanonicalGridOrder(std::vector<cv::Point2f>& points) {
   // A grid read from its other end is the same grid turned 180 deg: equally valid for one camera,
   // but left and right must agree, so the first point is always the one towards the image's left
@@ -257,14 +284,21 @@ void JudgeQuality(const cv::Mat& grey, const TargetSpec& spec, const DetectionOp
   ViewQuality& q = d.quality;
   q.points_found = int(d.image_points.size());
   const double grow = spec.type == TargetType::kChessboard ? 1.25 : 1.1;
-  q.overexposed_fraction = SaturatedFraction(grey, d.image_points, grow, options.saturation_level);
+  // A circle target is mostly white paper, which clips under the flash at ordinary exposures
+  // without harming the centres; what spoils them is light bleeding into the dark circles, so
+  // only their insides are counted.
+  const bool circles = spec.HasCircles() && d.image_points.size() >= 2 && d.object_points.size() == d.image_points.size();
+  q.overexposed_fraction = circles ? SaturatedCircleFraction(grey, d, spec.diameter, options.saturation_level)
+                                   : SaturatedFraction(grey, d.image_points, grow, options.saturation_level);
   std::ostringstream why;
   if (q.edge_width_px > options.max_edge_width_px) {
     why << "blurred: target edges are " << cv::format("%.1f", q.edge_width_px) << " px wide (limit "
         << options.max_edge_width_px << " px); refocus or hold still";
   } else if (q.overexposed_fraction > options.max_overexposed_fraction) {
     why << "over-exposed: " << cv::format("%.1f", 100 * q.overexposed_fraction)
-        << " % of the target's pixels are saturated (limit " << 100 * options.max_overexposed_fraction
+        << (circles ? " % of the inside of the target's dark circles is saturated (limit "
+                    : " % of the target's pixels are saturated (limit ")
+        << 100 * options.max_overexposed_fraction
         << " %); reduce exposure";
   }
   q.reason = why.str();

@@ -70,7 +70,8 @@ struct ViewQuality {
   bool usable = false;
   std::string reason;                 // empty when usable, else why not (for the user)
   double edge_width_px = -1;          // mean 10-90 % edge rise width at the target; < 0 unknown
-  double overexposed_fraction = 0;    // saturated pixels inside the target's outline
+  // Saturated pixels inside the target's outline; for circle targets inside its dark circles.
+  double overexposed_fraction = 0;
   int points_found = 0;
 };
 
@@ -88,6 +89,7 @@ struct DetectionOptions {
   double max_edge_width_px = 8;          // blur limit: wider 10-90 % edges reject the view
   // Clipped whites alone do not hurt (the OpenCV sample views have up to 22 % of the target
   // saturated and calibrate well); beyond half of the target the dark parts are bleeding too.
+  // Circle targets are judged on their dark circles only (clipped paper is normal there).
   double max_overexposed_fraction = 0.5;
   int saturation_level = 250;            // 8-bit grey value counted as saturated
   // Circle centres: sub-pixel ellipse fit to the grey-level edge (default), grey-weighted

@@ -150,3 +150,32 @@ TEST(SimulatedRigTarget, PosesStepThroughTheSequenceAndSpecimenComesBack) {
 
 }  // namespace
 }  // namespace fabricqa
+
+namespace fabricqa {
+namespace {
+
+// At the rig's default exposure the paper of a circle target clips under the flash; the circles
+// stay dark, so the views are good (over-exposure is judged on the circles, not the paper).
+TEST(SimulatedRigCalibrationViews, CircleTargetAtDefaultExposureIsUsable) {
+  SimulatedRigOptions o;
+  o.rig.scale = 0.25;
+  o.render.target_supersampling = 1;
+  ASSERT_DOUBLE_EQ(o.rig.exposure, SimulatedRigOptions{}.rig.exposure);
+  SimulatedRig rig(o);
+  for (const TargetSpec& spec : {Planar(TargetType::kCircles), TargetSpec::TwoPlaneReference()}) {
+    const sim::SimTargetSpec target = ToSimTarget(spec);
+    rig.PlaceTarget(target, rig.TargetPoseSequence(target, 1, 3));
+    SimulatedFrameRequest request;
+    request.full_resolution = true;
+    request.sequence = 1;
+    for (int camera = 0; camera < 2; ++camera) {
+      const cv::Mat frame = rig.Frame(camera, request);
+      const TargetDetection d = DetectTarget(frame, spec);
+      EXPECT_TRUE(d.quality.usable) << spec.Text() << " camera " << camera << ": " << d.quality.reason;
+      EXPECT_LT(d.quality.overexposed_fraction, 0.5);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fabricqa

@@ -12,6 +12,7 @@
 #include "core/calib/mono_calibration.h"
 #include "core/calib/synthetic_target.h"
 #include "core/calib/target_pdf.h"
+#include "core/calib/target_detection_internal.h"
 #include "core/calib/targets.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -214,13 +215,30 @@ TEST(ViewQuality, BlurredOverExposedAndMissingViewsSayWhy) {
   EXPECT_FALSE(b.quality.usable);
   EXPECT_NE(b.quality.reason.find("blurred"), std::string::npos) << b.quality.reason;
 
+  // Clipped white paper (the simulated rig at its default exposure): the circles are intact, the
+  // view is good.
   SyntheticImageOptions bright;
   bright.paper_grey = 255;
   bright.ink_grey = 90;
-  const TargetDetection o = DetectTarget(RenderTargetImage(spec, cam, rvec, tvec, bright), spec);
-  EXPECT_FALSE(o.quality.usable);
-  EXPECT_NE(o.quality.reason.find("over-exposed"), std::string::npos) << o.quality.reason;
-  EXPECT_GT(o.quality.overexposed_fraction, 0.5);
+  const cv::Mat bright_image = RenderTargetImage(spec, cam, rvec, tvec, bright);
+  const TargetDetection o = DetectTarget(bright_image, spec);
+  EXPECT_TRUE(o.quality.usable) << o.quality.reason;
+  EXPECT_LT(o.quality.overexposed_fraction, 0.05);
+  // ... but on the whole target's outline most pixels are clipped, which the old test rejected.
+  EXPECT_GT(calib_internal::SaturatedFraction(ToGrey8(bright_image), o.image_points, 1.1, 250), 0.5);
+
+  // Light bleeding into the circles: rejected, naming the circles.
+  cv::Mat bled = ToGrey8(bright_image).clone();
+  const double pitch_px = cv::norm(o.image_points[1] - o.image_points[0]);
+  const int circle_px = cvRound(0.5 * spec.diameter / spec.spacing * pitch_px) + 2;
+  for (std::size_t i = 0; i < o.image_points.size(); ++i) {
+    if (i % 3 != 2) cv::circle(bled, o.image_points[i], circle_px, 255, cv::FILLED);  // two of every three
+  }
+  TargetDetection washed = o;
+  calib_internal::JudgeQuality(bled, spec, DetectionOptions{}, washed);
+  EXPECT_FALSE(washed.quality.usable);
+  EXPECT_GT(washed.quality.overexposed_fraction, 0.5);
+  EXPECT_NE(washed.quality.reason.find("dark circles"), std::string::npos) << washed.quality.reason;
 
   const cv::Mat blank(cam.image_size, CV_8U, cv::Scalar(128));
   const TargetDetection n = DetectTarget(blank, spec);
