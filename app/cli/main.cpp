@@ -8,6 +8,7 @@
 #include "app/cli/cli_command.h"
 #include "core/common/error.h"
 #include "core/common/log.h"
+#include "core/common/process_memory.h"
 #include "core/common/version.h"
 
 namespace {
@@ -35,6 +36,7 @@ int Fail(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fabricqa::RetainFreedMemory();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     PrintCommandList();

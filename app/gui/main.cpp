@@ -20,6 +20,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/common/paths.h"
+#include "core/common/process_memory.h"
 #include "core/common/version.h"
 #include "core/jobs/job_queue.h"
 #include "ui/capture/capture_panel.h"
@@ -127,6 +128,7 @@ void ScheduleCaptureScreenshot(ui::MainWindow& window, const QString& path, cons
 }  // namespace
 
 int main(int argc, char** argv) {
+  fabricqa::RetainFreedMemory();
   QElapsedTimer startup;
   startup.start();
   PreferXcbUnderWayland();

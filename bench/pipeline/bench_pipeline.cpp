@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/pfm.h"
+#include "core/common/process_memory.h"
 #include "core/common/stopwatch.h"
 #include "core/pipeline/capture_and_grade.h"
 #include "core/pipeline/reconstruct.h"
@@ -132,6 +133,8 @@ void DumpErrorMap(const std::string& dir, const std::string& name, const cv::Mat
 // Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1 [DUMP_DIR]]]; CASE_INDEX -1 = all,
 // DUMP_DIR: error maps of every case there; capture-and-grade timing only when all cases run.
 int main(int argc, char** argv) {
+  // The same memory policy as fabricqa and fabricqa-cli, so Capture & Grade is timed as they run it.
+  fabricqa::RetainFreedMemory();
   const double scale = argc > 1 ? std::atof(argv[1]) : 0.5;
   const int only_case = argc > 2 ? std::atoi(argv[2]) : -1;
   const std::string dump_dir = argc > 3 ? argv[3] : "";

@@ -8,8 +8,9 @@
 //
 // --retain-heap: glibc keeps freed memory in the heap (no mmap per large block, no trim), so a
 // buffer freed by one stage is reused by the next without first-touch page faults, which cost
-// ~100 ms of CPU per 40 MB on this VM. A process setting (mallopt), for the application's main().
-#include <malloc.h>
+// ~100 ms of CPU per 40 MB on this VM. fabricqa and fabricqa-cli do this in main()
+// (core/common/process_memory.h); the flag lets the benchmark show both.
+
 #include <sys/resource.h>
 
 #include <fstream>
@@ -24,6 +25,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/common/process_memory.h"
 #include "core/common/stopwatch.h"
 #include "core/stereo/evaluate.h"
 #include "core/stereo/matcher.h"
@@ -219,8 +221,7 @@ int main(int argc, char** argv) {
     else if (a == "--refits-per-level" && i + 1 < argc) g_refits_per_level = std::stoi(argv[++i]);
     else if (a == "--iterations" && i + 1 < argc) g_iterations = std::stoi(argv[++i]);
     else if (a == "--retain-heap") {
-      mallopt(M_MMAP_MAX, 0);
-      mallopt(M_TRIM_THRESHOLD, 1 << 30);
+      fabricqa::RetainFreedMemory();
     }
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "

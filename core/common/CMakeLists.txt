@@ -8,6 +8,6 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/common/version.
 
 fabricqa_add_library(common
   SOURCES atomic_file.cpp clock.cpp image_io.cpp json.cpp library_versions.cpp log.cpp option_set.cpp
-          paths.cpp pdf_document.cpp pfm.cpp sha256.cpp
+          paths.cpp pdf_document.cpp pfm.cpp process_memory.cpp sha256.cpp
   DEPS opencv_core opencv_imgcodecs Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS PkgConfig::GPHOTO2 libsvm::svm PkgConfig::SQLITE3)
