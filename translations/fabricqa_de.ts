@@ -986,6 +986,29 @@ Eine neue wird angelegt unter
         <source>The specimen is placed on the table again before every repetition.</source>
         <translation>Die Probe wird vor jeder Wiederholung erneut auf den Tisch gelegt.</translation>
     </message>
+    <message>
+        <source>Captures are refused: %1</source>
+        <translation>Aufnahmen werden verweigert: %1</translation>
+    </message>
+    <message>
+        <source>Calibration: %1 (%2)</source>
+        <translation>Kalibrierung: %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Calibration: %1, %n day(s) old</source>
+        <translation>
+            <numerusform>Kalibrierung: %1, %n Tag alt</numerusform>
+            <numerusform>Kalibrierung: %1, %n Tage alt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Calibration: %1</source>
+        <translation>Kalibrierung: %1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>

@@ -981,6 +981,28 @@ A new one is created at
         <source>The specimen is placed on the table again before every repetition.</source>
         <translation>每次重复前都要将试样重新放到台面上。</translation>
     </message>
+    <message>
+        <source>Captures are refused: %1</source>
+        <translation>已拒绝采集：%1</translation>
+    </message>
+    <message>
+        <source>Calibration: %1 (%2)</source>
+        <translation>标定：%1（%2）</translation>
+    </message>
+    <message numerus="yes">
+        <source>Calibration: %1, %n day(s) old</source>
+        <translation>
+            <numerusform>标定：%1，已有 %n 天</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Calibration: %1</source>
+        <translation>标定：%1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
