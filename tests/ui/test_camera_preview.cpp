@@ -177,8 +177,10 @@ class TestCameraPreview : public QObject {
     api->Unplug("2001");
     QTRY_COMPARE_WITH_TIMEOUT(view.connectionState(), ConnectionState::kDisconnected, kPatienceMs);
     QTRY_VERIFY_WITH_TIMEOUT(view.stateMessage().contains(QStringLiteral("Camera disconnected")), kPatienceMs);
-    QVERIFY2(view.stateMessage().contains(QStringLiteral("disconnected during live view")),
-             qPrintable(view.stateMessage()));
+    // The state is polled, the camera's reason comes with its (queued) event: it may follow the
+    // generic "stopped answering" by a moment.
+    QTRY_VERIFY2_WITH_TIMEOUT(view.stateMessage().contains(QStringLiteral("disconnected during live view")),
+                              qPrintable(view.stateMessage()), kPatienceMs);
     QVERIFY(view.stateMessage().contains(QStringLiteral("USB cable")));
     const std::uint64_t before = view.framesShown();
 
