@@ -32,9 +32,6 @@ set(FABRICQA_UI_SOURCES
   widgets/option_form.cpp
   main_window.cpp
   welcome_panel.cpp)
-# Absolute paths: translations/ hands the same list to lupdate.
-list(TRANSFORM FABRICQA_UI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(FABRICQA_UI_SOURCES ${FABRICQA_UI_SOURCES} CACHE INTERNAL "sources scanned for tr() strings")
 
 fabricqa_add_library(ui
   SOURCES ${FABRICQA_UI_SOURCES}

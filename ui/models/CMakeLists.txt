@@ -5,6 +5,3 @@ fabricqa_add_library(ui_models
   SOURCES ${FABRICQA_UI_MODELS_SOURCES}
   DEPS fabricqa::common fabricqa::jobs fabricqa::grade fabricqa::wrinkle fabricqa::store Qt6::Core Qt6::Widgets)
 set_target_properties(fabricqa_ui_models PROPERTIES AUTOMOC ON)
-# lupdate (translations/) scans the shell's list; these strings belong to it too.
-list(TRANSFORM FABRICQA_UI_MODELS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(FABRICQA_UI_SOURCES ${FABRICQA_UI_SOURCES} ${FABRICQA_UI_MODELS_SOURCES} CACHE INTERNAL "sources scanned for tr() strings")
