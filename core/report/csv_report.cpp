@@ -17,7 +17,9 @@ std::string Number(std::optional<double> v, int decimals) {
   return buffer;
 }
 
-std::string Quote(const std::string& field) {
+}  // namespace
+
+std::string CsvQuote(const std::string& field) {
   if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
   std::string out = "\"";
   for (char c : field) {
@@ -26,8 +28,6 @@ std::string Quote(const std::string& field) {
   }
   return out + "\"";
 }
-
-}  // namespace
 
 const std::vector<CsvColumn>& ResultCsvColumns() {
   static const std::vector<CsvColumn> columns = {
@@ -98,7 +98,7 @@ std::string ResultsCsv(const std::vector<ResultRow>& rows) {
   out += "\r\n";
   for (const ResultRow& row : rows) {
     const auto fields = ResultCsvRow(row);
-    for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + Quote(fields[i]);
+    for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + CsvQuote(fields[i]);
     out += "\r\n";
   }
   return out;

@@ -14,6 +14,9 @@ struct CsvColumn {
   std::string description;  // with the unit
 };
 
+// One CSV field, quoted (RFC 4180) only when it holds a comma, a quote or a line break.
+std::string CsvQuote(const std::string& field);
+
 const std::vector<CsvColumn>& ResultCsvColumns();
 std::vector<std::string> ResultCsvRow(const ResultRow& row);
 std::string ResultsCsv(const std::vector<ResultRow>& rows);  // header + rows, CRLF line ends

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/report/csv_report.h"
 #include "core/report/result_fields.h"
 
 namespace fabricqa {
@@ -89,23 +90,13 @@ std::string Number(double v) {
   return buffer;
 }
 
-std::string Quote(const std::string& field) {
-  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
-  std::string out = "\"";
-  for (char c : field) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::string RepeatabilityCsv(const RepeatabilityStudy& study) {
   std::string out =
       "quantity,n,mean,sd,min,max,range,cv_percent,sd_from_range,repeatability_limit\r\n";
   auto line = [&](const SpreadStats& s) {
-    out += Quote(s.name) + "," + std::to_string(s.n);
+    out += CsvQuote(s.name) + "," + std::to_string(s.n);
     for (double v : {s.mean, s.sd, s.min, s.max, s.range, s.cv_percent, s.sd_from_range, s.repeatability_limit}) {
       out += "," + Number(v);
     }
