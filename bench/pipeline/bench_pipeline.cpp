@@ -24,6 +24,7 @@
 #include "core/pipeline/simulated_rig.h"
 #include "core/sim/renderer.h"
 #include "core/sim/simulation.h"
+#include "core/sim/surface_score.h"
 #include "core/store/results_store.h"
 #include "core/surface/triangulation.h"
 
@@ -31,58 +32,8 @@ using namespace fabricqa;
 
 namespace {
 
-struct SurfaceScore {
-  double rms_mm = NAN, median_abs_mm = NAN, p95_abs_mm = NAN, valid = 0;
-};
-
-// Heights of the reconstructed points (left camera frame, original grid) against the specimen:
-// each point goes into the world frame, and its height above the table is compared with the
-// height function there. Pixels count when the truth says both cameras see the specimen there,
-// away from the specimen's rim.
-SurfaceScore Score(const cv::Mat& xyz, const cv::Mat& truth_xyz, const sim::Specimen& specimen,
-                   const sim::VirtualRig& rig, cv::Mat* error_map = nullptr) {
-  if (error_map) error_map->create(xyz.size(), CV_32F), error_map->setTo(NAN);
-  const cv::Matx33d Rt = rig.world_to_left_R().t();
-  const cv::Vec3d t = rig.world_to_left_t();
-  const double rim = specimen.edge_zone_mm() + 3.0;
-  const cv::Size2d size = specimen.spec().size_mm;
-  std::vector<double> errors;
-  long considered = 0, valid = 0;
-  for (int r = 0; r < xyz.rows; ++r) {
-    for (int c = 0; c < xyz.cols; ++c) {
-      const cv::Vec3f tp = truth_xyz.at<cv::Vec3f>(r, c);
-      if (!std::isfinite(tp[2])) continue;
-      const cv::Vec3d tw = Rt * (cv::Vec3d(tp) - t);
-      if (std::abs(tw[0]) > size.width / 2 - rim || std::abs(tw[1]) > size.height / 2 - rim) continue;
-      const cv::Point2d pr = rig.right().Project(tw);
-      if (pr.x < 8 || pr.y < 8 || pr.x > rig.image_size().width - 9 || pr.y > rig.image_size().height - 9) continue;
-      ++considered;
-      const cv::Vec3f p = xyz.at<cv::Vec3f>(r, c);
-      if (!std::isfinite(p[2])) {
-        if (error_map) error_map->at<float>(r, c) = INFINITY;  // a hole on the specimen
-        continue;
-      }
-      ++valid;
-      const cv::Vec3d w = Rt * (cv::Vec3d(p) - t);
-      errors.push_back(-w[2] - specimen.Height(w[0], w[1]));
-      if (error_map) error_map->at<float>(r, c) = static_cast<float>(errors.back());
-    }
-  }
-  SurfaceScore s;
-  s.valid = considered ? double(valid) / considered : 0;
-  if (errors.empty()) return s;
-  double sq = 0;
-  std::vector<double> abs_errors;
-  for (double e : errors) {
-    sq += e * e;
-    abs_errors.push_back(std::abs(e));
-  }
-  std::sort(abs_errors.begin(), abs_errors.end());
-  s.rms_mm = std::sqrt(sq / errors.size());
-  s.median_abs_mm = abs_errors[abs_errors.size() / 2];
-  s.p95_abs_mm = abs_errors[abs_errors.size() * 95 / 100];
-  return s;
-}
+using sim::ScoreSurfaceAgainstTruth;
+using sim::SurfaceScore;
 
 // Process CPU time (all threads): the machine is shared, so wall time alone says little.
 double CpuMs() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
@@ -173,7 +124,7 @@ int main(int argc, char** argv) {
     const double ours_ms = w.ElapsedMs(), ours_cpu = CpuMs() - cpu0;
     ReconstructSurface(rig.Calibration(), options, rec);
     cv::Mat error_map;
-    const SurfaceScore ours = Score(rec.xyz_left, pair.left.xyz, scene->specimen(), rig, &error_map);
+    const SurfaceScore ours = ScoreSurfaceAgainstTruth(rec.xyz_left, pair.left.xyz, scene->specimen(), rig, &error_map);
     if (!dump_dir.empty()) {
       std::filesystem::create_directories(dump_dir);
       // Disparity error (ours minus the truth's) on the original left grid, px.
@@ -203,7 +154,7 @@ int main(int argc, char** argv) {
     peer.disparity =
         SgbmDisparity(rec.left_rectified, right_rect, rec.min_disparity, rec.max_disparity, &sgbm_ms, &sgbm_cpu);
     ReconstructSurface(rig.Calibration(), options, peer);
-    const SurfaceScore theirs = Score(peer.xyz_left, pair.left.xyz, scene->specimen(), rig);
+    const SurfaceScore theirs = ScoreSurfaceAgainstTruth(peer.xyz_left, pair.left.xyz, scene->specimen(), rig);
     std::printf("| %s | OpenCV SGBM 3-way | %.3f | %.4f | %.4f | %.4f | %.0f / %.0f |\n", c.name.c_str(),
                 theirs.valid, theirs.rms_mm, theirs.median_abs_mm, theirs.p95_abs_mm, sgbm_ms, sgbm_cpu);
     std::fflush(stdout);
