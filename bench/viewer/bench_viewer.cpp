@@ -5,6 +5,7 @@
 //   fabricqa-bench-viewer [--frames N] [--view WxH]
 #include <time.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <opencv2/core.hpp>
 #include <vtkCamera.h>
@@ -42,6 +44,11 @@ double WallSeconds() {
 double CpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 double ResidentMiB() {
@@ -121,8 +128,8 @@ int main(int argc, char** argv) {
 
   std::printf("## 3D viewer\n\n");
   std::printf("| height map | still mesh (stride) | moving mesh (stride) | first image s (wall / cpu) | "
-              "full detail s (wall / cpu) | memory MiB | moving fps (cpu ms/frame) | still fps (cpu ms/frame) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+              "full detail s (wall / cpu) | longest GUI stall ms (wall / GUI cpu) | memory MiB | moving fps (cpu ms/frame) | still fps (cpu ms/frame) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const cv::Size size : sizes) {
     HeightMap map = testing::FabricSurface(size.width, size.height, 0.1 * 2500 / size.width);
     // Yarn-scale texture so the surface is not smoother than a real one.
@@ -150,32 +157,71 @@ int main(int argc, char** argv) {
     QTemporaryDir folder;
     WriteHeightMap(folder.filePath("height.pfm").toStdString(), folder.filePath("height.json").toStdString(), map);
     const double rss_before = ResidentMiB();
-    const double wall = WallSeconds(), cpu = CpuSeconds();
+    // The viewer's own path, as a user sees it: nothing here forces a frame. A 10 ms timer on
+    // the GUI thread records the longest time the event loop did not get to run (the window
+    // does not respond that long) from openSpecimenFolder until the full mesh is on screen.
+    double first_wall = 0, first_cpu = 0, full_wall = 0, full_cpu = 0;
+    bool first_shown = false, full_shown = false;
     QSignalSpy loaded(&viewer, &SurfaceViewer::specimenLoaded);
+    auto frames_seen = QObject::connect(viewer.view(), &VtkOpenGLWidget::frameRendered, [&] {
+      if (loaded.isEmpty()) return;
+      const double now_wall = WallSeconds(), now_cpu = CpuSeconds();
+      if (!first_shown) {
+        first_shown = true;
+        first_wall = now_wall, first_cpu = now_cpu;
+      }
+      if (!full_shown && !viewer.scene().interactive()) {
+        full_shown = true;
+        full_wall = now_wall, full_cpu = now_cpu;
+      }
+    });
+    QTimer ticker;
+    ticker.setInterval(10);
+    ticker.setTimerType(Qt::PreciseTimer);
+    // Under load the wall gaps include waiting for a core; the GUI thread's own CPU time
+    // between two ticks does not (llvmpipe's rasterizer threads are not in it).
+    double last_tick = 0, longest_gap = 0, last_tick_cpu = 0, longest_gap_cpu = 0;
+    QObject::connect(&ticker, &QTimer::timeout, [&] {
+      const double now = WallSeconds(), now_cpu = ThreadCpuSeconds();
+      longest_gap = std::max(longest_gap, now - last_tick);
+      longest_gap_cpu = std::max(longest_gap_cpu, now_cpu - last_tick_cpu);
+      last_tick = now, last_tick_cpu = now_cpu;
+    });
+    const double wall = WallSeconds(), cpu = CpuSeconds();
+    last_tick = wall, last_tick_cpu = ThreadCpuSeconds();
+    ticker.start();
     viewer.openSpecimenFolder(folder.path());
-    while (loaded.isEmpty()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
-    Frame(viewer);
-    const double first_wall = WallSeconds() - wall, first_cpu = CpuSeconds() - cpu;
-    viewer.scene().setInteractive(false);
-    Frame(viewer);
-    const double full_wall = WallSeconds() - wall, full_cpu = CpuSeconds() - cpu;
+    while (!full_shown && WallSeconds() - wall < 60.0) {
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+    }
+    ticker.stop();
+    QObject::disconnect(frames_seen);
+    longest_gap = std::max(longest_gap, WallSeconds() - last_tick);
+    longest_gap_cpu = std::max(longest_gap_cpu, ThreadCpuSeconds() - last_tick_cpu);
+    if (!full_shown) {
+      std::fprintf(stderr, "the full-detail mesh did not reach the screen within 60 s\n");
+      return 1;
+    }
+    first_wall -= wall, first_cpu -= cpu, full_wall -= wall, full_cpu -= cpu;
     const double memory = ResidentMiB() - rss_before;
 
     viewer.beginInteraction();
     const Rates moving = Rotate(viewer, frames);
     viewer.scene().setInteractive(false);
     const Rates still = still_frames ? Rotate(viewer, std::max(10, frames / 6)) : Rates{};
-    std::printf("| %d x %d | %lld tri (%d) | %lld tri (%d) | %.2f / %.2f | %.2f / %.2f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
+    std::printf("| %d x %d | %lld tri (%d) | %lld tri (%d) | %.2f / %.2f | %.2f / %.2f | %.0f / %.0f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
                 size.width, size.height, static_cast<long long>(viewer.scene().stillTriangles()),
                 viewer.scene().stillStride(), static_cast<long long>(viewer.scene().interactiveTriangles()),
-                viewer.scene().interactiveStride(), first_wall, first_cpu, full_wall, full_cpu, memory,
+                viewer.scene().interactiveStride(), first_wall, first_cpu, full_wall, full_cpu, 1000.0 * longest_gap, 1000.0 * longest_gap_cpu, memory,
                 moving.wall_fps, moving.cpu_ms_per_frame, still.wall_fps, still.cpu_ms_per_frame);
     std::fflush(stdout);
   }
   std::printf("\nView %d x %d px, %d frames of %.1f deg azimuth steps, each rendered, shown and "
               "read back; renderer: %s. First image = from openSpecimenFolder (height.pfm + height.json "
               "read and both meshes built on the loader thread) to the first frame on screen (moving mesh); "
-              "full detail = until the still mesh is on screen too. CPU = the process's CPU time, "
+              "full detail = until the still mesh is on screen too, through the viewer's own event-loop path (no "
+              "frame forced). Longest GUI stall = the largest gap between the ticks of a 10 ms timer on the GUI "
+              "thread over that time, and the most CPU time the GUI thread itself spent between two ticks. CPU = the process's CPU time, "
               "llvmpipe's and the loader's threads included. Memory = resident-set growth while loading.\n",
               view_size.width(), view_size.height(), frames, 360.0 / frames, renderer_name);
   return 0;
