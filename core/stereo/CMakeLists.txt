@@ -2,3 +2,5 @@ fabricqa_add_library(stereo
   SOURCES bspline.cpp evaluate.cpp grey.cpp match_options.cpp matcher.cpp ncc.cpp phase1.cpp
           narrow_fit.cpp plane_prior.cpp refine.cpp synthetic_pair.cpp warp.cpp
   DEPS fabricqa::common fabricqa::jobs opencv_core opencv_imgproc opencv_imgcodecs Eigen3::Eigen)
+# errno is never read here; without it GCC vectorizes the sqrt of the per-pixel window stats.
+target_compile_options(fabricqa_stereo PRIVATE -fno-math-errno)

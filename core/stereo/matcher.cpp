@@ -438,6 +438,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       cv::resize(lr_ok, m, size, 0, 0, cv::INTER_NEAREST);
       lr_ok = m;
     }
+    clock.Lap("level" + std::to_string(l) + "_upsample");
     if (static_cast<double>(size.area()) > opt.phase2_max_pixels) {
       NarrowFitResult fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt);
       d_up.release();
@@ -469,12 +470,14 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     // One set of window stats of the resampled image for the band and the vertical search.
     const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
     BandResult band = MatchBand(pl[l], ls, warped, ws, d_up, lr_ok, opt);
+    clock.Lap("level" + std::to_string(l) + "_band");
     if (l > 0 && opt.vertical_search_px > 0.0) {
       // Limit in this level's pixels, with room for the estimate to overshoot while it settles.
       const double limit = opt.vertical_search_px / (1 << l) * 1.5 + 0.25;
       UpdateVertical(pl[l], ls, warped, ws, band, limit, opt.window_px, vertical);
     }
     warped.release();
+    clock.Lap("level" + std::to_string(l) + "_vertical");
     // Where the band's winner is the upsampled estimate itself, the peak lies within a pixel of
     // it: fit the model to NCC sampled at d_up and d_up +/- refit_step_px instead of the
     // integer shifts.

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "core/stereo/hot_loop.h"
 #include "core/stereo/phase1.h"
 #include "core/stereo/warp.h"
 
@@ -26,9 +28,18 @@ inline int Reflect101(int i, int n) {
   return i;
 }
 
-// Window sums along a row (window k = 2r + 1, mirrored ends) of `raw` into `out`.
-void RowBoxSum(const float* raw, int w, int r, float* pad, float* out) {
-  for (int i = -r; i < w + r; ++i) pad[i + r] = raw[Reflect101(i, w)];
+}  // namespace
+
+FQA_HOT_LOOP void RowBoxSum(const float* raw, int w, int r, float* pad, float* out) {
+  if (w > 2 * r) {
+    for (int i = 0; i < r; ++i) {
+      pad[i] = raw[Reflect101(i - r, w)];
+      pad[w + r + i] = raw[Reflect101(w + i, w)];
+    }
+    std::memcpy(pad + r, raw, static_cast<size_t>(w) * sizeof(float));
+  } else {
+    for (int i = -r; i < w + r; ++i) pad[i + r] = raw[Reflect101(i, w)];
+  }
   for (int x = 0; x < w; ++x) out[x] = pad[x];
   for (int t = 1; t <= 2 * r; ++t) {
     const float* p = pad + t;
@@ -36,7 +47,14 @@ void RowBoxSum(const float* raw, int w, int r, float* pad, float* out) {
   }
 }
 
-}  // namespace
+FQA_HOT_LOOP void SumRows(const float* const* rows, int k, size_t offset, int w, float* out) {
+  const float* first = rows[0] + offset;
+  for (int x = 0; x < w; ++x) out[x] = first[x];
+  for (int t = 1; t < k; ++t) {
+    const float* src = rows[t] + offset;
+    for (int x = 0; x < w; ++x) out[x] += src[x];
+  }
+}
 
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
@@ -100,16 +118,8 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
     };
     for (int y = y0; y < y1; ++y) {
       for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
-      for (int c = 0; c < kChannels; ++c) {
-        float* s = sums.data() + static_cast<size_t>(c) * w;
-        const size_t off = static_cast<size_t>(c) * w;
-        const float* first = rows[0] + off;
-        for (int x = 0; x < w; ++x) s[x] = first[x];
-        for (int t = 1; t < k; ++t) {
-          const float* src = rows[t] + off;
-          for (int x = 0; x < w; ++x) s[x] += src[x];
-        }
-      }
+      // The channels of a ring row are contiguous: one sum over all of them.
+      SumRows(rows.data(), k, 0, kChannels * w, sums.data());
       const float* s_l = sums.data() + static_cast<size_t>(kL) * w;
       const float* s_l2 = sums.data() + static_cast<size_t>(kL2) * w;
       const float* s_w = sums.data() + static_cast<size_t>(kW) * w;
@@ -219,15 +229,7 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
     };
     for (int y = y0; y < y1; ++y) {
       for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
-      for (int c = 0; c < channels; ++c) {
-        float* s = sums.data() + c * plane;
-        const float* first = rows[0] + c * plane;
-        for (int x = 0; x < w; ++x) s[x] = first[x];
-        for (int t = 1; t < k; ++t) {
-          const float* src = rows[t] + c * plane;
-          for (int x = 0; x < w; ++x) s[x] += src[x];
-        }
-      }
+      SumRows(rows.data(), k, 0, static_cast<int>(channels * plane), sums.data());
       for (int x = 0; x < w; ++x) {
         const float m = sums[x] * norm;
         const float sd = std::sqrt(std::max(sums[plane + x] * norm - m * m, 0.0f));
@@ -302,12 +304,7 @@ void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warpe
       for (int i = 0; i < n; ++i) {
         const int s = i - band;
         const size_t off = i * plane;
-        const float* first = rows[0] + off;
-        for (int x = 0; x < w; ++x) sums[x] = first[x];
-        for (int t = 1; t < k; ++t) {
-          const float* src = rows[t] + off;
-          for (int x = 0; x < w; ++x) sums[x] += src[x];
-        }
+        SumRows(rows.data(), k, off, w, sums.data());
         const int x0 = std::clamp(s, 0, w), x1 = std::clamp(w + s, 0, w);
         for (int x = 0; x < w; ++x) {
           const float v = x >= x0 && x < x1

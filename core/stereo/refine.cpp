@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/jobs/job.h"
+#include "core/stereo/hot_loop.h"
 #include "core/stereo/ncc.h"
 
 namespace fabricqa::stereo {
@@ -48,13 +49,6 @@ struct RowTerms {
     dy.assign(w, 0.0f);
   }
 };
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-// AVX2 + FMA where the CPU has them (chosen at load time), plain SSE2 elsewhere.
-#define FQA_HOT_LOOP __attribute__((target_clones("arch=haswell", "default")))
-#else
-#define FQA_HOT_LOOP
-#endif
 
 // Image row terms from the three vertex rows a, b, c (each w + 2 long).
 FQA_HOT_LOOP void RowTermsKernel(const float* a, const float* b, const float* c, const float* mu,
