@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/stereo/hot_loop.h"
 #include "core/stereo/ncc.h"
 
 namespace fabricqa::stereo {
@@ -78,7 +79,93 @@ void PrefilterColumns(cv::Mat& m, int x0, int x1) {
   }
 }
 
+inline int MirrorCoarse(int i, int n) {  // mirror without edge repeat
+  if (n == 1) return 0;
+  if (i < 0) return -i;
+  if (i >= n) return 2 * n - 2 - i;
+  return i;
+}
+
+// cv::BORDER_REFLECT_101 for one sample beyond either end.
+inline int Reflect1(int i, int n) {
+  if (n == 1) return 0;
+  if (i < 0) return 1;
+  if (i >= n) return n - 2;
+  return i;
+}
+
+// Fine control row i (subdivision along the axis) from the coarse rows a, b, c (odd: a, b).
+FQA_HOT_LOOP void SubdivideRow(const float* a, const float* b, const float* c, bool even, int n,
+                               float* out) {
+  if (even) {
+    for (int x = 0; x < n; ++x) out[x] = (a[x] + 6.0f * b[x] + c[x]) * 0.125f;
+  } else {
+    for (int x = 0; x < n; ++x) out[x] = (a[x] + b[x]) * 0.5f;
+  }
+}
+
+FQA_HOT_LOOP void EvaluateRows(const float* a, const float* b, const float* c, int n, float scale,
+                               float* out) {
+  const float s = scale * (1.0f / 6.0f);
+  for (int x = 0; x < n; ++x) out[x] = (a[x] + 4.0f * b[x] + c[x]) * s;
+}
+
 }  // namespace
+
+cv::Mat BsplineUpsample(const cv::Mat& control, cv::Size fine_size, float scale) {
+  CV_Assert(control.type() == CV_32F);
+  const int cw = control.cols, ch = control.rows, fw = fine_size.width, fh = fine_size.height;
+  // Along x: subdivided, then evaluated (each coarse row once).
+  cv::Mat wide(ch, fw, CV_32F);
+  ParallelRows(ch, [&](int y0, int y1) {
+    std::vector<float> f(fw);
+    for (int y = y0; y < y1; ++y) {
+      const float* c = control.ptr<float>(y);
+      for (int x = 0; x < fw; ++x) {
+        const int i = x / 2;
+        f[x] = x % 2 == 0 ? (c[MirrorCoarse(i - 1, cw)] + 6.0f * c[MirrorCoarse(i, cw)] +
+                             c[MirrorCoarse(i + 1, cw)]) * 0.125f
+                          : (c[MirrorCoarse(i, cw)] + c[MirrorCoarse(i + 1, cw)]) * 0.5f;
+      }
+      float* o = wide.ptr<float>(y);
+      if (fw == 1) {
+        o[0] = f[0];
+      } else {
+        o[0] = (2.0f * f[1] + 4.0f * f[0]) * (1.0f / 6.0f);
+        EvaluateRows(f.data(), f.data() + 1, f.data() + 2, fw - 2, 1.0f, o + 1);
+        o[fw - 1] = (2.0f * f[fw - 2] + 4.0f * f[fw - 1]) * (1.0f / 6.0f);
+      }
+    }
+  });
+  // Along y: fine rows Y - 1, Y, Y + 1 subdivided from the wide rows, then evaluated.
+  cv::Mat fine(fine_size, CV_32F);
+  ParallelRows(fh, [&](int y0, int y1) {
+    std::vector<float> ring[3];
+    int ring_row[3] = {-1, -1, -1};
+    for (auto& r : ring) r.resize(fw);
+    auto sub = [&](int j) -> const float* {
+      const int slot = j % 3;
+      if (ring_row[slot] == j) return ring[slot].data();
+      const int i = j / 2;
+      const bool even = j % 2 == 0;
+      const float* a = wide.ptr<float>(MirrorCoarse(even ? i - 1 : i, ch));
+      const float* b = wide.ptr<float>(MirrorCoarse(even ? i : i + 1, ch));
+      const float* c = wide.ptr<float>(MirrorCoarse(i + 1, ch));
+      SubdivideRow(a, b, c, even, fw, ring[slot].data());
+      ring_row[slot] = j;
+      return ring[slot].data();
+    };
+    for (int y = y0; y < y1; ++y) {
+      const int ya = Reflect1(y - 1, fh), yc = Reflect1(y + 1, fh);
+      // Fetch in an order that keeps all three in the 3-slot ring.
+      const float* a = sub(ya);
+      const float* b = sub(y);
+      const float* c = sub(yc);
+      EvaluateRows(a, b, c, fw, scale, fine.ptr<float>(y));
+    }
+  });
+  return fine;
+}
 
 void BsplineEvaluate(const cv::Mat& control, cv::Mat& disparity) {
   CV_Assert(control.type() == CV_32F);

@@ -15,5 +15,9 @@ void BsplinePrefilter(cv::Mat& values);
 // w[2i] = (w[i-1] + 6 w[i] + w[i+1]) / 8, w[2i+1] = (w[i] + w[i+1]) / 2, per axis), cropped to
 // fine_size (pyrDown rounds odd sizes up). Values are not rescaled.
 cv::Mat BsplineSubdivide(const cv::Mat& control, cv::Size fine_size);
+// The spline evaluated on the fine grid, values times `scale`: BsplineEvaluate of
+// scale * BsplineSubdivide(control, fine_size) (the same border rules), in two passes over the
+// fine grid's worth of pixels instead of five (the step between pyramid levels).
+cv::Mat BsplineUpsample(const cv::Mat& control, cv::Size fine_size, float scale);
 
 }  // namespace fabricqa::stereo

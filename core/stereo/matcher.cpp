@@ -421,17 +421,18 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   for (int l = coarse - 1; l >= 0; --l) {
     check_cancel();
     const cv::Size size = pl[l].size();
-    control = BsplineSubdivide(control, size);
-    control *= 2.0;
-    cv::Mat d_up;
-    BsplineEvaluate(control, d_up);
+    // The coarser level's spline on this grid, in this level's pixels. (Its control vertices on
+    // this grid are not needed: phase 1 below starts the spline afresh from its matches.)
+    cv::Mat d_up = BsplineUpsample(control, size, 2.0f);
+    control.release();
     const DisparityPlane level_plane = plane.Scaled(static_cast<double>(1 << (coarse - l)));
     const double level_relief = opt.plane_relief_px / (1 << l);
     if (use_plane) ClampToPlaneBand(level_plane, level_relief, d_up, cv::Mat());
     if (!vertical.empty()) {
       cv::Mat v;
       cv::resize(vertical, v, size, 0, 0, cv::INTER_LINEAR);
-      vertical = v * 2.0;
+      v *= 2.0;  // in place: no second image-sized buffer
+      vertical = v;
     }
     {
       cv::Mat m;

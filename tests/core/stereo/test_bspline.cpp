@@ -51,6 +51,22 @@ TEST(Bspline, SubdivisionKeepsTheSurface) {
   EXPECT_NEAR(rf.at<float>(21, 31), 0.5f * 15.5f + 0.25f * 10.5f, 1e-3);
 }
 
+// The fused step between pyramid levels is the subdivision, scaled, then evaluated, borders
+// included, for even and odd fine sizes.
+TEST(Bspline, UpsampleIsSubdivisionThenEvaluation) {
+  cv::Mat w(23, 31, CV_32F);
+  cv::RNG rng(5);
+  rng.fill(w, cv::RNG::UNIFORM, -20.0, 20.0);
+  for (const cv::Size fine : {cv::Size(62, 46), cv::Size(61, 45), cv::Size(62, 45)}) {
+    cv::Mat expected;
+    cv::Mat sub = BsplineSubdivide(w, fine) * 2.0;
+    BsplineEvaluate(sub, expected);
+    const cv::Mat got = BsplineUpsample(w, fine, 2.0f);
+    ASSERT_EQ(got.size(), fine);
+    EXPECT_LT(cv::norm(got - expected, cv::NORM_INF), 1e-4) << fine;
+  }
+}
+
 TEST(PeakFit, GaussianRecoversAnExactGaussian) {
   const float mu = 0.3f, k = 1.7f, rho0 = 0.93f;
   auto g = [&](float t) { return rho0 * std::exp(-(t - mu) * (t - mu) / k); };
