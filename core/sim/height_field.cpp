@@ -110,43 +110,62 @@ double HeightField::Height(double x, double y, double* dhdx, double* dhdy) const
   return h;
 }
 
-double HeightField::Refine(const cv::Vec3d& o, const cv::Vec3d& d, double a, double b, double ga, double gb) const {
-  auto gap = [&](double s) { return -(o[2] + s * d[2]) - Height(o[0] + s * d[0], o[1] + s * d[1]); };
-  if (gb == 0) return b;
+double HeightField::Refine(const cv::Vec3d& o, const cv::Vec3d& d, double a, double b, double ga, double gb,
+                           double grad[2]) const {
+  // Gap g(s) = ray height - surface height, positive above; g'(s) = -d_w - grad h . (d_x, d_y).
+  // A secant step inside the bracket, then Newton steps (each evaluation brings the gradient),
+  // falling back to false position whenever Newton would leave the bracket. Ends on an evaluated
+  // point so that its gradient is the normal's.
+  double hx = 0, hy = 0;
+  auto eval = [&](double s, double& slope) {
+    const double g = -(o[2] + s * d[2]) - Height(o[0] + s * d[0], o[1] + s * d[1], &hx, &hy);
+    slope = -d[2] - (hx * d[0] + hy * d[1]);
+    return g;
+  };
+  double slope = 0;
+  double m = (ga - gb) != 0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+  double best = m, best_abs = kInf, best_hx = 0, best_hy = 0;
   int side = 0;
-  for (int it = 0; it < 60 && b - a > 1e-5; ++it) {
-    const double m = (ga - gb) != 0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
-    const double gm = gap(m);
-    if (std::abs(gm) < 2e-6) return m;
-    // Illinois: halve the weight of an end point kept twice, so both ends converge.
+  for (int it = 0; it < 40; ++it) {
+    const double gm = eval(m, slope);
+    if (std::abs(gm) < best_abs) best = m, best_abs = std::abs(gm), best_hx = hx, best_hy = hy;
+    if (best_abs < 1e-6 || b - a < 1e-7) break;
     if (gm > 0) {
       a = m, ga = gm;
-      if (side == 1) gb *= 0.5;
+      if (side == 1) gb *= 0.5;  // Illinois: halve the weight of an end point kept twice
       side = 1;
     } else {
       b = m, gb = gm;
       if (side == -1) ga *= 0.5;
       side = -1;
     }
+    const double newton = slope != 0 ? m - gm / slope : kInf;
+    if (newton > a && newton < b) {
+      m = newton;
+    } else {
+      m = (ga - gb) != 0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+    }
   }
-  return 0.5 * (a + b);
+  grad[0] = best_hx, grad[1] = best_hy;
+  return best;
 }
 
 bool HeightField::MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, double horizontal, const Tile& tile, double s0,
-                            double s1, double& hit) const {
+                            double s1, double& hit, double grad[2]) const {
   const double rate = d[2] + tile.slope * horizontal;  // fastest closing speed of ray and surface
   const double min_step = horizontal > 1e-12 ? 0.5 * spacing_ / horizontal : kInf;
   double s = s0;
   double g = -(o[2] + s * d[2]) - Height(o[0] + s * d[0], o[1] + s * d[1]);
   if (g <= 0) {
     hit = s;
+    Height(o[0] + s * d[0], o[1] + s * d[1], &grad[0], &grad[1]);
     return true;
   }
   while (s < s1) {
     const double next = std::min(s1, s + std::max(g / rate, min_step));
     const double gn = -(o[2] + next * d[2]) - Height(o[0] + next * d[0], o[1] + next * d[1]);
     if (gn <= 0) {
-      hit = Refine(o, d, s, next, g, gn);
+      hit = Refine(o, d, s, next, g, gn, grad);
       return true;
     }
     s = next;
@@ -156,6 +175,12 @@ bool HeightField::MarchTile(const cv::Vec3d& o, const cv::Vec3d& d, double horiz
 }
 
 double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d) const {
+  double hx = 0, hy = 0;
+  return Intersect(o, d, &hx, &hy);
+}
+
+double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d, double* dhdx, double* dhdy) const {
+  *dhdx = 0, *dhdy = 0;
   if (!(d[2] > 1e-9)) return -1;  // only rays going down reach a height field
   // Ray height above the table: h(s) = -(o_w + s d_w).
   auto s_at_height = [&](double h) { return (-h - o[2]) / d[2]; };
@@ -203,8 +228,11 @@ double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d) const {
     if (h_exit <= tile.max_h) {
       const double a = std::max(s, s_at_height(tile.max_h));
       const double b = std::min(s_exit, s_at_height(tile.min_h));
-      double hit = 0;
-      if (a <= b && MarchTile(o, d, horizontal, tile, a, b, hit)) return hit;
+      double hit = 0, grad[2] = {0, 0};
+      if (a <= b && MarchTile(o, d, horizontal, tile, a, b, hit, grad)) {
+        *dhdx = grad[0], *dhdy = grad[1];
+        return hit;
+      }
     }
     s = s_exit;
     if (sx < sy) {
