@@ -99,6 +99,8 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
   const cv::Vec3f gain = cv::Vec3f(cam.gain_rgb) * static_cast<float>(rig_.spec().exposure);
   const float vignetting = static_cast<float>(rig_.spec().vignetting);
 
+  if (!exact) scene.PrepareAlbedo(rig_.pixel_footprint_mm() / n, rig_.pixel_footprint_mm());
+
   cv::Mat radiance(size, CV_32FC3);
   if (xyz_left) xyz_left->create(size, CV_32FC3);
   const float nan = std::numeric_limits<float>::quiet_NaN();

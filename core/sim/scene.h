@@ -2,7 +2,9 @@
 // What the simulated rig looks at: a surface the renderer can intersect rays with and ask for
 // its reflectance. Two kinds: a specimen (or flat plate) on the table, rendered as a height
 // field, and calibration targets held above the table, intersected analytically.
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -32,6 +34,10 @@ class Scene {
   // True: the renderer intersects every supersample exactly (cheap analytic surfaces).
   // False: supersamples are taken on the tangent plane of the pixel-centre hit.
   virtual bool exact_supersamples() const { return false; }
+  // The renderer calls this once per frame, before any Albedo(), with the footprint of one
+  // reflectance sample and of one pixel at the table centre: a scene may precompute its
+  // reflectance for them. Thread-safe; later frames reuse what an earlier one prepared.
+  virtual void PrepareAlbedo(double /*sample_footprint_mm*/, double /*pixel_footprint_mm*/) const {}
 };
 
 // A specimen on the table. The specimen's height function is sampled on a grid of grid_mm
@@ -42,6 +48,11 @@ class SpecimenScene : public Scene {
   std::string name() const override { return "specimen"; }
   bool Intersect(const cv::Vec3d& o, const cv::Vec3d& d, SurfaceHit& hit) const override;
   cv::Vec3f Albedo(const SurfaceHit& hit, double footprint_mm) const override;
+  // Rasterizes Specimen::Albedo (prefiltered for sample_footprint_mm) on the height grid, once
+  // per scene, when the grid is at least as fine as a pixel: the renderer then samples it
+  // bilinearly instead of evaluating the procedural texture per supersample. Samples whose
+  // footprint is more than 1.5 x the raster's (steep facets, other rigs) stay procedural.
+  void PrepareAlbedo(double sample_footprint_mm, double pixel_footprint_mm) const override;
 
   const Specimen& specimen() const { return *specimen_; }
   const HeightField& field() const { return field_; }
@@ -52,8 +63,20 @@ class SpecimenScene : public Scene {
   double build_ms() const { return build_ms_; }
 
  private:
+  struct AlbedoRaster {
+    cv::Mat texels;  // CV_16UC3, R G B reflectance x 65535, texel (c, r) at origin + (c, r) * spacing
+    cv::Point2d origin;
+    double inv_spacing = 1, footprint = 0;
+  };
+  bool RasterAlbedo(double x, double y, cv::Vec3f& out) const;
+
   std::shared_ptr<const Specimen> specimen_;
   HeightField field_;
+  // Built at most once (then never replaced), so Albedo() reads it without a lock.
+  mutable std::mutex raster_mutex_;
+  mutable std::unique_ptr<AlbedoRaster> raster_storage_;
+  mutable std::atomic<const AlbedoRaster*> raster_{nullptr};
+  mutable bool raster_tried_ = false;
   double interpolation_rms_mm_ = 0, interpolation_max_mm_ = 0, build_ms_ = 0;
 };
 

@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cmath>
+
+#include <opencv2/core/utility.hpp>
 
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
@@ -35,12 +38,11 @@ SpecimenScene::SpecimenScene(std::shared_ptr<const Specimen> specimen, double gr
 }
 
 bool SpecimenScene::Intersect(const cv::Vec3d& o, const cv::Vec3d& d, SurfaceHit& hit) const {
-  const double s = field_.Intersect(o, d);
+  double hx = 0, hy = 0;
+  const double s = field_.Intersect(o, d, &hx, &hy);
   if (s < 0) return false;
   hit.distance = s;
   hit.point = o + s * d;
-  double hx = 0, hy = 0;
-  field_.Height(hit.point[0], hit.point[1], &hx, &hy);
   // Surface w = -h(x, y); its upward normal is (-dh/dx, -dh/dy, -1), normalized.
   const cv::Vec3d n(-hx, -hy, -1.0);
   hit.normal = n / cv::norm(n);
@@ -49,7 +51,54 @@ bool SpecimenScene::Intersect(const cv::Vec3d& o, const cv::Vec3d& d, SurfaceHit
   return true;
 }
 
+void SpecimenScene::PrepareAlbedo(double sample_footprint_mm, double pixel_footprint_mm) const {
+  std::lock_guard lock(raster_mutex_);
+  if (raster_tried_) return;
+  raster_tried_ = true;
+  // A raster coarser than a pixel would blur the fibre detail the stereo matcher needs.
+  if (!(field_.spacing() <= pixel_footprint_mm) || !(sample_footprint_mm > 0)) return;
+  auto raster = std::make_unique<AlbedoRaster>();
+  const cv::Size size = field_.heights().size();
+  const double spacing = field_.spacing();
+  raster->origin = field_.origin();
+  raster->inv_spacing = 1.0 / spacing;
+  raster->footprint = sample_footprint_mm;
+  raster->texels.create(size, CV_16UC3);
+  cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
+    for (int r = rows.start; r < rows.end; ++r) {
+      cv::Vec3w* out = raster->texels.ptr<cv::Vec3w>(r);
+      const double y = raster->origin.y + r * spacing;
+      for (int c = 0; c < size.width; ++c) {
+        const cv::Vec3f a = specimen_->Albedo(raster->origin.x + c * spacing, y, sample_footprint_mm);
+        for (int k = 0; k < 3; ++k) out[c][k] = static_cast<ushort>(std::lround(std::clamp(a[k], 0.0f, 1.0f) * 65535.0f));
+      }
+    }
+  });
+  raster_storage_ = std::move(raster);
+  raster_.store(raster_storage_.get(), std::memory_order_release);
+}
+
+bool SpecimenScene::RasterAlbedo(double x, double y, cv::Vec3f& out) const {
+  const AlbedoRaster* raster = raster_.load(std::memory_order_acquire);
+  if (!raster) return false;
+  const double gx = (x - raster->origin.x) * raster->inv_spacing, gy = (y - raster->origin.y) * raster->inv_spacing;
+  const double fx = std::floor(gx), fy = std::floor(gy);
+  const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+  if (ix < 0 || iy < 0 || ix + 1 >= raster->texels.cols || iy + 1 >= raster->texels.rows) return false;
+  const float tx = static_cast<float>(gx - fx), ty = static_cast<float>(gy - fy);
+  const cv::Vec3w* top = raster->texels.ptr<cv::Vec3w>(iy) + ix;
+  const cv::Vec3w* bottom = raster->texels.ptr<cv::Vec3w>(iy + 1) + ix;
+  const float w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty), w01 = (1 - tx) * ty, w11 = tx * ty;
+  constexpr float kScale = 1.0f / 65535.0f;
+  for (int k = 0; k < 3; ++k)
+    out[k] = (w00 * top[0][k] + w10 * top[1][k] + w01 * bottom[0][k] + w11 * bottom[1][k]) * kScale;
+  return true;
+}
+
 cv::Vec3f SpecimenScene::Albedo(const SurfaceHit& hit, double footprint_mm) const {
+  const AlbedoRaster* raster = raster_.load(std::memory_order_relaxed);
+  cv::Vec3f a;
+  if (raster && footprint_mm <= 1.5 * raster->footprint && RasterAlbedo(hit.point[0], hit.point[1], a)) return a;
   return specimen_->Albedo(hit.point[0], hit.point[1], footprint_mm);
 }
 
