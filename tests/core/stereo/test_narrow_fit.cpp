@@ -2,6 +2,7 @@
 // and the matcher's accuracy when its finest level takes that path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/core.hpp>
@@ -25,6 +26,56 @@ SyntheticPair Plane(std::uint64_t seed, double vertical_px = 0.0) {
   spec.vertical_px = vertical_px;
   spec.seed = seed;
   return MakeSlantedPlanePair(spec);
+}
+
+// Catmull-Rom resampling written out per pixel, edges replicated: the reference for the
+// vectorized rows (8 pixels at a time with gathers, a scalar tail).
+float CatmullRomAt(const cv::Mat& img, float xs, float ys) {
+  auto weights = [](float t, float* w) {
+    const float t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
+    w[1] = 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f);
+    w[2] = 0.5f * (-3.0f * t3 + 4.0f * t2 + t);
+    w[3] = 0.5f * (t3 - t2);
+  };
+  const float fx = std::floor(xs), fy = std::floor(ys);
+  float wx[4], wy[4];
+  weights(xs - fx, wx);
+  weights(ys - fy, wy);
+  double s = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const int yy = std::clamp(static_cast<int>(fy) - 1 + k, 0, img.rows - 1);
+    for (int m = 0; m < 4; ++m) {
+      const int xx = std::clamp(static_cast<int>(fx) - 1 + m, 0, img.cols - 1);
+      s += wy[k] * wx[m] * img.at<float>(yy, xx);
+    }
+  }
+  return static_cast<float>(s);
+}
+
+TEST(Warp, MatchesCatmullRomAtFractionalPositionsAndEdges) {
+  cv::Mat right(37, 53, CV_32F);  // 53 = 6 x 8 + a tail of 5
+  cv::RNG rng(11);
+  rng.fill(right, cv::RNG::UNIFORM, 0.0, 255.0);
+  cv::Mat d(right.size(), CV_32F), v(right.size(), CV_32F);
+  rng.fill(d, cv::RNG::UNIFORM, -4.0, 9.0);   // partners beyond both image edges
+  rng.fill(v, cv::RNG::UNIFORM, -1.6, 1.6);
+  v.row(3).setTo(0.0f);
+  for (const bool with_vertical : {false, true}) {
+    cv::Mat out;
+    WarpRight(right, d, with_vertical ? v : cv::Mat(), out);
+    double worst = 0.0;
+    for (int y = 0; y < right.rows; ++y) {
+      for (int x = 0; x < right.cols; ++x) {
+        const float xs = std::clamp(x - d.at<float>(y, x), -2.0f, right.cols + 1.0f);
+        const float ys = with_vertical
+                             ? std::clamp(y + v.at<float>(y, x), 0.0f, right.rows - 1.0f)
+                             : static_cast<float>(y);
+        worst = std::max(worst, double(std::abs(out.at<float>(y, x) - CatmullRomAt(right, xs, ys))));
+      }
+    }
+    EXPECT_LT(worst, 1e-3) << "vertical " << with_vertical;
+  }
 }
 
 TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
