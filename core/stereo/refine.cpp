@@ -25,7 +25,7 @@ inline float Neighbour(float v) { return v >= 0.0f ? v : kUnmatchedRho; }
 // polynomial for the fraction. Unlike std::exp the loop around it vectorizes, and the descent
 // evaluates it for every pixel of every iteration.
 inline float ExpNonPositive(float x) {
-  x = std::max(x, -80.0f);
+  x = x < -80.0f ? -80.0f : x;
   const float t = x * 1.4426950408889634f;
   const float fi = std::floor(t);
   const float f = t - fi;
@@ -51,9 +51,13 @@ struct RowTerms {
 };
 
 // Image row terms from the three vertex rows a, b, c (each w + 2 long).
-FQA_HOT_LOOP void RowTermsKernel(const float* a, const float* b, const float* c, const float* mu,
-                                 const float* ik, const float* r0, int w, float* vs, float* vd,
-                                 float* rho, float* g, float* dx, float* dy) {
+// (__restrict: without it the vectorizer gives up on the alias checks of ten arrays and runs the
+// second loop one pixel at a time.)
+FQA_HOT_LOOP void RowTermsKernel(const float* __restrict a, const float* __restrict b,
+                                 const float* __restrict c, const float* __restrict mu,
+                                 const float* __restrict ik, const float* __restrict r0, int w,
+                                 float* __restrict vs, float* __restrict vd, float* __restrict rho,
+                                 float* __restrict g, float* __restrict dx, float* __restrict dy) {
   for (int x = 0; x < w + 2; ++x) {
     vs[x] = (a[x] + 4.0f * b[x] + c[x]) * (1.0f / 6.0f);
     vd[x] = (c[x] - a[x]) * 0.5f;
@@ -73,8 +77,9 @@ FQA_HOT_LOOP void RowTermsKernel(const float* a, const float* b, const float* c,
 
 // New vertex row from the smoothed/differenced neighbour rows gs, xs, yd: w + 4 long, entry
 // i + 1 for ringed column i, zeros outside the image.
-FQA_HOT_LOOP void VertexUpdateKernel(const float* gs, const float* xs, const float* yd,
-                                     const float* wo, float* wn, float* mo, int w, float beta,
+FQA_HOT_LOOP void VertexUpdateKernel(const float* __restrict gs, const float* __restrict xs,
+                                     const float* __restrict yd, const float* __restrict wo,
+                                     float* __restrict wn, float* __restrict mo, int w, float beta,
                                      float alpha) {
   for (int u = 0; u < w + 2; ++u) {
     const float grad = (gs[u] + 4.0f * gs[u + 1] + gs[u + 2]) * (1.0f / 6.0f) +
