@@ -4,6 +4,7 @@
 //   run on the same rectified pair through the same triangulation;
 // - Capture & Grade: wall time from the trigger to the stored grade.
 // Prints markdown tables (docs/benchmarks.md "End to end").
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <cstdio>
@@ -79,6 +80,53 @@ void DumpErrorMap(const std::string& dir, const std::string& name, const cv::Mat
   cv::imwrite((fs::path(dir) / (name + ".png")).string(), png);
 }
 
+// Where the holes on the specimen are: counts by the distance of the right camera's view of the
+// point from the right image's nearest border (px at this scale), so border losses show apart
+// from holes in the middle.
+std::string HolesByRightBorderDistance(const cv::Mat& error_map, const cv::Mat& truth_xyz, const sim::VirtualRig& rig) {
+  const cv::Matx33d Rt = rig.world_to_left_R().t();
+  const cv::Vec3d t = rig.world_to_left_t();
+  const int edges[] = {16, 32, 64, 1 << 30};
+  long counts[4] = {0, 0, 0, 0};
+  for (int r = 0; r < error_map.rows; ++r) {
+    for (int c = 0; c < error_map.cols; ++c) {
+      if (!std::isinf(error_map.at<float>(r, c))) continue;
+      const cv::Point2d pr = rig.right().Project(Rt * (cv::Vec3d(truth_xyz.at<cv::Vec3f>(r, c)) - t));
+      const double d = std::min({pr.x, pr.y, rig.image_size().width - 1 - pr.x, rig.image_size().height - 1 - pr.y});
+      for (int b = 0; b < 4; ++b) {
+        if (d < edges[b]) {
+          ++counts[b];
+          break;
+        }
+      }
+    }
+  }
+  return "holes by distance from the right image's border: <16 px " + std::to_string(counts[0]) + ", 16-32 " +
+         std::to_string(counts[1]) + ", 32-64 " + std::to_string(counts[2]) + ", >= 64 " + std::to_string(counts[3]);
+}
+
+// Share of the specimen pixels of the left image (away from the rim, as ScoreSurfaceAgainstTruth
+// takes them) that the right camera sees too: the ceiling of `valid`, which scores only those.
+double RightVisibleShare(const cv::Mat& truth_xyz, const sim::Specimen& specimen, const sim::VirtualRig& rig) {
+  const cv::Matx33d Rt = rig.world_to_left_R().t();
+  const cv::Vec3d t = rig.world_to_left_t();
+  const double rim = specimen.edge_zone_mm() + 3.0;
+  const cv::Size2d size = specimen.spec().size_mm;
+  long on_specimen = 0, seen = 0;
+  for (int r = 0; r < truth_xyz.rows; ++r) {
+    for (int c = 0; c < truth_xyz.cols; ++c) {
+      const cv::Vec3f tp = truth_xyz.at<cv::Vec3f>(r, c);
+      if (!std::isfinite(tp[2])) continue;
+      const cv::Vec3d tw = Rt * (cv::Vec3d(tp) - t);
+      if (std::abs(tw[0]) > size.width / 2 - rim || std::abs(tw[1]) > size.height / 2 - rim) continue;
+      ++on_specimen;
+      const cv::Point2d pr = rig.right().Project(tw);
+      seen += pr.x >= 8 && pr.y >= 8 && pr.x <= rig.image_size().width - 9 && pr.y <= rig.image_size().height - 9;
+    }
+  }
+  return on_specimen ? static_cast<double>(seen) / on_specimen : 0;
+}
+
 }  // namespace
 
 // Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1 [DUMP_DIR]]]; CASE_INDEX -1 = all,
@@ -149,6 +197,10 @@ int main(int argc, char** argv) {
     }
     std::printf("| %s | proposed | %.3f | %.4f | %.4f | %.4f | %.0f / %.0f |\n", c.name.c_str(), ours.valid,
                 ours.rms_mm, ours.median_abs_mm, ours.p95_abs_mm, ours_ms, ours_cpu);
+    std::fprintf(stderr, "%s: rectified %d x %d; %.4f of the specimen pixels (left image, off the rim) are seen by "
+                 "the right camera too (valid's denominator)\n", c.name.c_str(), rec.left_rectified.cols,
+                 rec.left_rectified.rows, RightVisibleShare(pair.left.xyz, scene->specimen(), rig));
+    std::fprintf(stderr, "%s: %s\n", c.name.c_str(), HolesByRightBorderDistance(error_map, pair.left.xyz, rig).c_str());
     double sgbm_ms = 0, sgbm_cpu = 0;
     Reconstruction peer = rec;
     peer.disparity =

@@ -1,8 +1,11 @@
 #include "core/calib/rectification.h"
 
+#include <algorithm>
+#include <cmath>
 #include <list>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -29,12 +32,97 @@ StoredRectification RectifyMatrices(const StereoCalibration& c, double alpha) {
 
 namespace {
 
-std::string CacheKey(const StereoCalibration& c, cv::Size size, double alpha) {
+// Extent of an image's border in a rectified view with projection [f 0 0; 0 f 0; 0 0 1] (pixels
+// relative to the principal point): bounding box and the largest rectangle inside the border's
+// samples (the valid region). The border is where the extremes of a distorted image lie.
+struct Footprint {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;                  // bounding box
+  double inner_x0 = -1e300, inner_x1 = 1e300, inner_y0 = -1e300, inner_y1 = 1e300;  // inside
+};
+
+Footprint BorderFootprint(const cv::Matx33d& K, const cv::Matx<double, 1, 5>& D, const cv::Matx33d& R, double f,
+                          cv::Size size) {
+  constexpr int kSamples = 64;  // per side; the border's image is smooth
+  const double w = size.width - 1, h = size.height - 1;
+  std::vector<cv::Point2d> left, right, top, bottom;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = static_cast<double>(i) / kSamples;
+    left.emplace_back(0, t * h), right.emplace_back(w, t * h), top.emplace_back(t * w, 0), bottom.emplace_back(t * w, h);
+  }
+  const cv::Matx33d P(f, 0, 0, 0, f, 0, 0, 0, 1);
+  const cv::TermCriteria exact(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-9);
+  Footprint fp;
+  const auto undistort = [&](const std::vector<cv::Point2d>& in) {
+    std::vector<cv::Point2d> out;
+    cv::undistortPoints(in, out, cv::Mat(K), cv::Mat(D), cv::Mat(R), cv::Mat(P), exact);
+    for (const cv::Point2d& p : out) {
+      fp.x0 = std::min(fp.x0, p.x), fp.x1 = std::max(fp.x1, p.x);
+      fp.y0 = std::min(fp.y0, p.y), fp.y1 = std::max(fp.y1, p.y);
+    }
+    return out;
+  };
+  for (const cv::Point2d& p : undistort(left)) fp.inner_x0 = std::max(fp.inner_x0, p.x);
+  for (const cv::Point2d& p : undistort(right)) fp.inner_x1 = std::min(fp.inner_x1, p.x);
+  for (const cv::Point2d& p : undistort(top)) fp.inner_y0 = std::max(fp.inner_y0, p.y);
+  for (const cv::Point2d& p : undistort(bottom)) fp.inner_y1 = std::min(fp.inner_y1, p.y);
+  return fp;
+}
+
+cv::Rect InnerRect(const Footprint& fp, double cx, double cy, cv::Size size) {
+  const cv::Rect r(cv::Point(static_cast<int>(std::ceil(fp.inner_x0 + cx)), static_cast<int>(std::ceil(fp.inner_y0 + cy))),
+                   cv::Point(static_cast<int>(std::floor(fp.inner_x1 + cx)) + 1,
+                             static_cast<int>(std::floor(fp.inner_y1 + cy)) + 1));
+  return r & cv::Rect(cv::Point(0, 0), size);
+}
+
+}  // namespace
+
+StoredRectification RectifyCovering(const StereoCalibration& c, cv::Size* rectified_size) {
+  StoredRectification r = RectifyMatrices(c, 0);  // the rotations; the framing is replaced
+  if (std::abs(r.P2(1, 3)) > std::abs(r.P2(0, 3))) {
+    ThrowBadInput("the calibration describes cameras one above the other; the rectified framing that keeps every "
+                  "pixel needs them side by side (use rectify_alpha framing instead)");
+  }
+  const double native_f = 0.25 * (c.K1(0, 0) + c.K1(1, 1) + c.K2(0, 0) + c.K2(1, 1));
+  const double max_w = 1.5 * c.image_size.width, max_h = 1.5 * c.image_size.height;
+  double f = native_f;
+  Footprint left, right;
+  double width = 0, height = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    left = BorderFootprint(c.K1, c.D1, r.R1, f, c.image_size);
+    right = BorderFootprint(c.K2, c.D2, r.R2, f, c.image_size);
+    width = std::max(left.x1 - left.x0, right.x1 - right.x0);
+    height = std::max(left.y1, right.y1) - std::min(left.y0, right.y0);
+    const double shrink = std::min(max_w / (width + 1), max_h / (height + 1));
+    if (shrink >= 1) break;
+    f *= shrink * 0.999;  // the footprint scales with f
+  }
+  // One pixel of margin around the footprints: the border pixels' bilinear neighbours.
+  constexpr double kMarginPx = 1;
+  const double cx1 = kMarginPx - left.x0, cx2 = kMarginPx - right.x0;
+  const double cy = kMarginPx - std::min(left.y0, right.y0);
+  const cv::Size size(static_cast<int>(std::ceil(width + 2 * kMarginPx)) + 1,
+                      static_cast<int>(std::ceil(height + 2 * kMarginPx)) + 1);
+  // stereoRectify's P2(0, 3) = f * Tx with the rectified baseline Tx; Q as stereoRectify builds it.
+  const double tx = r.P2(0, 3) / r.P2(0, 0);
+  r.P1 = cv::Matx34d(f, 0, cx1, 0, 0, f, cy, 0, 0, 0, 1, 0);
+  r.P2 = cv::Matx34d(f, 0, cx2, f * tx, 0, f, cy, 0, 0, 0, 1, 0);
+  r.Q = cv::Matx44d(1, 0, 0, -cx1, 0, 1, 0, -cy, 0, 0, 0, f, 0, 0, -1 / tx, (cx1 - cx2) / tx);
+  r.roi1 = InnerRect(left, cx1, cy, size);
+  r.roi2 = InnerRect(right, cx2, cy, size);
+  r.alpha = 0;
+  if (rectified_size) *rectified_size = size;
+  return r;
+}
+
+namespace {
+
+std::string CacheKey(const StereoCalibration& c, cv::Size size, double alpha, bool cover) {
   // The id alone is not trusted: a test or the wizard may edit a calibration in memory.
   std::ostringstream key;
   key.precision(17);
-  key << c.meta.id << '|' << size.width << 'x' << size.height << '|' << alpha << '|' << c.image_size.width << 'x'
-      << c.image_size.height;
+  key << c.meta.id << '|' << size.width << 'x' << size.height << '|' << (cover ? "cover" : "alpha") << alpha << '|'
+      << c.image_size.width << 'x' << c.image_size.height;
   for (const double* m : {c.K1.val, c.K2.val, c.R.val}) for (int i = 0; i < 9; ++i) key << ',' << m[i];
   for (const double* m : {c.D1.val, c.D2.val}) for (int i = 0; i < 5; ++i) key << ',' << m[i];
   for (int i = 0; i < 3; ++i) key << ',' << c.T[i];
@@ -47,8 +135,9 @@ constexpr std::size_t kCacheEntries = 4;                     // a 10-Mpixel pair
 
 }  // namespace
 
-Rectification ComputeRectification(const StereoCalibration& calibration, cv::Size image_size, double alpha) {
-  const std::string key = CacheKey(calibration, image_size, alpha);
+Rectification ComputeRectification(const StereoCalibration& calibration, cv::Size image_size, double alpha,
+                                   bool cover) {
+  const std::string key = CacheKey(calibration, image_size, alpha, cover);
   {
     std::lock_guard<std::mutex> lock(g_cache_mutex);
     for (auto it = g_cache.begin(); it != g_cache.end(); ++it) {
@@ -60,19 +149,24 @@ Rectification ComputeRectification(const StereoCalibration& calibration, cv::Siz
   }
   const StereoCalibration c = calibration.ForImageSize(image_size);
   StoredRectification m;
-  if (calibration.rectification.valid && calibration.image_size == image_size &&
-      calibration.rectification.alpha == alpha) {
+  cv::Size rectified_size = image_size;
+  if (cover) {
+    m = RectifyCovering(c, &rectified_size);
+  } else if (calibration.rectification.valid && calibration.image_size == image_size &&
+             calibration.rectification.alpha == alpha) {
     m = calibration.rectification;
   } else {
     m = RectifyMatrices(c, alpha);
   }
   Rectification r;
   r.image_size = image_size;
+  r.rectified_size = rectified_size;
   r.alpha = alpha;
+  r.cover = cover;
   r.R1 = m.R1, r.R2 = m.R2, r.P1 = m.P1, r.P2 = m.P2, r.Q = m.Q, r.roi1 = m.roi1, r.roi2 = m.roi2;
   r.K1 = c.K1, r.K2 = c.K2, r.D1 = c.D1, r.D2 = c.D2;
-  cv::initUndistortRectifyMap(c.K1, c.D1, r.R1, r.P1, image_size, CV_16SC2, r.left_map1, r.left_map2);
-  cv::initUndistortRectifyMap(c.K2, c.D2, r.R2, r.P2, image_size, CV_16SC2, r.right_map1, r.right_map2);
+  cv::initUndistortRectifyMap(c.K1, c.D1, r.R1, r.P1, rectified_size, CV_16SC2, r.left_map1, r.left_map2);
+  cv::initUndistortRectifyMap(c.K2, c.D2, r.R2, r.P2, rectified_size, CV_16SC2, r.right_map1, r.right_map2);
   std::lock_guard<std::mutex> lock(g_cache_mutex);
   g_cache.emplace_front(key, r);
   if (g_cache.size() > kCacheEntries) g_cache.pop_back();

@@ -20,8 +20,10 @@ namespace fabricqa {
 // (Q(3,3) = (cx1 - cx2)/Tx), so reproject with Q and choose matcher ranges with
 // DisparityOffsetPx().
 struct Rectification {
-  cv::Size image_size;
+  cv::Size image_size;      // of the original images
+  cv::Size rectified_size;  // of the rectified views (larger than image_size when covering)
   double alpha = 0;
+  bool cover = false;       // RectifyCovering's framing instead of stereoRectify's alpha
   cv::Matx33d R1, R2;
   cv::Matx34d P1, P2;
   cv::Matx44d Q;          // disparity-to-depth, mm
@@ -68,9 +70,24 @@ cv::Mat OriginalToRectifiedGridMap(const cv::Matx33d& K, const cv::Mat& D, const
 
 // Maps for `image_size` (the calibration is scaled for exact integer down-scales). alpha as for
 // cv::stereoRectify: 0 = only valid pixels, 1 = all source pixels. When the calibration carries
-// stored rectification for the same size and alpha, that is used as is. Results are cached per
-// (calibration id and contents, size, alpha); copies share the maps.
-Rectification ComputeRectification(const StereoCalibration& calibration, cv::Size image_size, double alpha);
+// stored rectification for the same size and alpha, that is used as is. cover: RectifyCovering's
+// framing instead (alpha and the stored matrices are not used). Results are cached per
+// (calibration id and contents, size, alpha, cover); copies share the maps.
+Rectification ComputeRectification(const StereoCalibration& calibration, cv::Size image_size, double alpha,
+                                   bool cover = false);
+
+// stereoRectify's rotations with a framing of our own, so that no pixel either camera sees is lost:
+// on the converged reference rig stereoRectify's alpha = 0 at the image size crops a strip of each
+// view (the right view's at the specimen's left edge, the left view's at its right edge: ~6 % of
+// the specimen both cameras see, simulated knit at 1/4 scale valid 0.940 -> 0.997 with this), and
+// alpha = 1 keeps everything only by shrinking the focal length 7 %. Here both views keep the
+// cameras' native focal length (mean of fx, fy of both; alpha 0 magnified 4 % on that rig) and get
+// their own principal point x (the offset enters Q as with alpha), a common principal point y, and
+// an output size that holds the whole footprint of both images plus 1 px (reference rig: 9 % more
+// pixels than the images, 1993 x 1382 for 1944 x 1296). Side-by-side rigs only (throws
+// Error(kBadInput) otherwise); the size is capped at 1.5x the images' by lowering the focal length.
+// *rectified_size receives the output size.
+StoredRectification RectifyCovering(const StereoCalibration& calibration, cv::Size* rectified_size);
 
 // Just stereoRectify's matrices for the calibration's own size (no maps), to store in calib.yaml.
 StoredRectification RectifyMatrices(const StereoCalibration& calibration, double alpha);

@@ -34,7 +34,10 @@ void ReconstructOptions::Describe(OptionSet& set) {
   set.Add("min_depth_mm", &min_depth_mm, "nearest surface searched, from the left camera (mm)", 10, 100000);
   set.Add("max_depth_mm", &max_depth_mm, "farthest surface searched, from the left camera (mm)", 10, 100000);
   set.Add("max_relief_mm", &max_relief_mm, "the specimen stays within this of one plane (mm, 0 = off)", 0, 1000);
-  set.Add("rectify_alpha", &rectify_alpha, "rectification free scaling (0 = valid pixels only)", -1, 1);
+  set.Add("rectify_cover", &rectify_cover,
+          "rectified views hold every pixel of both images (wider than the images); off = rectify_alpha framing");
+  set.Add("rectify_alpha", &rectify_alpha, "with rectify-cover off: rectification free scaling (0 = valid pixels only)",
+          -1, 1);
   set.Add("mesh_step", &mesh_step, "surface.ply keeps every n-th height-map cell", 1, 64);
 }
 
@@ -68,7 +71,7 @@ double ReliefPx(const cv::Matx44d& Q, const ReconstructOptions& o) {
 RectifiedGeometry GeometryOf(const Rectification& r, const StereoCalibration& c) {
   RectifiedGeometry g;
   g.original_size = r.image_size;
-  g.rectified_size = r.image_size;
+  g.rectified_size = r.rectified_size;
   g.K1 = c.K1;
   g.D1 = cv::Mat(c.D1).clone();
   g.R1 = r.R1;
@@ -90,7 +93,7 @@ void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const S
   }
   const StereoCalibration calibration = calibration_in.ForImageSize(left.size());
   Stopwatch watch;
-  rec.rectification = ComputeRectification(calibration, left.size(), options.rectify_alpha);
+  rec.rectification = ComputeRectification(calibration, left.size(), options.rectify_alpha, options.rectify_cover);
   rec.rectification.RectifyPair(left, right, rec.left_rectified, right_rectified);
   const auto [dmin, dmax] = DisparityRangeForDepths(rec.rectification.Q, options.min_depth_mm, options.max_depth_mm);
   rec.min_disparity = dmin;

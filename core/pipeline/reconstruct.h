@@ -33,7 +33,10 @@ struct ReconstructOptions {
   // drape and tilt included). Becomes MatchOptions::plane_relief_px at the middle of the depth
   // range. 0 = off.
   double max_relief_mm = 10;
-  double rectify_alpha = 0;  // cv::stereoRectify alpha: 0 keeps only valid pixels
+  // Rectified views that keep every pixel of both images (RectifyCovering, core/calib): at the
+  // image size stereoRectify's framing crops the specimen's edges on the converged rig.
+  bool rectify_cover = true;
+  double rectify_alpha = 0;  // with rectify_cover off: cv::stereoRectify alpha, 0 keeps only valid pixels
   int mesh_step = 2;         // surface.ply: every n-th height-map cell
 
   void Check() const;

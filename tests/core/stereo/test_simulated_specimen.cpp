@@ -1,7 +1,9 @@
 // End-to-end surface accuracy of the matcher on specimens of the simulated rig (exact truth), at
 // quarter scale so the test stays quick. Tolerances sit between today's results and the failures
 // they guard against: a coarse false-match cluster (the plain weave before the flat set-up prior:
-// 22 mm RMS), holes over the specimen, a sub-pixel bias.
+// 22 mm RMS), holes over the specimen, a sub-pixel bias, and strips of the specimen that the
+// rectified views crop (issue 5's >= 98 % valid: stereoRectify's alpha-0 framing at the image
+// size lost 6 % of the specimen the right camera sees, valid 0.940).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,20 +38,20 @@ sim::SurfaceScore Reconstruct(const std::string& texture, double wrinkle_severit
   return sim::ScoreSurfaceAgainstTruth(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
 }
 
-// Measured 2026-12-13: valid 0.94, RMS 0.24 mm, median 0.083 mm (before the flat set-up prior:
-// valid 0.926, RMS 0.26 mm).
+// Measured 2026-12-13: valid 0.997, RMS 0.24 mm, median 0.089 mm (alpha-0 framing: valid 0.940,
+// RMS 0.24 mm; before the flat set-up prior: valid 0.926, RMS 0.26 mm).
 TEST(SimulatedSpecimen, PilledKnitAtQuarterScale) {
   const sim::SurfaceScore s = Reconstruct("knit", 0.0, 2);
-  EXPECT_GT(s.valid, 0.90);
+  EXPECT_GT(s.valid, 0.98);
   EXPECT_LT(s.rms_mm, 0.35);
   EXPECT_LT(s.median_abs_mm, 0.11);
 }
 
-// Measured 2026-12-13: valid 0.940, RMS 0.188 mm, median 0.071 mm (before the flat set-up
-// prior: RMS 0.41 mm).
+// Measured 2026-12-13: valid 1.000, RMS 0.217 mm, median 0.072 mm (alpha-0 framing: valid 0.940,
+// RMS 0.188 mm; before the flat set-up prior: RMS 0.41 mm).
 TEST(SimulatedSpecimen, WrinkledPilledPrintAtQuarterScale) {
   const sim::SurfaceScore s = Reconstruct("print", 0.4, 3);
-  EXPECT_GT(s.valid, 0.90);
+  EXPECT_GT(s.valid, 0.98);
   EXPECT_LT(s.rms_mm, 0.28);
   EXPECT_LT(s.median_abs_mm, 0.09);
 }
