@@ -180,6 +180,12 @@ void MainWindow::createActions() {
   QStyle* s = style();
   open_folder_action_ = new QAction(s->standardIcon(QStyle::SP_DirOpenIcon), QString(), this);
   connect(open_folder_action_, &QAction::triggered, this, &MainWindow::openDataFolder);
+  export_action_ = new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), QString(), this);
+  export_action_->setObjectName(QStringLiteral("exportReportsAction"));
+  export_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  // The same export dialog as the History tab's button, on that tab's filters.
+  if (history_panel_) connect(export_action_, &QAction::triggered, history_panel_, &HistoryPanel::requestExport);
+  else export_action_->setEnabled(false);
   quit_action_ = new QAction(this);
   quit_action_->setShortcut(QKeySequence::Quit);
   quit_action_->setMenuRole(QAction::QuitRole);
@@ -222,6 +228,7 @@ void MainWindow::createMenus() {
   file_menu_ = menuBar()->addMenu(QString());
   file_menu_->setObjectName(QStringLiteral("fileMenu"));
   file_menu_->addAction(open_folder_action_);
+  file_menu_->addAction(export_action_);
   file_menu_->addSeparator();
   file_menu_->addAction(quit_action_);
 
@@ -258,6 +265,7 @@ void MainWindow::createToolBar() {
   toolbar_->setMovable(false);
   toolbar_->addAction(self_test_action_);
   toolbar_->addAction(open_folder_action_);
+  toolbar_->addAction(export_action_);
   toolbar_->addSeparator();
   toolbar_->addAction(settings_action_);
   view_menu_->insertAction(view_menu_->actions().value(2), toolbar_->toggleViewAction());
@@ -361,6 +369,9 @@ void MainWindow::retranslateUi() {
   calibrate_action_->setStatusTip(tr("Calibrate both cameras and the pair with a printed target, step by step"));
   open_folder_action_->setText(tr("&Open Data Folder"));
   open_folder_action_->setStatusTip(tr("Show the folder where sessions and results are kept"));
+  export_action_->setText(tr("&Export Reports..."));
+  export_action_->setStatusTip(
+      tr("One PDF summary report and a CSV of a date range, lot and method (the History tab's filters)"));
   quit_action_->setText(tr("&Quit"));
   view_menu_->setTitle(tr("&View"));
   language_menu_->setTitle(tr("&Language"));
@@ -384,7 +395,7 @@ void MainWindow::retranslateUi() {
     tabs_->setTabText(tabs_->indexOf(history_panel_), tr("History"));
   }
   tabs_->setTabText(tabs_->indexOf(welcome_), tr("Installation"));
-  for (QAction* action : {self_test_action_, open_folder_action_, settings_action_}) {
+  for (QAction* action : {self_test_action_, open_folder_action_, export_action_, settings_action_}) {
     action->setIconText(ToolbarText(action->text()));
   }
   updateStatus();

@@ -100,6 +100,7 @@ class MainWindow : public QMainWindow {
   QMenu* tools_menu_ = nullptr;
   QMenu* help_menu_ = nullptr;
   QAction* open_folder_action_ = nullptr;
+  QAction* export_action_ = nullptr;  // the manager's export (the History tab's Export button)
   QAction* quit_action_ = nullptr;
   QAction* self_test_action_ = nullptr;
   QAction* grade_models_action_ = nullptr;

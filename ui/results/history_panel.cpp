@@ -97,11 +97,7 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) { openRow(row); });
   connect(regrade_button_, &QPushButton::clicked, this, [this] { regradeRow(selectedRow()); });
   connect(study_button_, &QPushButton::clicked, this, [this] { openStudyOfRow(selectedRow()); });
-  connect(export_button_, &QPushButton::clicked, this, [this] {
-    ResultQuery q = query();
-    q.specimen_code.clear();  // the manager's report covers a range, not one specimen
-    emit exportRequested(q);
-  });
+  connect(export_button_, &QPushButton::clicked, this, &HistoryPanel::requestExport);
   connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
     const int row = selectedRow();
     regrade_button_->setEnabled(row >= 0);
@@ -179,6 +175,12 @@ int HistoryPanel::selectedRow() const {
   if (selected.isEmpty()) return -1;
   const int row = selected.front().row();
   return row < static_cast<int>(rows_.size()) ? row : -1;
+}
+
+void HistoryPanel::requestExport() {
+  ResultQuery q = query();
+  q.specimen_code.clear();  // the manager's report covers a range, not one specimen
+  emit exportRequested(q);
 }
 
 void HistoryPanel::setStatus(const QString& text) { status_->setText(text); }

@@ -38,6 +38,8 @@ class HistoryPanel : public QWidget {
   // Asks for the repeatability study of row `index` (if it is a repetition of one).
   void openStudyOfRow(int index);
   void setStatus(const QString& text);
+  // The manager's export of the current filters, as the Export button and File > Export ask it.
+  void requestExport();
 
  signals:
   void rowOpened(const fabricqa::ResultRow& row, const QString& db_path);
