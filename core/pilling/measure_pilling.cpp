@@ -83,14 +83,27 @@ double PeakHeight(const cv::Mat& surface, const cv::Mat& smooth, const cv::Mat& 
 
 // Whether the yarn relief shows on a cluster: a fibre ball hides the yarn under it (the
 // de-textured surface would then carry the negative relief on the pill), fuzz or a thin pill
-// can follow it. Over the cluster, z = quadratic(x, y) + beta * relief is fitted by least
-// squares; beta near 1 means the relief is there, near 0 that it is hidden.
+// can follow it. Over the cluster, z = quartic(x, y) + beta * relief is fitted by least squares;
+// beta near 1 means the relief is there, near 0 that it is hidden. A quartic, not a quadratic:
+// a pill's dome is not a paraboloid, and what a quadratic leaves of it over a cluster a few
+// yarn periods across correlates with the relief by chance; that drove beta below 0.5 on 2.5 %
+// of plain-weave pills whose relief was plainly there. The decision also needs beta to be
+// determined: its standard error is the residual scatter over the root of the relief energy the
+// polynomial cannot absorb, which on a cluster about one yarn period across (the relief itself
+// nearly a low-order polynomial there) or on a noisy one can exceed the gap between 0 and 1.
+// Then the de-textured surface, the measurement's default, is kept: reading the raw surface
+// instead needs evidence that the relief is absent.
 bool YarnReliefVisible(const cv::Mat& leveled, const cv::Mat& relief, const cv::Mat& labels, int id,
                        const cv::Rect& bbox) {
-  Eigen::Matrix<double, 7, 7> normal = Eigen::Matrix<double, 7, 7>::Zero();
-  Eigen::Matrix<double, 7, 1> rhs = Eigen::Matrix<double, 7, 1>::Zero();
+  constexpr int kTerms = 16;  // 15 monomials up to degree 4 + the relief
+  // Largest standard error of beta that still tells 0 from 1 (two standard errors apart from 0.5).
+  constexpr double kMaxBetaError = 0.25;
+  using Vector = Eigen::Matrix<double, kTerms, 1>;
+  Eigen::Matrix<double, kTerms, kTerms> normal = Eigen::Matrix<double, kTerms, kTerms>::Zero();
+  Vector rhs = Vector::Zero();
   const double cx = bbox.x + 0.5 * bbox.width, cy = bbox.y + 0.5 * bbox.height;
   const double scale = 0.5 * std::max(bbox.width, bbox.height) + 1.0;
+  double z2 = 0;
   int n = 0;
   for (int r = bbox.y; r < bbox.y + bbox.height; ++r) {
     const int* l = labels.ptr<int>(r);
@@ -99,16 +112,27 @@ bool YarnReliefVisible(const cv::Mat& leveled, const cv::Mat& relief, const cv::
     for (int c = bbox.x; c < bbox.x + bbox.width; ++c) {
       if (l[c] != id || !std::isfinite(z[c]) || !std::isfinite(t[c])) continue;
       const double x = (c - cx) / scale, y = (r - cy) / scale;
-      Eigen::Matrix<double, 7, 1> row;
-      row << 1, x, y, x * x, x * y, y * y, t[c];
+      const double x2 = x * x, y2 = y * y;
+      Vector row;
+      row << 1, x, y, x2, x * y, y2, x2 * x, x2 * y, x * y2, y2 * y, x2 * x2, x2 * x * y, x2 * y2, x * y2 * y,
+          y2 * y2, t[c];
       normal.noalias() += row * row.transpose();
       rhs.noalias() += row * z[c];
+      z2 += static_cast<double>(z[c]) * z[c];
       ++n;
     }
   }
-  if (n < 12 || normal(6, 6) <= 1e-12) return true;
-  const Eigen::Matrix<double, 7, 1> coef = normal.ldlt().solve(rhs);
-  return coef[6] > 0.5;
+  if (n < 3 * kTerms || normal(kTerms - 1, kTerms - 1) <= 1e-12) return true;
+  // The relief's energy left after projecting it on the polynomial (Schur complement).
+  const auto poly = normal.topLeftCorner<kTerms - 1, kTerms - 1>();
+  const Eigen::Matrix<double, kTerms - 1, 1> cross = normal.block<kTerms - 1, 1>(0, kTerms - 1);
+  const double independent = normal(kTerms - 1, kTerms - 1) - cross.dot(poly.ldlt().solve(cross));
+  if (!(independent > 1e-12)) return true;
+  const Vector coef = normal.ldlt().solve(rhs);
+  const double residual_var = std::max(0.0, z2 - coef.dot(rhs)) / (n - kTerms);
+  const double beta_error = std::sqrt(residual_var / independent);
+  if (beta_error > kMaxBetaError) return true;
+  return coef[kTerms - 1] > 0.5;
 }
 
 // A cluster's projected area above the plane with sub-sample precision: each sample on the

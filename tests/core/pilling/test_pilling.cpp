@@ -213,6 +213,42 @@ TEST(MeasurePilling, HeightsAreFreeOfTheYarnReliefEitherWay) {
   }
 }
 
+// Pills about one yarn period across under a relief that continues over them (as the simulator
+// builds them): the yarn-visibility fit must not call the relief hidden, else the height is read
+// on the raw surface and is off by the relief at the top (twill-like 0.08 mm relief: up to
+// -0.085 mm on fabricqa-bench-pilling before the quartic fit and its standard-error check).
+TEST(MeasurePilling, SmallPillsUnderContinuingReliefKeepTheirHeight) {
+  SyntheticSurface s;
+  s.relief_mm = 0.08;
+  s.relief_period_mm = 1.2;
+  s.relief_over_pills = true;
+  s.noise_mm = 0.002;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> radius(0.45, 0.8), jitter(-1.0, 1.0), scale(0.85, 1.15);
+  const int nx = 10, ny = 7;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      SyntheticPill p;
+      p.radius_mm = radius(rng);
+      p.height_mm = (0.25 + 0.6 * p.radius_mm) * scale(rng);  // the simulator's height for a diameter
+      p.center_mm = {6 + 68.0 * (i + 0.5) / nx + jitter(rng), 6 + 48.0 * (j + 0.5) / ny + jitter(rng)};
+      s.pills.push_back(p);
+    }
+  }
+  const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+  ASSERT_GT(r.texture_peaks, 0);
+  double max_err = 0;
+  int hidden = 0;
+  for (const auto& p : s.pills) {
+    const FibreCluster* c = Nearest(r, p.center_mm, p.radius_mm);
+    ASSERT_NE(c, nullptr) << "pill at " << p.center_mm;
+    max_err = std::max(max_err, std::abs(c->height_mm - p.height_mm));
+    hidden += c->yarn_relief_on_top ? 0 : 1;
+  }
+  EXPECT_LT(max_err, 0.05);
+  EXPECT_EQ(hidden, 0);
+}
+
 TEST(MeasurePilling, PillFreeDrapedSpecimenHasNoPills) {
   SyntheticSurface s;
   s.cols = 1200;
