@@ -450,6 +450,22 @@ Specimen GenerateSpecimen(const SpecimenSpec& spec) {
   };
   index(s.pills_, s.pill_cells_);
   index(s.fuzz_, s.fuzz_cells_);
+  // Each pill's top with the fuzz under it: the fuzz slope shifts the summit off the pill's centre
+  // by at most a few hundredths of a millimetre, so a grid over the inner half of the radius
+  // finds it.
+  for (TruthPill& p : s.pills_) {
+    p.top_above_base_mm = p.height_mm;
+    if (s.fuzz_.empty()) continue;
+    constexpr int kSteps = 10;
+    const double step = 0.5 * p.radius_mm / kSteps;
+    for (int j = -kSteps; j <= kSteps; ++j) {
+      for (int i = -kSteps; i <= kSteps; ++i) {
+        const double dx = i * step, dy = j * step;
+        p.top_above_base_mm = std::max(p.top_above_base_mm, PillBump(p.height_mm, p.radius_mm, dx, dy) +
+                                                                s.FuzzHeight(p.center_mm.x + dx, p.center_mm.y + dy));
+      }
+    }
+  }
   return s;
 }
 

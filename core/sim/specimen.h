@@ -53,6 +53,12 @@ struct TruthPill {
   double radius_mm = 0;        // footprint radius where the bump meets the base surface
   double area_mm2 = 0;         // footprint where the bump rises above the reference level
   double height_above_reference_mm = 0;  // height_mm - relief amplitude
+  // The pill's top above the base surface (without relief) with the fuzz it stands on: the
+  // highest point of pill + fuzz terms over the pill. Heights are summed, so a pill on a fuzz
+  // patch is lifted by the fuzz; its top stands this high above the fabric, which is what a
+  // height read from the leveled fabric level (METHOD.md §5.3) measures. height_mm is the bump's
+  // own amplitude; both are equal where no fuzz lies under the pill.
+  double top_above_base_mm = 0;
 };
 
 struct TruthFuzz {

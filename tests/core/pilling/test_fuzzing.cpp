@@ -50,6 +50,50 @@ TEST(SimulatedFuzz, LevelSetsTuftsAndLeavesPillsAlone) {
   EXPECT_THROW(spec.Check(), Error);
 }
 
+// A pill standing on one of the simulator's wide fuzz patches is lifted by it (the height terms
+// add up): its truth top (TruthPill::top_above_base_mm) includes the fuzz under it, and that is
+// what the measurement reads from the fabric level. The bump amplitude alone (height_mm) is
+// lower by the fuzz, up to ~0.1 mm: fabricqa-bench-pilling compared against it until session 3.
+TEST(SimulatedFuzz, PillOnAFuzzPatchIsMeasuredToItsTop) {
+  sim::SpecimenSpec spec;
+  spec.texture = "plain_weave";
+  spec.pilling_grade = 1;
+  spec.size_mm = {150, 100};
+  spec.drape_mm = 2;
+  spec.seed = 4;  // several of its pills stand on a fuzz patch clear of the edge margin
+  const sim::Specimen specimen = sim::GenerateSpecimen(spec);
+  const HeightMap map = sim::SampleHeightMap(specimen, 0.1);
+  const PillingResult r = MeasurePilling(map, PillingOptions{});
+  const double margin = PillingOptions{}.edge_margin_mm;
+  int on_fuzz = 0;
+  double max_err = 0, max_lift = 0;
+  for (const sim::TruthPill& p : specimen.pills()) {
+    const double fuzz = specimen.FuzzHeight(p.center_mm.x, p.center_mm.y);
+    EXPECT_GE(p.top_above_base_mm, p.height_mm + fuzz - 1e-9);
+    EXPECT_LE(p.top_above_base_mm, p.height_mm + fuzz + 0.01);
+    if (fuzz == 0) EXPECT_EQ(p.top_above_base_mm, p.height_mm);
+    if (fuzz < 0.03) continue;
+    if (std::abs(p.center_mm.x) > 0.5 * spec.size_mm.width - margin - 2 * p.radius_mm ||
+        std::abs(p.center_mm.y) > 0.5 * spec.size_mm.height - margin - 2 * p.radius_mm) {
+      continue;
+    }
+    // By the peak: a cluster that takes in the fuzz around the pill has its centroid elsewhere,
+    // and one that takes in a neighbouring pill on the same patch has its peak on the higher one.
+    const FibreCluster* best = nullptr;
+    for (const FibreCluster& c : r.clusters) {
+      if (cv::norm(map.PlanePoint(c.peak_px.x, c.peak_px.y) - p.center_mm) < 0.5 * p.radius_mm) best = &c;
+    }
+    if (!best) continue;
+    ++on_fuzz;
+    max_err = std::max(max_err, std::abs(best->height_mm - p.top_above_base_mm));
+    max_lift = std::max(max_lift, p.top_above_base_mm - p.height_mm);
+  }
+  ASSERT_GE(on_fuzz, 3);
+  EXPECT_LT(max_err, 0.05) << on_fuzz << " pills on fuzz";
+  // Against the bump amplitude the same measurement would be off by more than the tolerance.
+  EXPECT_GT(max_lift, 0.05) << "max error " << max_err;
+}
+
 TEST(FuzzingModel, ShippedModelGradesSimulatedLevels) {
   const GradeModel model = GradeModel::Load(kFuzzingModel);
   ASSERT_EQ(model.scale(), GradeScale::kCottonFuzzing);
