@@ -37,6 +37,7 @@ struct Args {
   std::string scale = "astm";
   bool quick = false;
   bool timing = false;  // only the 2000 x 1400 timing
+  int outliers = 0;     // print the N matched pills with the largest height errors (stderr)
 };
 
 Args ParseArgs(int argc, char** argv) {
@@ -53,9 +54,10 @@ Args ParseArgs(int argc, char** argv) {
     else if (s == "--quick") a.quick = true;
     else if (s == "--scale") a.scale = next();
     else if (s == "--timing") a.timing = true;
+    else if (s == "--outliers") a.outliers = std::atoi(next().c_str());
     else if (s == "--help") {
       std::cout << "fabricqa-bench-pilling [--per-texture N (3)] [--spacing-mm S (0.1)] [--features-out CSV] [--quick]\n"
-                   "       [--scale astm|fuzz] [--timing]\n"
+                   "       [--scale astm|fuzz] [--timing] [--outliers N]\n"
                    "Simulated specimens of every ASTM grade (5..1, half grades) over plain_weave, twill and knit;\n"
                    "prints the acceptance tables of issue 7 as markdown. --scale fuzz: the fuzzing series\n"
                    "(Cotton Incorporated F1..F6, core/sim fuzz_level) and its model's cross-validation.\n";
@@ -67,10 +69,21 @@ Args ParseArgs(int argc, char** argv) {
   return a;
 }
 
+// One matched truth pill, kept for the outlier listing.
+struct MatchedPill {
+  std::string specimen;
+  double truth_height = 0, measured_height = 0, truth_area = 0, measured_area = 0, radius = 0;
+  double fuzz_under = 0;         // truth fuzz term at the pill centre
+  bool yarn_on_top = false;      // the measurement's yarn-visibility decision
+  cv::Point2d center_px;
+};
+
 struct DetectionStats {
   long long truth_pills = 0, detected_pills = 0, matched = 0;
   std::vector<double> height_errors, area_errors;  // absolute mm / relative
+  std::vector<double> amplitude_errors;            // against the bump amplitude, fuzz left out
   double worst_count_error = 0;                    // per specimen, relative
+  std::vector<MatchedPill> pills;
 };
 
 double Percentile(std::vector<double> v, double p) {
@@ -79,8 +92,8 @@ double Percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(std::clamp(p / 100.0, 0.0, 1.0) * (v.size() - 1))];
 }
 
-void CompareWithTruth(const sim::Specimen& specimen, const HeightMap& map, const PillingResult& r,
-                      DetectionStats& stats) {
+void CompareWithTruth(const std::string& id, const sim::Specimen& specimen, const HeightMap& map,
+                      const PillingResult& r, DetectionStats& stats) {
   // Truth pills >= 0.3 mm that lie inside the analysed region (the edge margin excludes the rim).
   const double margin = PillingOptions{}.edge_margin_mm;
   const double half_w = 0.5 * (map.cols() - 1) * map.spacing_mm, half_h = 0.5 * (map.rows() - 1) * map.spacing_mm;
@@ -103,8 +116,14 @@ void CompareWithTruth(const sim::Specimen& specimen, const HeightMap& map, const
     used[static_cast<std::size_t>(best)] = true;
     ++stats.matched;
     const FibreCluster& c = r.clusters[static_cast<std::size_t>(best)];
-    stats.height_errors.push_back(c.height_mm - p.height_mm);
+    // The truth is the pill's top above the base surface with any fuzz it stands on
+    // (TruthPill::top_above_base_mm), the quantity FibreCluster::height_mm measures from the
+    // fabric level; the bump amplitude alone (height_mm) leaves a fuzz patch under the pill out.
+    stats.height_errors.push_back(c.height_mm - p.top_above_base_mm);
+    stats.amplitude_errors.push_back(c.height_mm - p.height_mm);
     stats.area_errors.push_back(p.area_mm2 > 0 ? (c.area_mm2 - p.area_mm2) / p.area_mm2 : 0.0);
+    stats.pills.push_back({id, p.top_above_base_mm, c.height_mm, p.area_mm2, c.area_mm2, p.radius_mm,
+                           specimen.FuzzHeight(p.center_mm.x, p.center_mm.y), c.yarn_relief_on_top, c.center_px});
   }
   for (const auto& c : r.clusters) detected += c.kind == ClusterKind::kPill && c.height_mm >= 0.3 ? 1 : 0;
   stats.truth_pills += truth;
@@ -301,8 +320,8 @@ int Run(int argc, char** argv) {
         Stopwatch sw;
         const PillingResult r = MeasurePilling(map, PillingOptions{});
         times_ms.push_back(sw.ElapsedMs());
-        CompareWithTruth(specimen, map, r, detection);
         const std::string id = textures[t] + "_g" + FormatGrade(GradeScale::kAstmPilling, grades[g]) + "_" + std::to_string(k);
+        CompareWithTruth(id, specimen, map, r, detection);
         table.specimen_ids.push_back(id);
         table.grade_labels.push_back(FormatGrade(GradeScale::kAstmPilling, grades[g]));
         table.textures.push_back(textures[t]);
@@ -314,6 +333,20 @@ int Run(int argc, char** argv) {
     }
   }
   if (!args.features_out.empty()) WriteFeatureTable(args.features_out, table);
+  if (args.outliers > 0) {
+    std::vector<MatchedPill> worst = detection.pills;
+    std::sort(worst.begin(), worst.end(), [](const MatchedPill& a, const MatchedPill& b) {
+      return std::abs(a.measured_height - a.truth_height) > std::abs(b.measured_height - b.truth_height);
+    });
+    if (static_cast<int>(worst.size()) > args.outliers) worst.resize(static_cast<std::size_t>(args.outliers));
+    std::fprintf(stderr, "%-22s %6s %6s %7s %6s %6s %6s %6s %s\n", "specimen", "h_true", "h_meas", "error", "R", "A_true",
+                 "A_meas", "fuzz", "yarn_on_top px");
+    for (const MatchedPill& m : worst) {
+      std::fprintf(stderr, "%-22s %6.3f %6.3f %+7.3f %6.2f %6.2f %6.2f %6.3f %d %.0f %.0f\n", m.specimen.c_str(),
+                   m.truth_height, m.measured_height, m.measured_height - m.truth_height, m.radius, m.truth_area,
+                   m.measured_area, m.fuzz_under, m.yarn_on_top ? 1 : 0, m.center_px.x, m.center_px.y);
+    }
+  }
 
   std::printf("## Pilling\n\n");
   std::printf("`fabricqa-bench-pilling` (%d specimens: %zu ASTM grades 5..1 in half grades x 3 textures "
@@ -348,9 +381,14 @@ int Run(int argc, char** argv) {
               Percentile(abs_height, 50), Percentile(abs_height, 95), Percentile(abs_height, 100));
   const auto share_within = [](const std::vector<double>& v, double limit) {
     std::size_t n = 0;
-    for (double e : v) n += e <= limit ? 1 : 0;
+    for (double e : v) n += std::abs(e) <= limit ? 1 : 0;
     return v.empty() ? 0.0 : 100.0 * n / v.size();
   };
+  std::vector<double> abs_amplitude;
+  for (double e : detection.amplitude_errors) abs_amplitude.push_back(std::abs(e));
+  std::printf("| height error vs the bump amplitude alone (fuzz under the pill left out): P95 abs / max abs / within 0.05 mm "
+              "| %.4f / %.4f / %.2f %% | (previous truth) |\n",
+              Percentile(abs_amplitude, 95), Percentile(abs_amplitude, 100), share_within(abs_amplitude, 0.05));
   std::printf("| pills with height within 0.05 mm / area within 10 %% | %.2f %% / %.2f %% | all |\n",
               share_within(abs_height, 0.05), share_within(abs_area, 0.10));
   std::printf("| area error mean / median abs / P95 abs (relative) | %+.2f %% / %.2f %% / %.2f %% | within 10 %% |\n",
