@@ -56,6 +56,62 @@ FQA_HOT_LOOP void SumRows(const float* const* rows, int k, size_t offset, int w,
   }
 }
 
+namespace {
+
+// The narrow fit's per-row passes as kernels of their own: inside the lambda they ran one pixel
+// at a time (no AVX2 clone, and seven pointers into one buffer the vectorizer could not tell
+// apart).
+FQA_HOT_LOOP void NarrowChannels(const float* __restrict l, const float* __restrict q, int w,
+                                 float* __restrict c_l, float* __restrict c_l2,
+                                 float* __restrict c_w, float* __restrict c_w2,
+                                 float* __restrict c_c, float* __restrict c_m,
+                                 float* __restrict c_p) {
+  for (int x = 0; x < w; ++x) {
+    c_l[x] = l[x];
+    c_l2[x] = l[x] * l[x];
+    c_w[x] = q[x];
+    c_w2[x] = q[x] * q[x];
+    c_c[x] = l[x] * q[x];
+  }
+  // Outside the overlap the product is 0, as in NccAtShift.
+  for (int x = 0; x + 1 < w; ++x) c_m[x] = l[x] * q[x + 1];
+  c_m[w - 1] = 0.0f;
+  c_p[0] = 0.0f;
+  for (int x = 1; x < w; ++x) c_p[x] = l[x] * q[x - 1];
+}
+
+// Mean and inverse std of the windows of one image (sums s, s2 of a row) and the std itself.
+FQA_HOT_LOOP void WindowMoments(const float* __restrict s, const float* __restrict s2, int w,
+                                float norm, float min_std, float* __restrict mean,
+                                float* __restrict inv_std, float* __restrict std_out) {
+  for (int x = 0; x < w; ++x) {
+    const float m = s[x] * norm;
+    const float dev = std::sqrt(std::max(s2[x] * norm - m * m, 0.0f));
+    mean[x] = m;
+    inv_std[x] = dev > min_std ? 1.0f / dev : 0.0f;
+    if (std_out) std_out[x] = dev;
+  }
+}
+
+// NCC at shifts -1, 0, +1 (shift -1 pairs x with resampled column x + 1, +1 with x - 1:
+// NccAtShift's rule; 0 where the partner leaves the image).
+FQA_HOT_LOOP void NccTriple(const float* __restrict s_m, const float* __restrict s_c,
+                            const float* __restrict s_p, const float* __restrict ml,
+                            const float* __restrict il, const float* __restrict mw,
+                            const float* __restrict iw, int w, float norm,
+                            float* __restrict rm, float* __restrict rc, float* __restrict rp) {
+  auto ncc = [&](float box, int x, int partner) {
+    return std::clamp((box * norm - ml[x] * mw[partner]) * il[x] * iw[partner], -1.0f, 1.0f);
+  };
+  for (int x = 0; x < w; ++x) rc[x] = ncc(s_c[x], x, x);
+  for (int x = 0; x + 1 < w; ++x) rm[x] = ncc(s_m[x], x, x + 1);
+  rm[w - 1] = 0.0f;
+  rp[0] = 0.0f;
+  for (int x = 1; x < w; ++x) rp[x] = ncc(s_p[x], x, x - 1);
+}
+
+}  // namespace
+
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
                           const MatchOptions& opt) {
@@ -82,6 +138,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
     std::vector<int> ring_row(slots, -1);
     std::vector<float> warped(w), raw(static_cast<size_t>(kChannels) * w), pad(w + 2 * r);
     std::vector<float> sums(static_cast<size_t>(kChannels) * w), mw(w), iw(w), ml(w), il(w);
+    std::vector<float> rm_row(w), rp_row(w);
     std::vector<const float*> rows(k);
     auto row_sums = [&](int j) -> const float* {
       const int slot = j % slots;
@@ -97,18 +154,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       float* c_m = raw.data() + static_cast<size_t>(kProdMinus) * w;
       float* c_c = raw.data() + static_cast<size_t>(kProdCentre) * w;
       float* c_p = raw.data() + static_cast<size_t>(kProdPlus) * w;
-      for (int x = 0; x < w; ++x) {
-        c_l[x] = l[x];
-        c_l2[x] = l[x] * l[x];
-        c_w[x] = q[x];
-        c_w2[x] = q[x] * q[x];
-        c_c[x] = l[x] * q[x];
-      }
-      // Outside the overlap the product is 0, as in NccAtShift.
-      for (int x = 0; x + 1 < w; ++x) c_m[x] = l[x] * q[x + 1];
-      c_m[w - 1] = 0.0f;
-      c_p[0] = 0.0f;
-      for (int x = 1; x < w; ++x) c_p[x] = l[x] * q[x - 1];
+      NarrowChannels(l, q, w, c_l, c_l2, c_w, c_w2, c_c, c_m, c_p);
       for (int c = 0; c < kChannels; ++c) {
         RowBoxSum(raw.data() + static_cast<size_t>(c) * w, w, r, pad.data(),
                   dst + static_cast<size_t>(c) * w);
@@ -128,17 +174,8 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       const float* s_c = sums.data() + static_cast<size_t>(kProdCentre) * w;
       const float* s_p = sums.data() + static_cast<size_t>(kProdPlus) * w;
       float* sd = out.left_std.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        const float m = s_w[x] * norm;
-        const float s_dev = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
-        mw[x] = m;
-        iw[x] = s_dev > kMinStd ? 1.0f / s_dev : 0.0f;
-        const float lm = s_l[x] * norm;
-        const float l_dev = std::sqrt(std::max(s_l2[x] * norm - lm * lm, 0.0f));
-        ml[x] = lm;
-        il[x] = l_dev > kMinStd ? 1.0f / l_dev : 0.0f;
-        sd[x] = l_dev;
-      }
+      WindowMoments(s_w, s_w2, w, norm, kMinStd, mw.data(), iw.data(), nullptr);
+      WindowMoments(s_l, s_l2, w, norm, kMinStd, ml.data(), il.data(), sd);
       const uchar* lr = lr_ok.ptr<uchar>(y);
       const float* du = d_up.ptr<float>(y);
       float* d = out.disparity.ptr<float>(y);
@@ -146,15 +183,10 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       uchar* good = out.good.ptr<uchar>(y);
       float* ik = out.model.inv_k.ptr<float>(y);
       float* r0 = out.model.rho0.ptr<float>(y);
-      auto ncc = [&](float box, int x, int partner) {
-        return std::clamp((box * norm - ml[x] * mw[partner]) * il[x] * iw[partner], -1.0f, 1.0f);
-      };
+      NccTriple(s_m, s_c, s_p, ml.data(), il.data(), mw.data(), iw.data(), w, norm, rm_row.data(),
+                rho_c, rp_row.data());
       for (int x = 0; x < w; ++x) {
-        // Shift -1 pairs x with resampled column x + 1, shift +1 with x - 1 (NccAtShift's rule).
-        const float rm = x + 1 < w ? ncc(s_m[x], x, x + 1) : 0.0f;
-        const float rc = ncc(s_c[x], x, x);
-        const float rp = x > 0 ? ncc(s_p[x], x, x - 1) : 0.0f;
-        rho_c[x] = rc;
+        const float rm = rm_row[x], rc = rho_c[x], rp = rp_row[x];
         // Shift k of the resampled image is disparity d_up + k (1 - dD/dx): the resampling
         // followed the estimate's slope.
         const bool ok = lr[x] && sd[x] > sigma_t && rc > rho_t && rc >= rm && rc >= rp &&
@@ -256,6 +288,39 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
 
 namespace fabricqa::stereo {
 
+namespace {
+
+// NCC of one row at column shift s from its window sums (0 where x - s leaves the image).
+FQA_HOT_LOOP void ShiftNcc(const float* __restrict sums, const float* __restrict ml,
+                           const float* __restrict il, const float* __restrict mr,
+                           const float* __restrict ir, int s, int x0, int x1, int w, float norm,
+                           float* __restrict out) {
+  for (int x = 0; x < x0; ++x) out[x] = 0.0f;
+  for (int x = x0; x < x1; ++x) {
+    out[x] = std::clamp((sums[x] * norm - ml[x] * mr[x - s]) * il[x] * ir[x - s], -1.0f, 1.0f);
+  }
+  for (int x = x1; x < w; ++x) out[x] = 0.0f;
+}
+
+// ShiftTracker::Add for one row, written as selects so it vectorizes.
+FQA_HOT_LOOP void TrackShift(const float* __restrict v, int s, int w, int* __restrict bs,
+                             float* __restrict br, float* __restrict rb, float* __restrict ra,
+                             float* __restrict lr) {
+  for (int x = 0; x < w; ++x) {
+    const float value = v[x], best = br[x], last = lr[x];
+    const int shift = bs[x];
+    const float after = shift == s - 1 && best > -2.0f ? value : ra[x];
+    const bool better = value > best;
+    br[x] = better ? value : best;
+    bs[x] = better ? s : shift;
+    rb[x] = better ? last : rb[x];
+    ra[x] = better ? -2.0f : after;
+    lr[x] = value;
+  }
+}
+
+}  // namespace
+
 void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
                 const WindowStats& ws, int band, int window_px, ShiftTracker& track,
                 cv::Mat& rho_centre) {
@@ -269,7 +334,7 @@ void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warpe
     const size_t plane = static_cast<size_t>(w);
     std::vector<float> ring(static_cast<size_t>(slots) * n * plane);
     std::vector<int> ring_row(slots, -1);
-    std::vector<float> raw(plane), pad(w + 2 * r), sums(plane);
+    std::vector<float> raw(plane), pad(w + 2 * r), sums(plane), vals(plane);
     std::vector<const float*> rows(k);
     auto row_sums = [&](int j) -> const float* {
       const int slot = j % slots;
@@ -306,22 +371,9 @@ void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warpe
         const size_t off = i * plane;
         SumRows(rows.data(), k, off, w, sums.data());
         const int x0 = std::clamp(s, 0, w), x1 = std::clamp(w + s, 0, w);
-        for (int x = 0; x < w; ++x) {
-          const float v = x >= x0 && x < x1
-                              ? std::clamp((sums[x] * norm - ml[x] * mr[x - s]) * il[x] * ir[x - s],
-                                           -1.0f, 1.0f)
-                              : 0.0f;
-          // ShiftTracker::Add, fused.
-          if (bs[x] == s - 1 && br[x] > -2.0f) ra[x] = v;
-          if (v > br[x]) {
-            br[x] = v;
-            bs[x] = s;
-            rb[x] = lr[x];
-            ra[x] = -2.0f;
-          }
-          lr[x] = v;
-          if (s == 0) rc[x] = v;
-        }
+        ShiftNcc(sums.data(), ml, il, mr, ir, s, x0, x1, w, norm, vals.data());
+        TrackShift(vals.data(), s, w, bs, br, rb, ra, lr);
+        if (s == 0) std::copy(vals.begin(), vals.end(), rc);
       }
     }
   });
