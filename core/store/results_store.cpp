@@ -521,7 +521,14 @@ std::vector<ResultRow> ResultsStore::Query(const ResultQuery& q) {
     params.push_back(q.study);
   }
   if (q.latest_only) sql += " AND m.id = (SELECT max(m2.id) FROM measurements m2 WHERE m2.capture_id = m.capture_id)";
-  sql += " ORDER BY m.created_utc, m.id";
+  if (!q.test_code.empty()) {
+    // A test's report lists its specimens in the test's order, each one's results oldest first.
+    sql += " ORDER BY (SELECT ts.position FROM test_specimens ts JOIN tests t ON t.id = ts.test_id"
+           " WHERE t.code = ? AND ts.specimen_id = s.id), m.created_utc, m.id";
+    params.push_back(q.test_code);
+  } else {
+    sql += " ORDER BY m.created_utc, m.id";
+  }
   SqliteStatement st(db_, sql);
   for (std::size_t i = 0; i < params.size(); ++i) st.Bind(static_cast<int>(i + 1), params[i]);
   std::vector<ResultRow> rows;

@@ -59,7 +59,8 @@ class ResultsStore {
   void AddModel(const ModelRecord& model);  // activating one deactivates others of its kind
   std::optional<ModelRecord> ActiveModel(const std::string& kind);
 
-  // The matching rows with their grades, features and overrides. A constant number of statements
+  // The matching rows with their grades, features and overrides, oldest first (with test_code: in
+  // the test's specimen order, each specimen's oldest first). A constant number of statements
   // however many rows match (details are read in batches, not per row).
   std::vector<ResultRow> Query(const ResultQuery& query);
   std::vector<MeasurementRecord> MeasurementsOfCapture(std::int64_t capture_id);

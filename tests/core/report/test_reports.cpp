@@ -185,6 +185,40 @@ TEST(Reports, SummaryListsEverySpecimenAndLotMeans) {
   }
 }
 
+TEST(Reports, TestReportHasEveryOneOfItsSpecimens) {
+  // What `fabricqa-cli report --test` writes: the test's rows from one query, in the test's order
+  // (here not the order they were graded in), each in the PDF and one CSV row each.
+  if (RunCommand("command -v pdftotext").empty()) GTEST_SKIP() << "poppler-utils missing";
+  const std::string db = (Dir() / "test_report.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(db + s);
+  auto store = ResultsStore::Open(db);
+  MakeRows(*store, 4);  // SP-4 is not in the test
+  store->AddTest({0, "T-77", "AATCC TM124", "", {}});
+  for (const char* code : {"SP-3", "SP-1", "SP-2"}) store->AddSpecimenToTest("T-77", store->FindSpecimen(code)->id);
+  ResultQuery query;
+  query.test_code = "T-77";
+  const auto rows = store->Query(query);
+  ASSERT_EQ(rows.size(), 3u);
+
+  const std::string csv = (Dir() / "test_report.csv").string();
+  WriteResultsCsv(csv, rows);
+  const auto table = ParseCsv(ReadFileBytes(csv));
+  ASSERT_EQ(table.size(), 4u);
+  std::vector<std::string> codes;
+  for (std::size_t r = 1; r < table.size(); ++r) codes.push_back(table[r][0]);
+  EXPECT_EQ(codes, (std::vector<std::string>{"SP-3", "SP-1", "SP-2"}));
+
+  const std::string pdf = (Dir() / "test_report.pdf").string();
+  WriteSpecimenReport(pdf, rows, std::nullopt, ReportOptions{});
+  const std::string text = RunCommand("pdftotext -layout '" + pdf + "' -");
+  for (const char* code : {"SP-1", "SP-2", "SP-3"}) {
+    EXPECT_NE(text.find(code), std::string::npos) << "missing " << code << " in\n" << text;
+  }
+  EXPECT_EQ(text.find("SP-4"), std::string::npos) << text;
+  // TM124 grades 3.0 (override), 3.0, 2.5 -> the test grade 2.8.
+  EXPECT_TRUE(std::regex_search(text, std::regex("AATCC TM124 +3 +2\\.83 +2\\.8\\s"))) << text;
+}
+
 TEST(Reports, TestGradesAreRoundedAsEachStandardReports) {
   EXPECT_DOUBLE_EQ(ReportedTestGrade("AATCC TM124", {3.0, 3.0, 2.5}), 2.8);
   EXPECT_DOUBLE_EQ(ReportedTestGrade("ASTM D3512", {3.0, 3.0, 2.5}), 3.0);

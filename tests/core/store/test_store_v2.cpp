@@ -160,6 +160,32 @@ TEST(StoreV2, TriplicateTestGrowsToThreeSpecimens) {
   EXPECT_TRUE(store->Query(q).empty());
 }
 
+TEST(StoreV2, TestQueryListsSpecimensInTheTestsOrder) {
+  // Graded out of order (the third specimen first, the first one twice): a test's rows still
+  // come in the test's specimen order, each specimen's captures oldest first.
+  auto store = ResultsStore::Open(FreshPath("test_order.sqlite"));
+  store->AddTest({0, "T-5", "AATCC TM124", "", {}});
+  std::vector<std::int64_t> ids;
+  for (const char* code : {"T-5-1", "T-5-2", "T-5-3"}) {
+    ids.push_back(Specimen(*store, code));
+    store->AddSpecimenToTest("T-5", ids.back());
+  }
+  store->AddMeasurement(Measurement(Capture(*store, ids[2]), 3.0, 3.0, "2026-04-01T08:00:00Z"));
+  store->AddMeasurement(Measurement(Capture(*store, ids[0]), 3.5, 3.0, "2026-04-01T09:00:00Z"));
+  store->AddMeasurement(Measurement(Capture(*store, ids[1]), 2.5, 3.0, "2026-04-01T10:00:00Z"));
+  store->AddMeasurement(Measurement(Capture(*store, ids[0]), 4.0, 3.0, "2026-04-01T11:00:00Z"));
+  store->AddMeasurement(Measurement(Capture(*store, Specimen(*store, "OTHER")), 1, 1, "2026-04-01T07:00:00Z"));
+  ResultQuery q;
+  q.test_code = "T-5";
+  const auto rows = store->Query(q);
+  std::vector<std::string> order;
+  for (const auto& row : rows) order.push_back(row.specimen.code + "@" + row.measurement.created_utc.substr(11, 2));
+  EXPECT_EQ(order, (std::vector<std::string>{"T-5-1@09", "T-5-1@11", "T-5-2@10", "T-5-3@08"}));
+  // Other filters still apply with it.
+  q.from_date = "2026-04-02";
+  EXPECT_TRUE(store->Query(q).empty());
+}
+
 TEST(StoreV2, RepeatabilityStudyGroupsCapturesOfOneSpecimen) {
   auto store = ResultsStore::Open(FreshPath("study.sqlite"));
   const std::int64_t specimen = Specimen(*store, "REP-1");
