@@ -11,6 +11,7 @@
 #include "core/common/sha256.h"
 #include "core/common/stopwatch.h"
 #include "core/common/version.h"
+#include "core/grade/grade_scale.h"
 #include "core/pilling/measure_pilling.h"
 #include "core/report/csv_report.h"
 #include "core/store/results_store.h"
@@ -155,6 +156,13 @@ void GradeJob::Store() {
                                 m.pilling_grade.confidence > 0 ? std::optional<double>(m.pilling_grade.confidence)
                                                                : std::nullopt,
                                 models_->pilling_id});
+  if (models_->fuzzing) {
+    // Stored like the pilling grade, so the history, the reports and overrides see it.
+    measurement.grades.push_back({0, GetScale(GradeScale::kCottonFuzzing).standard, m.fuzzing_grade.grade,
+                                  m.fuzzing_grade.confidence > 0 ? std::optional<double>(m.fuzzing_grade.confidence)
+                                                                 : std::nullopt,
+                                  models_->fuzzing_id});
+  }
   if (input_.regrade_capture_id > 0) {
     measurement.capture_id = input_.regrade_capture_id;
     output_.measurement_id = store->AddRegrade(measurement);

@@ -64,6 +64,9 @@ const std::vector<CsvColumn>& ResultCsvColumns() {
       {"left_sha256", "SHA-256 of the left image"},
       {"right_sha256", "SHA-256 of the right image"},
       {"software_version", "FabricQA version that measured"},
+      // Appended, so the columns before keep their positions.
+      {"fuzzing_grade_measured", "Cotton Incorporated fuzzing grade as measured (6..1 = F6..F1), empty if not graded"},
+      {"fuzzing_grade", "Cotton Incorporated fuzzing grade reported (after any override)"},
   };
   return columns;
 }
@@ -75,8 +78,13 @@ std::vector<std::string> ResultCsvRow(const ResultRow& row) {
   auto grade = [](const GradeView& g, bool effective) {
     return g.present ? Number(effective ? g.effective : g.measured, 1) : std::string();
   };
+  const GradeView fuzz = FuzzingGradeOf(row);
+  auto whole = [](const GradeView& g, bool effective) {
+    return g.present ? Number(effective ? g.effective : g.measured, 0) : std::string();
+  };
   std::string reason = !pill.override_reason.empty() ? pill.override_reason : smooth.override_reason;
   std::string who = !pill.override_who.empty() ? pill.override_who : smooth.override_who;
+  if (reason.empty()) reason = fuzz.override_reason, who = fuzz.override_who;
   const SpecimenRecord& s = row.specimen;
   return {s.code, s.lot, s.description, s.fibre_content, s.construction, s.colour, s.test_method, s.cycles,
           s.operator_name, row.capture.captured_utc, row.measurement.created_utc, row.capture.calibration_id,
@@ -88,7 +96,7 @@ std::vector<std::string> ResultCsvRow(const ResultRow& row) {
           Number(ResultNumber(result, "pilling.tp"), 4), Number(ResultNumber(result, "pilling.Np"), 0),
           Number(ResultNumber(result, "pilling.Sa_mm2"), 2), Number(ResultNumber(result, "pilling.Ha_mm"), 3),
           grade(pill, false), grade(pill, true), reason, who, row.capture.left_sha256, row.capture.right_sha256,
-          row.measurement.software_version};
+          row.measurement.software_version, whole(fuzz, false), whole(fuzz, true)};
 }
 
 std::string ResultsCsv(const std::vector<ResultRow>& rows) {

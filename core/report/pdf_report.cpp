@@ -44,6 +44,11 @@ std::string Fmt(std::optional<double> v, int decimals, const std::string& unit =
   return std::string(buffer) + (unit.empty() ? "" : " " + unit);
 }
 
+// The fuzzing scale's full name does not fit a table column.
+std::string StandardLabel(const std::string& standard) {
+  return IsFuzzingStandard(standard) ? "Cotton Inc. fuzzing" : standard;
+}
+
 std::string GradeText(double v) {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, v == std::floor(v) ? "%.0f" : "%.1f", v);
@@ -271,29 +276,33 @@ void WriteSpecimenReport(const std::string& path, const std::vector<ResultRow>& 
   std::map<std::string, std::vector<double>> per_standard;
   for (const ResultRow& row : specimens) {
     const Json result = ParseStoredResult(row);
-    for (const std::string& standard : {std::string(kSmoothnessStandard), PillingStandardOf(row)}) {
-      const GradeView g = GradeOf(row, standard);
+    for (const std::string& standard :
+         {std::string(kSmoothnessStandard), PillingStandardOf(row), std::string(kFuzzingStandard)}) {
+      const bool fuzz = IsFuzzingStandard(standard);
+      const GradeView g = fuzz ? FuzzingGradeOf(row) : GradeOf(row, standard);
       if (!g.present) continue;
+      auto text = [fuzz](double v) { return fuzz ? FuzzingGradeText(v) : GradeText(v); };
       std::string observers;
       if (const Json* ratings = result.Find("observer_ratings")) {
         for (double r : Numbers(ratings->Find(standard))) observers += (observers.empty() ? "" : ", ") + GradeText(r);
       }
       per_standard[standard].push_back(g.effective);
-      grade_rows.push_back({row.specimen.code, standard, GradeText(g.measured), g.score ? Fmt(*g.score, 2) : "-",
-                            observers.empty() ? "-" : observers, GradeText(g.effective),
+      grade_rows.push_back({row.specimen.code, StandardLabel(standard), text(g.measured), g.score ? Fmt(*g.score, 2) : "-",
+                            observers.empty() ? "-" : observers, text(g.effective),
                             g.override_reason.empty() ? "" : g.override_who + ": " + g.override_reason});
     }
   }
   L.Table({"Specimen", "Standard", "Measured", "Score", "Observers", "Reported", "Override"}, grade_rows,
-          {0.13, 0.13, 0.1, 0.08, 0.14, 0.1, 0.32});
+          {0.12, 0.19, 0.09, 0.07, 0.13, 0.09, 0.31});
   if (specimens.size() > 1) {
     std::vector<std::vector<std::string>> test_rows;
     for (const auto& [standard, values] : per_standard) {
       double sum = 0;
       for (double v : values) sum += v;
       const double mean = sum / values.size();
-      test_rows.push_back({standard, std::to_string(values.size()), Fmt(mean, 2),
-                           Fmt(ReportedTestGrade(standard, values), 1)});
+      const double reported = ReportedTestGrade(standard, values);
+      test_rows.push_back({StandardLabel(standard), std::to_string(values.size()), Fmt(mean, 2),
+                           IsFuzzingStandard(standard) ? FuzzingGradeText(reported) : Fmt(reported, 1)});
     }
     L.Table({"Test grade", "Specimens", "Average", "Reported"}, test_rows, {0.3, 0.2, 0.2, 0.3}, 9);
   }
@@ -375,6 +384,7 @@ void WriteSummaryReport(const std::string& path, const std::vector<ResultRow>& r
   for (const ResultRow& row : rows) {
     const Json result = ParseStoredResult(row);
     const GradeView s = GradeOf(row, kSmoothnessStandard), p = GradeOf(row, PillingStandardOf(row));
+    const GradeView f = FuzzingGradeOf(row);
     if (s.present) lot_smooth[row.specimen.lot].push_back(s.effective);
     if (p.present) lot_pill[row.specimen.lot].push_back(p.effective);
     if (s.present) ++grade_counts["SA-" + GradeText(s.effective)];
@@ -382,10 +392,11 @@ void WriteSummaryReport(const std::string& path, const std::vector<ResultRow>& r
     table.push_back({row.measurement.created_utc.substr(0, 10), row.specimen.code, row.specimen.lot,
                      row.specimen.test_method, s.present ? GradeText(s.effective) + (s.override_reason.empty() ? "" : "*") : "-",
                      p.present ? GradeText(p.effective) + (p.override_reason.empty() ? "" : "*") : "-",
+                     f.present ? FuzzingGradeText(f.effective) + (f.override_reason.empty() ? "" : "*") : "-",
                      Fmt(ResultNumber(result, "wrinkle.amplitude_mm"), 2), Fmt(ResultNumber(result, "pilling.Np"), 0)});
   }
-  L.Table({"Date", "Specimen", "Lot", "Method", "SA grade", "Pilling", "Ampl. mm", "Np"}, table,
-          {0.12, 0.16, 0.12, 0.14, 0.1, 0.1, 0.13, 0.13});
+  L.Table({"Date", "Specimen", "Lot", "Method", "SA grade", "Pilling", "Fuzzing", "Ampl. mm", "Np"}, table,
+          {0.11, 0.15, 0.11, 0.14, 0.1, 0.1, 0.1, 0.1, 0.09});
   L.Text("* grade overridden by an operator; the reason is in the specimen's report and the audit log.", 7.5);
   L.Heading("Per lot");
   std::vector<std::vector<std::string>> lots;
@@ -440,10 +451,8 @@ void WriteRepeatabilityReport(const std::string& path, const RepeatabilityStudy&
   int index = 1;
   for (const ResultRow& row : rows) {
     const GradeView s = GradeOf(row, kSmoothnessStandard);
-    std::string pilling = "-";
-    for (const GradeRecord& g : row.measurement.grades) {
-      if (g.standard != kSmoothnessStandard) pilling = GradeText(GradeOf(row, g.standard).effective);
-    }
+    const GradeView p = GradeOf(row, PillingStandardOf(row));
+    const std::string pilling = p.present ? GradeText(p.effective) : "-";
     reps.push_back({std::to_string(index++), row.capture.captured_utc.substr(0, 19),
                     s.present ? GradeText(s.effective) : "-", s.score ? Fmt(*s.score, 2) : "-", pilling,
                     Fmt(row.measurement.valid_fraction, 3)});

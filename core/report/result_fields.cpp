@@ -40,10 +40,28 @@ Json ParseStoredResult(const ResultRow& row) {
 
 std::string PillingStandardOf(const ResultRow& row) {
   for (const GradeRecord& g : row.measurement.grades) {
-    if (g.standard != kSmoothnessStandard) return g.standard;
+    if (g.standard != kSmoothnessStandard && !IsFuzzingStandard(g.standard)) return g.standard;
   }
   return kPillingStandard;
 }
+
+bool IsFuzzingStandard(const std::string& standard) { return standard == kFuzzingStandard; }
+
+GradeView FuzzingGradeOf(const ResultRow& row) {
+  GradeView view = GradeOf(row, kFuzzingStandard);
+  if (view.present) return view;
+  const Json result = ParseStoredResult(row);
+  if (const auto value = ResultNumber(result, "fuzzing.grade.value")) {
+    view.present = true;
+    view.measured = view.effective = *value;
+    if (const auto confidence = ResultNumber(result, "fuzzing.grade.confidence"); confidence && *confidence > 0) {
+      view.score = confidence;
+    }
+  }
+  return view;
+}
+
+std::string FuzzingGradeText(double grade) { return FormatGrade(GradeScale::kCottonFuzzing, grade); }
 
 GradeView GradeOf(const ResultRow& row, const std::string& standard) {
   GradeView view;
@@ -70,6 +88,7 @@ double ReportedTestGrade(const std::string& standard, const std::vector<double>&
     for (double g : specimen_grades) sum += g;
     return std::round(10.0 * sum / static_cast<double>(specimen_grades.size())) / 10.0;
   }
+  if (IsFuzzingStandard(standard)) return AverageTriplicate(GradeScale::kCottonFuzzing, specimen_grades).reported;
   return AverageTriplicate(GradeScale::kAstmPilling, specimen_grades).reported;
 }
 

@@ -31,9 +31,19 @@ inline constexpr const char* kPillingStandard = "ASTM D3512";
 // specimen's method asks); kPillingStandard when the row has no pilling grade.
 std::string PillingStandardOf(const ResultRow& row);
 
+// The Cotton Incorporated fuzzing grade (F1..F6, 1 = most fuzz) is stored under the scale's
+// standard name (GetScale(GradeScale::kCottonFuzzing).standard), when a fuzzing model graded it.
+inline constexpr const char* kFuzzingStandard = "Cotton Incorporated fuzzing scale";
+bool IsFuzzingStandard(const std::string& standard);
+// The stored fuzzing grade; for a row stored before the grade had its own record, the measured
+// value of result.json's "fuzzing.grade" (no override possible). present = false when not graded.
+GradeView FuzzingGradeOf(const ResultRow& row);
+// "F3".
+std::string FuzzingGradeText(double grade);
+
 // A test's grade from its specimens' grades, as the standard reports it: AATCC TM124 the mean to
-// the nearest tenth (GradeTriplicate), the pilling scales the mean to the nearest half grade
-// (AverageTriplicate).
+// the nearest tenth (GradeTriplicate), the pilling scales the mean to the nearest half grade, the
+// fuzzing scale to the nearest whole grade (AverageTriplicate).
 double ReportedTestGrade(const std::string& standard, const std::vector<double>& specimen_grades);
 
 // A triplicate test's grade under one standard: each specimen's effective grade (in the order of

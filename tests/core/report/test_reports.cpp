@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 #include <filesystem>
 #include <memory>
 #include <regex>
@@ -11,6 +12,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json.h"
+#include "core/grade/grade_scale.h"
 #include "core/report/csv_report.h"
 #include "core/report/pdf_report.h"
 #include "core/report/result_fields.h"
@@ -217,6 +219,86 @@ TEST(Reports, TestReportHasEveryOneOfItsSpecimens) {
   EXPECT_EQ(text.find("SP-4"), std::string::npos) << text;
   // TM124 grades 3.0 (override), 3.0, 2.5 -> the test grade 2.8.
   EXPECT_TRUE(std::regex_search(text, std::regex("AATCC TM124 +3 +2\\.83 +2\\.8\\s"))) << text;
+}
+
+TEST(Reports, FuzzingGradeIsInTheCsvAndThePdf) {
+  EXPECT_EQ(std::string(kFuzzingStandard), GetScale(GradeScale::kCottonFuzzing).standard);
+  const std::string db = (Dir() / "fuzzing.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(db + s);
+  auto store = ResultsStore::Open(db);
+  MakeRows(*store, 3);
+  // SP-1, SP-2: graded with a fuzzing model as the pipeline stores it (a grade record after the
+  // pilling grade); SP-3: stored before the grade had a record, only in result.json.
+  const auto add_fuzz = [&](const std::string& code, double grade) {
+    ResultQuery q;
+    q.specimen_code = code;
+    const ResultRow row = store->Query(q).at(0);
+    MeasurementRecord m = row.measurement;
+    m.grades.push_back({0, kFuzzingStandard, grade, 0.8, "fuzzing_cotton_v1"});
+    for (auto& g : m.grades) g.id = 0;
+    store->AddRegrade(m);
+  };
+  add_fuzz("SP-1", 3);
+  add_fuzz("SP-2", 4);
+  {
+    ResultQuery q;
+    q.specimen_code = "SP-3";
+    MeasurementRecord m = store->Query(q).at(0).measurement;
+    Json result = Json::Parse(m.result_json);
+    result["fuzzing"]["grade"]["value"] = 5.0;
+    result["fuzzing"]["grade"]["standard"] = kFuzzingStandard;
+    m.result_json = result.Dump();
+    for (auto& g : m.grades) g.id = 0;
+    store->AddRegrade(m);
+  }
+  auto rows = store->Query({});
+  ASSERT_EQ(rows.size(), 3u);
+  const ResultRow* sp2 = nullptr;
+  for (const auto& r : rows) {
+    if (r.specimen.code == "SP-2") sp2 = &r;
+  }
+  ASSERT_TRUE(sp2);
+  for (const auto& g : sp2->measurement.grades) {
+    if (g.standard == kFuzzingStandard) store->OverrideGrade(g.id, 2, "supervisor", "fuzz under the lamp");
+  }
+  rows = store->Query({});
+  for (const auto& r : rows) EXPECT_EQ(PillingStandardOf(r), "ASTM D3512") << r.specimen.code;
+
+  const std::string csv = (Dir() / "fuzzing.csv").string();
+  WriteResultsCsv(csv, rows);
+  const auto table = ParseCsv(ReadFileBytes(csv));
+  ASSERT_EQ(table.size(), 4u);
+  const auto& header = table[0];
+  ASSERT_EQ(header.size(), ResultCsvColumns().size());
+  // Appended: every earlier column keeps its position.
+  EXPECT_EQ(header[32], "software_version");
+  EXPECT_EQ(header[33], "fuzzing_grade_measured");
+  EXPECT_EQ(header[34], "fuzzing_grade");
+  std::map<std::string, std::pair<std::string, std::string>> fuzz;
+  for (std::size_t r = 1; r < table.size(); ++r) {
+    ASSERT_EQ(table[r].size(), header.size());
+    fuzz[table[r][0]] = {table[r][33], table[r][34]};
+  }
+  EXPECT_EQ(fuzz["SP-1"], std::make_pair(std::string("3"), std::string("3")));
+  EXPECT_EQ(fuzz["SP-2"], std::make_pair(std::string("4"), std::string("2")));
+  EXPECT_EQ(fuzz["SP-3"], std::make_pair(std::string("5"), std::string("5")));
+
+  // A triplicate's fuzzing grade: the mean to the nearest whole grade, F2, F3, F5 -> 3.33 -> F3.
+  EXPECT_DOUBLE_EQ(ReportedTestGrade(kFuzzingStandard, {2, 3, 5}), 3.0);
+  EXPECT_DOUBLE_EQ(ReportedTestGrade(kFuzzingStandard, {3, 4, 4}), 4.0);
+  if (RunCommand("command -v pdftotext").empty()) GTEST_SKIP() << "poppler-utils missing";
+  const std::string pdf = (Dir() / "fuzzing.pdf").string();
+  WriteSpecimenReport(pdf, rows, std::nullopt, ReportOptions{});
+  const std::string text = RunCommand("pdftotext -layout '" + pdf + "' -");
+  EXPECT_TRUE(std::regex_search(text, std::regex("SP-1 +Cotton Inc\\. fuzzing +F3"))) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("SP-2 +Cotton Inc\\. fuzzing +F4 .* F2 "))) << text;
+  EXPECT_NE(text.find("fuzz under the lamp"), std::string::npos) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("Cotton Inc\\. fuzzing +3 +3\\.33 +F3"))) << text;
+  const std::string summary = (Dir() / "fuzzing_summary.pdf").string();
+  WriteSummaryReport(summary, rows, "lot LOT-7", ReportOptions{});
+  const std::string summary_text = RunCommand("pdftotext -layout '" + summary + "' -");
+  EXPECT_NE(summary_text.find("Fuzzing"), std::string::npos) << summary_text;
+  EXPECT_TRUE(std::regex_search(summary_text, std::regex("SP-2 .* F2\\*"))) << summary_text;
 }
 
 TEST(Reports, TestGradesAreRoundedAsEachStandardReports) {
