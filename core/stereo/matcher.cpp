@@ -51,24 +51,36 @@ double ProcessCpuMs() {
          (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
 }
 
+// Minor page faults so far (first touches of fresh memory: ~2.5 ms of CPU per 1000 on this VM).
+long ProcessMinorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
 class StageClock {
  public:
   explicit StageClock(std::vector<std::pair<std::string, double>>& out)
-      : out_(out), cpu_start_(ProcessCpuMs()) {}
+      : out_(out), cpu_start_(ProcessCpuMs()), faults_start_(ProcessMinorFaults()) {}
   void Lap(const std::string& stage) {
     out_.emplace_back(stage, watch_.ElapsedMs());
     watch_.Restart();
     const double cpu = ProcessCpuMs();
+    const long faults = ProcessMinorFaults();
     cpu_text_ << " " << stage << "=" << static_cast<long>(cpu - cpu_start_);
+    fault_text_ << " " << stage << "=" << faults - faults_start_;
     cpu_start_ = cpu;
+    faults_start_ = faults;
   }
   std::string CpuText() const { return cpu_text_.str(); }
+  std::string FaultText() const { return fault_text_.str(); }
 
  private:
   std::vector<std::pair<std::string, double>>& out_;
   Stopwatch watch_;
   double cpu_start_;
-  std::ostringstream cpu_text_;
+  long faults_start_;
+  std::ostringstream cpu_text_, fault_text_;
 };
 
 std::string SizeText(const cv::Mat& m) {
@@ -619,7 +631,8 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   report(1.0, "done");
   FQA_LOG_INFO << "stereo match " << w << " x " << h << " (" << SubpixelMethodName(result.method)
                << ", " << levels << " levels): valid " << result.valid_fraction << ", "
-               << total << " ms; CPU ms per stage:" << clock.CpuText();
+               << total << " ms; CPU ms per stage:" << clock.CpuText()
+               << "; minor page faults per stage:" << clock.FaultText();
   return result;
 }
 
