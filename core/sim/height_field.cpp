@@ -183,7 +183,9 @@ double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d, double* dh
   *dhdx = 0, *dhdy = 0;
   if (!(d[2] > 1e-9)) return -1;  // only rays going down reach a height field
   // Ray height above the table: h(s) = -(o_w + s d_w).
-  auto s_at_height = [&](double h) { return (-h - o[2]) / d[2]; };
+  // Reciprocals once per ray: a division costs as much as a height evaluation's arithmetic.
+  const double inv_dw = 1.0 / d[2];
+  auto s_at_height = [&](double h) { return (-h - o[2]) * inv_dw; };
   const double s_table = s_at_height(0.0);
   if (s_table < 0) return -1;  // starts below the table
   double s_in = std::max(0.0, s_at_height(max_height_));
@@ -196,7 +198,8 @@ double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d, double* dh
       if (oc < lo || oc > hi) s_out = -kInf;
       return;
     }
-    double a = (lo - oc) / dc, b = (hi - oc) / dc;
+    const double inv = 1.0 / dc;
+    double a = (lo - oc) * inv, b = (hi - oc) * inv;
     if (a > b) std::swap(a, b);
     s_in = std::max(s_in, a);
     s_out = std::min(s_out, b);
@@ -206,10 +209,10 @@ double HeightField::Intersect(const cv::Vec3d& o, const cv::Vec3d& d, double* dh
   if (!(s_in < s_out) || s_table <= s_in) return s_table;  // the table outside the grid
 
   // 2-D DDA over tiles (Amanatides & Woo).
-  const double tile_mm = kTile * spacing_;
+  const double tile_mm = kTile * spacing_, inv_tile_mm = 1.0 / tile_mm;
   const double px = o[0] + s_in * d[0], py = o[1] + s_in * d[1];
-  int tx = std::clamp(static_cast<int>(std::floor((px - x0) / tile_mm)), 0, tiles_x_ - 1);
-  int ty = std::clamp(static_cast<int>(std::floor((py - y0) / tile_mm)), 0, tiles_y_ - 1);
+  int tx = std::clamp(static_cast<int>(std::floor((px - x0) * inv_tile_mm)), 0, tiles_x_ - 1);
+  int ty = std::clamp(static_cast<int>(std::floor((py - y0) * inv_tile_mm)), 0, tiles_y_ - 1);
   const int step_x = d[0] > 0 ? 1 : -1, step_y = d[1] > 0 ? 1 : -1;
   auto next_boundary = [&](int t, int step, double oc, double dc, double base) {
     if (std::abs(dc) < 1e-15) return kInf;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/core/utility.hpp>
 
@@ -98,6 +99,7 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
                          std::max(cy, size.height - 1 - cy) * std::max(cy, size.height - 1 - cy);
   const cv::Vec3f gain = cv::Vec3f(cam.gain_rgb) * static_cast<float>(rig_.spec().exposure);
   const float vignetting = static_cast<float>(rig_.spec().vignetting);
+  const double inv_corner2 = 1.0 / corner2;
 
   if (!exact) scene.PrepareAlbedo(rig_.pixel_footprint_mm() / n, rig_.pixel_footprint_mm());
 
@@ -115,6 +117,66 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
   auto ray = [&](const cv::Vec2f* top, const cv::Vec2f* bottom, int c, double a, double b) {
     const cv::Vec3d d = ray_unnormalized(top, bottom, c, a, b);
     return d / cv::norm(d);
+  };
+
+  // Height fields: the pixel-corner rays of two corner rows turned into the world frame once
+  // (the rotation commutes with the bilinear interpolation between corners), the supersamples'
+  // reflectance asked for in one call.
+  const double inv_n = 1.0 / n;
+  auto world_row = [&](int r, std::vector<cv::Vec3d>& out) {
+    const cv::Vec2f* m = rays.ptr<cv::Vec2f>(r);
+    for (int c = 0; c <= size.width; ++c) out[c] = to_world * cv::Vec3d(m[c][0], m[c][1], 1.0);
+  };
+  auto render_field_rows = [&](const cv::Range& range) {
+    std::vector<cv::Vec3d> top(size.width + 1), bottom(size.width + 1);
+    cv::Vec3d points[64];
+    world_row(range.start, bottom);
+    for (int r = range.start; r < range.end; ++r) {
+      std::swap(top, bottom);
+      world_row(r + 1, bottom);
+      cv::Vec3f* out = radiance.ptr<cv::Vec3f>(r);
+      cv::Vec3f* xyz = xyz_left ? xyz_left->ptr<cv::Vec3f>(r) : nullptr;
+      const double dv = r - cy;
+      for (int c = 0; c < size.width; ++c) {
+        const cv::Vec3d &t0 = top[c], &t1 = top[c + 1], &b0 = bottom[c], &b1 = bottom[c + 1];
+        auto dir_at = [&](double a, double b) { return (t0 * (1 - a) + t1 * a) * (1 - b) + (b0 * (1 - a) + b1 * a) * b; };
+        const cv::Vec3d centre_raw = (t0 + t1 + b0 + b1) * 0.25;
+        const cv::Vec3d centre_dir = centre_raw * (1.0 / std::sqrt(centre_raw.dot(centre_raw)));
+        SurfaceHit hit;
+        const bool has_hit = scene.Intersect(origin, centre_dir, hit);
+        if (xyz) {
+          if (has_hit && hit.surface == 1) {
+            const cv::Vec3d X = left.R * hit.point + left.t;
+            xyz[c] = cv::Vec3f(static_cast<float>(X[0]), static_cast<float>(X[1]), static_cast<float>(X[2]));
+          } else {
+            xyz[c] = cv::Vec3f(nan, nan, nan);
+          }
+        }
+        cv::Vec3f sum(0, 0, 0);
+        if (has_hit) {
+          const double facing = std::abs(hit.normal.dot(centre_dir));
+          const double footprint = hit.distance * inv_f * inv_n / std::max(0.2, facing);
+          const double plane = hit.normal.dot(hit.point - origin);
+          int count = 0;
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+              cv::Vec3d& p = points[count++];
+              p = hit.point;
+              if (n > 1) {
+                // The pixel's footprint on the tangent plane of its centre hit.
+                // Any length will do for a ray-plane intersection.
+                const cv::Vec3d d = dir_at((i + 0.5) * inv_n, (j + 0.5) * inv_n);
+                const double denom = hit.normal.dot(d);
+                if (std::abs(denom) > 1e-6) p = origin + (plane / denom) * d;
+              }
+            }
+          sum = scene.AlbedoMean(hit, points, count, footprint) * static_cast<float>(flash.Light(hit.point, hit.normal));
+        }
+        const double du = c - cx;
+        const float v = 1.0f - vignetting * static_cast<float>((du * du + dv * dv) * inv_corner2);
+        out[c] = cv::Vec3f(sum[0] * gain[0] * v, sum[1] * gain[1] * v, sum[2] * gain[2] * v);
+      }
+    }
   };
 
   auto render_rows = [&](const cv::Range& range) {
@@ -135,8 +197,9 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
             xyz[c] = cv::Vec3f(nan, nan, nan);
           }
         }
+        // Calibration targets: every supersample intersected exactly.
         cv::Vec3f sum(0, 0, 0);
-        if (exact) {
+        {
           for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
               const cv::Vec3d d = ray(top, bottom, c, (i + 0.5) / n, (j + 0.5) / n);
@@ -146,27 +209,9 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
               sum += scene.Albedo(sub, footprint) * static_cast<float>(flash.Light(sub.point, sub.normal));
             }
           sum *= 1.0f / static_cast<float>(n * n);
-        } else if (has_hit) {
-          const double facing = std::abs(hit.normal.dot(centre_dir));
-          const double footprint = hit.distance * inv_f / n / std::max(0.2, facing);
-          const double plane = hit.normal.dot(hit.point - origin);
-          cv::Vec3f albedo(0, 0, 0);
-          for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) {
-              SurfaceHit sub = hit;
-              if (n > 1) {
-                // The pixel's footprint on the tangent plane of its centre hit.
-                // Any length will do for a ray-plane intersection.
-                const cv::Vec3d d = ray_unnormalized(top, bottom, c, (i + 0.5) / n, (j + 0.5) / n);
-                const double denom = hit.normal.dot(d);
-                if (std::abs(denom) > 1e-6) sub.point = origin + (plane / denom) * d;
-              }
-              albedo += scene.Albedo(sub, footprint);
-            }
-          sum = albedo * static_cast<float>(flash.Light(hit.point, hit.normal) / (n * n));
         }
         const double du = c - cx, dv = r - cy;
-        const float v = 1.0f - vignetting * static_cast<float>((du * du + dv * dv) / corner2);
+        const float v = 1.0f - vignetting * static_cast<float>((du * du + dv * dv) * inv_corner2);
         out[c] = cv::Vec3f(sum[0] * gain[0] * v, sum[1] * gain[1] * v, sum[2] * gain[2] * v);
       }
     }
@@ -174,7 +219,12 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
 
   for (int r0 = 0; r0 < size.height; r0 += kChunkRows) {
     const int r1 = std::min(size.height, r0 + kChunkRows);
-    cv::parallel_for_(cv::Range(r0, r1), render_rows, r1 - r0);
+    if (exact) {
+      cv::parallel_for_(cv::Range(r0, r1), render_rows, r1 - r0);
+    } else {
+      // Strips of rows: each strip turns its first corner row once, then one per row.
+      cv::parallel_for_(cv::Range(r0, r1), render_field_rows, std::max(1, (r1 - r0) / 8));
+    }
     if (progress) progress(static_cast<double>(r1) / size.height, "rendering " + cam.name + " camera");
   }
   return radiance;

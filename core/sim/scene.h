@@ -34,6 +34,17 @@ class Scene {
   // True: the renderer intersects every supersample exactly (cheap analytic surfaces).
   // False: supersamples are taken on the tangent plane of the pixel-centre hit.
   virtual bool exact_supersamples() const { return false; }
+  // Mean reflectance of `count` sample points around a hit (the supersamples of one pixel, on
+  // the hit's tangent plane), each standing for footprint_mm.
+  virtual cv::Vec3f AlbedoMean(const SurfaceHit& hit, const cv::Vec3d* points, int count, double footprint_mm) const {
+    cv::Vec3f sum(0, 0, 0);
+    SurfaceHit sample = hit;
+    for (int k = 0; k < count; ++k) {
+      sample.point = points[k];
+      sum += Albedo(sample, footprint_mm);
+    }
+    return sum * (1.0f / static_cast<float>(count));
+  }
   // The renderer calls this once per frame, before any Albedo(), with the footprint of one
   // reflectance sample and of one pixel at the table centre: a scene may precompute its
   // reflectance for them. Thread-safe; later frames reuse what an earlier one prepared.
@@ -48,10 +59,12 @@ class SpecimenScene : public Scene {
   std::string name() const override { return "specimen"; }
   bool Intersect(const cv::Vec3d& o, const cv::Vec3d& d, SurfaceHit& hit) const override;
   cv::Vec3f Albedo(const SurfaceHit& hit, double footprint_mm) const override;
-  // Rasterizes Specimen::Albedo (prefiltered for sample_footprint_mm) on the height grid, once
-  // per scene, when the grid is at least as fine as a pixel: the renderer then samples it
-  // bilinearly instead of evaluating the procedural texture per supersample. Samples whose
-  // footprint is more than 1.5 x the raster's (steep facets, other rigs) stay procedural.
+  cv::Vec3f AlbedoMean(const SurfaceHit& hit, const cv::Vec3d* points, int count, double footprint_mm) const override;
+  // Rasterizes Specimen::Albedo (prefiltered for sample_footprint_mm) at 0.7 x the pixel
+  // footprint over the height grid's extent, once per scene, for full-resolution rigs: the
+  // renderer then samples it bilinearly instead of evaluating the procedural texture per
+  // supersample. Samples whose footprint is more than 1.5 x the raster's (steep facets, other
+  // rigs) and coarse rigs stay procedural.
   void PrepareAlbedo(double sample_footprint_mm, double pixel_footprint_mm) const override;
 
   const Specimen& specimen() const { return *specimen_; }
@@ -64,11 +77,11 @@ class SpecimenScene : public Scene {
 
  private:
   struct AlbedoRaster {
-    cv::Mat texels;  // CV_16UC3, R G B reflectance x 65535, texel (c, r) at origin + (c, r) * spacing
+    cv::Mat texels;  // CV_32FC3, R G B reflectance, texel (c, r) at origin + (c, r) * spacing
     cv::Point2d origin;
     double inv_spacing = 1, footprint = 0;
   };
-  bool RasterAlbedo(double x, double y, cv::Vec3f& out) const;
+  static bool RasterAlbedo(const AlbedoRaster& raster, double x, double y, cv::Vec3f& out);
 
   std::shared_ptr<const Specimen> specimen_;
   HeightField field_;

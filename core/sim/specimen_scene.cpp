@@ -55,51 +55,65 @@ void SpecimenScene::PrepareAlbedo(double sample_footprint_mm, double pixel_footp
   std::lock_guard lock(raster_mutex_);
   if (raster_tried_) return;
   raster_tried_ = true;
-  // A raster coarser than a pixel would blur the fibre detail the stereo matcher needs.
-  if (!(field_.spacing() <= pixel_footprint_mm) || !(sample_footprint_mm > 0)) return;
+  // Only for fine pixels (full resolution): there the footprint prefilter has already faded
+  // the texture's detail below ~2 pixels, and texels of 0.7 pixel keep what is left (measured:
+  // high-pass contrast -0.2 %). Coarser rigs (previews, quarter-scale tests) have detail near
+  // their pixel size that a raster would blur (-8 % at quarter scale), and are cheap anyway.
+  constexpr double kMaxPixelMm = 0.1;
+  if (!(pixel_footprint_mm <= kMaxPixelMm) || !(sample_footprint_mm > 0)) return;
   auto raster = std::make_unique<AlbedoRaster>();
-  const cv::Size size = field_.heights().size();
-  const double spacing = field_.spacing();
+  // Finer texels would cost more to build than they save per frame.
+  const double spacing = 0.7 * pixel_footprint_mm;
+  const cv::Size grid = field_.heights().size();
+  const cv::Size size(static_cast<int>(std::ceil((grid.width - 1) * field_.spacing() / spacing)) + 1,
+                      static_cast<int>(std::ceil((grid.height - 1) * field_.spacing() / spacing)) + 1);
   raster->origin = field_.origin();
   raster->inv_spacing = 1.0 / spacing;
   raster->footprint = sample_footprint_mm;
-  raster->texels.create(size, CV_16UC3);
+  raster->texels.create(size, CV_32FC3);
   cv::parallel_for_(cv::Range(0, size.height), [&](const cv::Range& rows) {
     for (int r = rows.start; r < rows.end; ++r) {
-      cv::Vec3w* out = raster->texels.ptr<cv::Vec3w>(r);
+      cv::Vec3f* out = raster->texels.ptr<cv::Vec3f>(r);
       const double y = raster->origin.y + r * spacing;
-      for (int c = 0; c < size.width; ++c) {
-        const cv::Vec3f a = specimen_->Albedo(raster->origin.x + c * spacing, y, sample_footprint_mm);
-        for (int k = 0; k < 3; ++k) out[c][k] = static_cast<ushort>(std::lround(std::clamp(a[k], 0.0f, 1.0f) * 65535.0f));
-      }
+      for (int c = 0; c < size.width; ++c) out[c] = specimen_->Albedo(raster->origin.x + c * spacing, y, sample_footprint_mm);
     }
   });
   raster_storage_ = std::move(raster);
   raster_.store(raster_storage_.get(), std::memory_order_release);
 }
 
-bool SpecimenScene::RasterAlbedo(double x, double y, cv::Vec3f& out) const {
-  const AlbedoRaster* raster = raster_.load(std::memory_order_acquire);
-  if (!raster) return false;
-  const double gx = (x - raster->origin.x) * raster->inv_spacing, gy = (y - raster->origin.y) * raster->inv_spacing;
-  const double fx = std::floor(gx), fy = std::floor(gy);
-  const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-  if (ix < 0 || iy < 0 || ix + 1 >= raster->texels.cols || iy + 1 >= raster->texels.rows) return false;
-  const float tx = static_cast<float>(gx - fx), ty = static_cast<float>(gy - fy);
-  const cv::Vec3w* top = raster->texels.ptr<cv::Vec3w>(iy) + ix;
-  const cv::Vec3w* bottom = raster->texels.ptr<cv::Vec3w>(iy + 1) + ix;
-  const float w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty), w01 = (1 - tx) * ty, w11 = tx * ty;
-  constexpr float kScale = 1.0f / 65535.0f;
-  for (int k = 0; k < 3; ++k)
-    out[k] = (w00 * top[0][k] + w10 * top[1][k] + w01 * bottom[0][k] + w11 * bottom[1][k]) * kScale;
+bool SpecimenScene::RasterAlbedo(const AlbedoRaster& raster, double x, double y, cv::Vec3f& out) {
+  const double gx = (x - raster.origin.x) * raster.inv_spacing, gy = (y - raster.origin.y) * raster.inv_spacing;
+  if (!(gx >= 0 && gy >= 0)) return false;
+  // Non-negative: truncation is floor.
+  const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
+  if (ix + 1 >= raster.texels.cols || iy + 1 >= raster.texels.rows) return false;
+  const float tx = static_cast<float>(gx - ix), ty = static_cast<float>(gy - iy);
+  const cv::Vec3f* top = raster.texels.ptr<cv::Vec3f>(iy) + ix;
+  const cv::Vec3f* bottom = raster.texels.ptr<cv::Vec3f>(iy + 1) + ix;
+  const cv::Vec3f upper = top[0] + (top[1] - top[0]) * tx, lower = bottom[0] + (bottom[1] - bottom[0]) * tx;
+  out = upper + (lower - upper) * ty;
   return true;
 }
 
 cv::Vec3f SpecimenScene::Albedo(const SurfaceHit& hit, double footprint_mm) const {
-  const AlbedoRaster* raster = raster_.load(std::memory_order_relaxed);
+  const AlbedoRaster* raster = raster_.load(std::memory_order_acquire);
   cv::Vec3f a;
-  if (raster && footprint_mm <= 1.5 * raster->footprint && RasterAlbedo(hit.point[0], hit.point[1], a)) return a;
+  if (raster && footprint_mm <= 1.5 * raster->footprint && RasterAlbedo(*raster, hit.point[0], hit.point[1], a)) return a;
   return specimen_->Albedo(hit.point[0], hit.point[1], footprint_mm);
+}
+
+cv::Vec3f SpecimenScene::AlbedoMean(const SurfaceHit& /*hit*/, const cv::Vec3d* points, int count,
+                                    double footprint_mm) const {
+  const AlbedoRaster* raster = raster_.load(std::memory_order_acquire);
+  const bool use_raster = raster && footprint_mm <= 1.5 * raster->footprint;
+  cv::Vec3f sum(0, 0, 0), a;
+  for (int k = 0; k < count; ++k) {
+    if (!use_raster || !RasterAlbedo(*raster, points[k][0], points[k][1], a))
+      a = specimen_->Albedo(points[k][0], points[k][1], footprint_mm);
+    sum += a;
+  }
+  return sum * (1.0f / static_cast<float>(count));
 }
 
 }  // namespace fabricqa::sim
