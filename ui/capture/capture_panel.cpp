@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -15,6 +16,7 @@
 
 #include "core/common/error.h"
 #include "core/common/log.h"
+#include "core/camera/stereo_rig.h"
 #include "ui/capture/capture_session.h"
 #include "ui/capture/live_preview.h"
 #include "core/pipeline/simulated_rig.h"
@@ -68,7 +70,8 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   operator_edit_ = new QLineEdit(specimen_box_);
   add(8, operator_edit_, "operatorEdit");
 
-  if (session_.simulated()) {
+  {
+    // Made whatever the rig, shown while the simulated rig is active.
     sim_box_ = new QGroupBox(this);
     sim_box_->setObjectName(QStringLiteral("simulatedSpecimenBox"));
     sim_box_->setStyleSheet(QStringLiteral("QGroupBox { border: 2px dashed #c77700; margin-top: 1.4em; }"
@@ -148,7 +151,32 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   calibration_banner_->setWordWrap(true);
   calibration_banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+  rig_box_ = new QGroupBox(this);
+  rig_box_->setObjectName(QStringLiteral("rigBox"));
+  rig_combo_ = new QComboBox(rig_box_);
+  rig_combo_->setObjectName(QStringLiteral("rigCombo"));
+  rig_combo_->addItems({QString(), QString(), QString()});  // RigKind order, texts in retranslateUi
+  rescan_button_ = new QPushButton(rig_box_);
+  rescan_button_->setObjectName(QStringLiteral("rescanButton"));
+  folder_button_ = new QPushButton(rig_box_);
+  folder_button_->setObjectName(QStringLiteral("rigFolderButton"));
+  swap_button_ = new QPushButton(rig_box_);
+  swap_button_->setObjectName(QStringLiteral("swapSidesButton"));
+  rig_status_ = new QLabel(rig_box_);
+  rig_status_->setObjectName(QStringLiteral("rigStatus"));
+  rig_status_->setWordWrap(true);
+  rig_status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* rig_row = new QHBoxLayout;
+  rig_row->addWidget(rig_combo_, 1);
+  rig_row->addWidget(rescan_button_);
+  rig_row->addWidget(folder_button_);
+  rig_row->addWidget(swap_button_);
+  auto* rig_layout = new QVBoxLayout(rig_box_);
+  rig_layout->addLayout(rig_row);
+  rig_layout->addWidget(rig_status_);
+
   auto* left = new QVBoxLayout;
+  left->addWidget(rig_box_);
   left->addWidget(calibration_banner_);
   left->addWidget(specimen_box_);
   left->addWidget(mode_box_);
@@ -174,6 +202,14 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   connect(test_button_, &QPushButton::clicked, this, [this] { startTest(test_edit_->text().trimmed()); });
   connect(test_edit_, &QLineEdit::returnPressed, this, [this] { startTest(test_edit_->text().trimmed()); });
   connect(regrade_button_, &QPushButton::clicked, this, [this] { regradeRefusedSpecimen(); });
+  connect(rig_combo_, &QComboBox::activated, this, &CapturePanel::onRigComboActivated);
+  connect(rescan_button_, &QPushButton::clicked, this, [this] { chooseRig(session_.rigChoice()); });
+  connect(folder_button_, &QPushButton::clicked, this, &CapturePanel::chooseFolder);
+  connect(swap_button_, &QPushButton::clicked, this, [this] {
+    const QString refused = session_.swapSides();
+    if (!refused.isEmpty()) showRigStatus(refused, true);
+  });
+  connect(&session_, &CaptureSession::rigChanged, this, &CapturePanel::onRigChanged);
   loadDefaults();
   {
     CalibrationCheckOptions check;
@@ -194,7 +230,88 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
     test_button_->setEnabled(false);
     showStatus(tr("Captures are disabled: %1").arg(session_.readOnlyReason()), true);
   }
+  onRigChanged();
+  // The operator's last rig (the tethered cameras by default: the simulated rig is only what
+  // stands in while no pair is attached).
+  const std::string device =
+      settings_.value(Key("device"), QStringLiteral("gphoto2")).toString().toStdString();
+  const std::optional<RigChoice> remembered = RigChoice::FromDeviceName(device);
+  if (!remembered) FQA_LOG_WARNING << "setting " << kGroup << "device '" << device << "' ignored: not a known rig";
+  if (remembered && remembered->kind != RigKind::kSimulated) chooseRig(*remembered);
   id_edit_->setFocus();
+}
+
+bool CapturePanel::chooseRig(const RigChoice& choice) {
+  // Real cameras are closed for the switch, so their live view ends first; the simulated rig
+  // keeps streaming until another rig replaces it (the preview stops it then).
+  const bool real_rig = !session_.simulated();
+  if (real_rig && session_.rigChangeRefusal().isEmpty()) preview_->stop();
+  const QString refused = session_.selectRig(choice);
+  if (!refused.isEmpty()) {
+    onRigChanged();  // the combo back to what is active
+    showRigStatus(refused, true);
+    return false;
+  }
+  settings_.setValue(Key("device"), QString::fromStdString(choice.DeviceName()));
+  if (choice.kind == RigKind::kFolder) settings_.setValue(Key("replay_folder"), QString::fromStdString(choice.folder));
+  preview_->setEnabled(!real_rig);
+  rig_box_->setEnabled(false);
+  showRigStatus(choice.kind == RigKind::kTethered ? tr("Looking for the tethered cameras...") : tr("Setting up the rig..."),
+                false);
+  return true;
+}
+
+void CapturePanel::onRigComboActivated(int index) {
+  const auto kind = static_cast<RigKind>(index);
+  if (kind == RigKind::kFolder) {
+    const QString folder = settings_.value(Key("replay_folder")).toString();
+    if (folder.isEmpty()) {
+      chooseFolder();
+      return;
+    }
+    chooseRig({kind, folder.toStdString()});
+    return;
+  }
+  chooseRig({kind, {}});
+}
+
+void CapturePanel::chooseFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(
+      this, tr("Folder of image pairs to replay"), settings_.value(Key("replay_folder")).toString());
+  if (folder.isEmpty()) {
+    onRigChanged();  // cancelled: the combo shows the active rig again
+    return;
+  }
+  chooseRig({RigKind::kFolder, folder.toStdString()});
+}
+
+void CapturePanel::onRigChanged() {
+  if (session_.rigSwitching()) return;
+  StereoRig& rig = session_.rig();
+  preview_->setDevices(rig.left_device(), rig.right_device());
+  preview_->setEnabled(true);
+  rig_box_->setEnabled(true);
+  sim_box_->setVisible(session_.simulated());
+  {
+    const QSignalBlocker block(rig_combo_);
+    rig_combo_->setCurrentIndex(static_cast<int>(session_.rigChoice().kind));
+  }
+  rescan_button_->setVisible(session_.rigChoice().kind == RigKind::kTethered);
+  folder_button_->setVisible(session_.rigChoice().kind == RigKind::kFolder);
+  swap_button_->setEnabled(!session_.simulated());
+  const QString problem = session_.rigProblem();
+  showRigStatus(problem.isEmpty() ? session_.rigDescription() : problem + QLatin1Char('\n') + session_.rigDescription(),
+                !problem.isEmpty());
+  retranslateUi();
+  refreshCalibration();
+}
+
+void CapturePanel::showRigStatus(const QString& text, bool problem) {
+  rig_status_->setText(text);
+  rig_status_->setProperty("problem", problem);
+  rig_status_->setStyleSheet(problem ? QStringLiteral("background: #fff4ce; color: #5c4400; padding: 6px;")
+                             : session_.simulated() ? QStringLiteral("color: #c77700; font-weight: bold;")
+                                                    : QString());
 }
 
 void CapturePanel::setMode(Mode mode) { mode_combo_->setCurrentIndex(static_cast<int>(mode)); }
@@ -277,7 +394,7 @@ SpecimenRecord CapturePanel::specimen() const {
 void CapturePanel::setSpecimenCode(const QString& code) { id_edit_->setText(code); }
 
 std::optional<sim::SpecimenSpec> CapturePanel::simulatedSpecimen() const {
-  if (!sim_box_) return std::nullopt;
+  if (!session_.simulated()) return std::nullopt;
   sim::SpecimenSpec spec;
   spec.texture = texture_combo_->currentText().toStdString();
   spec.wrinkle_severity = wrinkle_spin_->value();
@@ -386,7 +503,7 @@ bool CapturePanel::captureAndGrade() {
   emit captureStarted(QString::fromStdString(s.code));
   // Ready for the next scan; a simulated specimen gets a new seed so it is a new piece of fabric.
   id_edit_->clear();
-  if (seed_spin_) seed_spin_->setValue(seed_spin_->value() + 1);
+  if (session_.simulated()) seed_spin_->setValue(seed_spin_->value() + 1);
   id_edit_->setFocus();
   return true;
 }
@@ -419,7 +536,7 @@ void CapturePanel::saveDefaults() const {
   settings_.setValue(Key("test_method"), method_combo_->currentText());
   settings_.setValue(Key("cycles"), cycles_edit_->text());
   settings_.setValue(Key("operator"), operator_edit_->text());
-  if (sim_box_) {
+  if (session_.simulated()) {
     settings_.setValue(Key("sim_texture"), texture_combo_->currentText());
     settings_.setValue(Key("sim_wrinkle_severity"), wrinkle_spin_->value());
     settings_.setValue(Key("sim_pilling_grade"), pilling_spin_->value());
@@ -453,12 +570,25 @@ void CapturePanel::retranslateUi() {
     const QString sim_labels[] = {tr("Texture:"), tr("Wrinkle severity (0-1):"), tr("Pilling grade (5-1):"),
                                   tr("Seed:")};
     for (int i = 0; i < 4; ++i) sim_labels_[i]->setText(sim_labels[i]);
-    const auto& rig = session_.simulatedRig()->options().rig;
-    sim_note_->setText(tr("Captures at %1 x %2 (scale %3; setting capture/simulated_scale).")
-                           .arg(qRound(sim::kSensorWidthPx * rig.scale))
-                           .arg(qRound(sim::kSensorHeightPx * rig.scale))
-                           .arg(rig.scale));
+    if (const auto simulated = session_.simulatedRig()) {
+      const auto& rig = simulated->options().rig;
+      sim_note_->setText(tr("Captures at %1 x %2 (scale %3; setting capture/simulated_scale).")
+                             .arg(qRound(sim::kSensorWidthPx * rig.scale))
+                             .arg(qRound(sim::kSensorHeightPx * rig.scale))
+                             .arg(rig.scale));
+    }
   }
+  rig_box_->setTitle(tr("Rig"));
+  rig_combo_->setItemText(static_cast<int>(RigKind::kSimulated), tr("Simulated rig"));
+  rig_combo_->setItemText(static_cast<int>(RigKind::kTethered), tr("Tethered cameras (libgphoto2)"));
+  rig_combo_->setItemText(static_cast<int>(RigKind::kFolder), tr("Folder replay"));
+  rig_combo_->setToolTip(tr("The device Capture & Grade uses (setting capture/device; the CLI's --device)"));
+  rescan_button_->setText(tr("Rescan"));
+  rescan_button_->setToolTip(tr("Detect the tethered cameras again (after plugging one in or freeing it)"));
+  folder_button_->setText(tr("Folder..."));
+  folder_button_->setToolTip(tr("Choose another folder of image pairs to replay"));
+  swap_button_->setText(tr("Swap left/right"));
+  swap_button_->setToolTip(tr("Exchanges the two cameras' sides and remembers it for these serials"));
   capture_button_->setText(tr("Capture && Grade"));
   mode_box_->setTitle(tr("Mode"));
   mode_labels_[0]->setText(tr("Capture:"));

@@ -1,7 +1,9 @@
 #pragma once
 // The operator's Capture & Grade view: the specimen form (defaults remembered between runs, the ID
 // field first so a barcode scanner's keystrokes and its Enter start a capture), the SIMULATED
-// specimen box while the simulated rig is the device, the live dual preview and one big button.
+// specimen box while the simulated rig is the device, the rig choice (simulated, tethered cameras,
+// folder replay; remembered as setting capture/device with the CLI's --device names), the live
+// dual preview and one big button.
 // A capture only queues jobs; the next specimen can be entered while the last one is graded.
 #include <QWidget>
 
@@ -9,6 +11,7 @@
 
 #include "core/sim/specimen.h"
 #include "core/store/records.h"
+#include "ui/capture/rig_choice.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -41,6 +44,16 @@ class CapturePanel : public QWidget {
   QLabel* calibrationBanner() const { return calibration_banner_; }
   void refreshCalibration();
   void setSpecimenCode(const QString& code);
+
+  // The rig: live view stops, the choice is remembered and the session switches off the GUI
+  // thread (rigStatus() says "setting up" until the session's rigChanged()). False (and why in
+  // the rig status) when the session refuses to switch now.
+  bool chooseRig(const RigChoice& choice);
+  QComboBox* rigCombo() const { return rig_combo_; }
+  QLabel* rigStatus() const { return rig_status_; }
+  QPushButton* rescanButton() const { return rescan_button_; }
+  QPushButton* swapButton() const { return swap_button_; }
+  QGroupBox* simulatedSpecimenBox() const { return sim_box_; }
 
   // What the button does. Returns false (and says why in the panel) when nothing was started.
   bool captureAndGrade();
@@ -75,6 +88,10 @@ class CapturePanel : public QWidget {
   void showStatus(const QString& text, bool error);
   void retranslateUi();
   void updateModeWidgets();
+  void onRigChanged();
+  void onRigComboActivated(int index);
+  void chooseFolder();
+  void showRigStatus(const QString& text, bool problem);
 
   CaptureSession& session_;
   QSettings& settings_;
@@ -112,6 +129,12 @@ class CapturePanel : public QWidget {
   QLabel* status_;
   QLabel* calibration_banner_;
   LivePreview* preview_;
+  QGroupBox* rig_box_;
+  QComboBox* rig_combo_;
+  QPushButton* rescan_button_;
+  QPushButton* folder_button_;
+  QPushButton* swap_button_;
+  QLabel* rig_status_;
 };
 
 }  // namespace fabricqa::ui

@@ -5,6 +5,7 @@
 
 #include "core/calib/calibration_store.h"
 #include "core/calib/stereo_calibration.h"
+#include "core/camera/gphoto_backend.h"
 #include "core/camera/rig_assignment.h"
 #include "core/camera/stereo_rig.h"
 #include "core/common/atomic_file.h"
@@ -17,6 +18,7 @@
 #include "core/pipeline/grade_job.h"
 #include "core/pipeline/simulated_rig.h"
 #include "core/store/results_store.h"
+#include "ui/capture/off_gui.h"
 #include "ui/jobs/job_event_bridge.h"
 
 namespace fabricqa::ui {
@@ -52,9 +54,15 @@ struct CaptureStep {
 
 }  // namespace
 
-struct CaptureSession::Shared {
-  std::shared_ptr<SimulatedRig> sim_rig;
+struct CaptureSession::ActiveRig {
+  std::shared_ptr<SimulatedRig> sim;  // null for a tethered or folder rig
   std::shared_ptr<StereoRig> rig;
+};
+
+struct CaptureSession::Shared {
+  // GUI thread only; a capture job holds the rig it was queued on instead.
+  std::shared_ptr<ActiveRig> active;
+  std::shared_ptr<ActiveRig> simulated;  // kept while another rig is active: the fallback
   std::mutex capture_mutex;  // one specimen on the (simulated) table at a time
   std::mutex models_mutex;
   std::shared_ptr<const GradeModels> models;  // guarded by models_mutex
@@ -91,17 +99,137 @@ CaptureSession::CaptureSession(JobQueue& queue, JobEventBridge& events, CaptureS
   SimulatedRigOptions sim;
   sim.rig.scale = options_.simulated_scale;
   sim.Check();
-  shared_->sim_rig = std::make_shared<SimulatedRig>(sim);
-  shared_->rig = std::make_shared<StereoRig>(shared_->sim_rig->left_device(), shared_->sim_rig->right_device(),
-                                             options_.rig_assignment_path);
+  auto simulated = std::make_shared<ActiveRig>();
+  simulated->sim = std::make_shared<SimulatedRig>(sim);
+  simulated->rig = std::make_shared<StereoRig>(simulated->sim->left_device(), simulated->sim->right_device(),
+                                               options_.rig_assignment_path);
+  shared_->simulated = simulated;
+  shared_->active = simulated;
   connect(&events, &JobEventBridge::jobChanged, this, &CaptureSession::onJobChanged);
 }
 
 CaptureSession::~CaptureSession() = default;
 
-bool CaptureSession::simulated() const { return shared_->sim_rig != nullptr; }
-StereoRig& CaptureSession::rig() const { return *shared_->rig; }
-std::shared_ptr<SimulatedRig> CaptureSession::simulatedRig() const { return shared_->sim_rig; }
+bool CaptureSession::simulated() const { return shared_->active->sim != nullptr; }
+StereoRig& CaptureSession::rig() const { return *shared_->active->rig; }
+std::shared_ptr<SimulatedRig> CaptureSession::simulatedRig() const { return shared_->active->sim; }
+
+namespace {
+
+QString Camera(const CameraDevice& device) { return QString::fromStdString(device.Identity().Describe()); }
+
+}  // namespace
+
+QString CaptureSession::rigDescription() const {
+  const StereoRig& active = rig();
+  if (simulated()) return tr("Simulated rig (renders simulated specimens; not a real measurement)");
+  if (choice_.kind == RigKind::kFolder) {
+    return tr("Folder replay: %1 (left %2, right %3)")
+        .arg(QString::fromStdString(choice_.folder), Camera(active.left()), Camera(active.right()));
+  }
+  return tr("Tethered cameras: left %1, right %2").arg(Camera(active.left()), Camera(active.right()));
+}
+
+QString CaptureSession::captureBlocksRigChange() const {
+  if (switching_) return tr("The rig is being set up; wait a moment.");
+  if (captures_pending_ > 0) {
+    return tr("%n capture(s) are queued or running on this rig; change the rig when they are saved.", nullptr,
+              captures_pending_);
+  }
+  return {};
+}
+
+QString CaptureSession::selectRig(const RigChoice& choice) {
+  const QString blocked = captureBlocksRigChange();
+  if (!blocked.isEmpty()) return blocked;
+  if (choice.kind == RigKind::kFolder && choice.folder.empty()) return tr("Choose the folder to replay first.");
+  switching_ = true;
+  // Real cameras are closed before anything probes them again (a rescan opens the same USB
+  // devices); the simulated rig stays ready as the fallback.
+  std::shared_ptr<ActiveRig> old = shared_->active->sim ? nullptr : shared_->active;
+  RunOffGui(
+      this,
+      [old, choice, api = options_.gphoto_api, path = options_.rig_assignment_path] {
+        if (old) {
+          old->rig->left().Close();
+          old->rig->right().Close();
+        }
+        if (choice.kind == RigKind::kSimulated) {
+          RigOpening none;
+          none.outcome = RigOpening::Outcome::kOpened;
+          return none;
+        }
+        return OpenChosenRig(choice, api, path);
+      },
+      [this, choice](std::optional<RigOpening> opening, const QString& error) {
+        if (!opening) {
+          opening.emplace();
+          opening->error = error.toStdString();
+        }
+        installRig(choice, std::move(*opening));
+      });
+  return {};
+}
+
+void CaptureSession::installRig(const RigChoice& choice, RigOpening opening) {
+  switching_ = false;
+  choice_ = choice;
+  rig_problem_.clear();
+  using Outcome = RigOpening::Outcome;
+  if (opening.rig) {
+    auto active = std::make_shared<ActiveRig>();
+    active->rig = std::move(opening.rig);
+    shared_->active = active;
+  } else {
+    shared_->active = shared_->simulated;
+    const QString why = QString::fromStdString(opening.error);
+    QString found;
+    for (const ProbedCamera& camera : opening.cameras) {
+      if (camera.error.empty()) found = QString::fromStdString(camera.identity.Describe());
+    }
+    switch (choice.kind == RigKind::kSimulated ? Outcome::kOpened : opening.outcome) {
+      case Outcome::kOpened: break;
+      case Outcome::kNoCamera:
+        rig_problem_ = tr("No tethered camera detected. %1").arg(QString::fromStdString(GphotoBackend::NoCameraMessage()));
+        break;
+      case Outcome::kOneCamera:
+        rig_problem_ = tr("Only one camera detected: %1. The stereo rig needs a second camera: connect and switch "
+                          "on the second one, then Rescan.")
+                           .arg(found);
+        break;
+      case Outcome::kCameraUnusable:
+        rig_problem_ = tr("A camera was detected but cannot be used: %1. Then Rescan.").arg(why);
+        break;
+      case Outcome::kFailed:
+        rig_problem_ = choice.kind == RigKind::kFolder
+                           ? tr("The folder %1 cannot be replayed: %2").arg(QString::fromStdString(choice.folder), why)
+                           : tr("The tethered cameras cannot be used: %1").arg(why);
+        break;
+    }
+    if (!rig_problem_.isEmpty()) rig_problem_ += QLatin1Char(' ') + tr("Using the simulated rig until then.");
+  }
+  if (rig_problem_.isEmpty()) {
+    FQA_LOG_INFO << "rig: " << rigDescription().toStdString();
+  } else {
+    FQA_LOG_WARNING << "rig '" << choice.DeviceName() << "': " << rig_problem_.toStdString();
+  }
+  emit rigChanged();
+}
+
+QString CaptureSession::swapSides() {
+  if (simulated()) return tr("The simulated rig's sides are fixed; swapping is for tethered cameras and folders.");
+  const QString blocked = captureBlocksRigChange();
+  if (!blocked.isEmpty()) return blocked;
+  try {
+    rig().Swap();
+  } catch (const Error& e) {
+    return QString::fromUtf8(e.what());
+  }
+  FQA_LOG_INFO << "rig sides swapped: left " << rig().left().Identity().Describe() << ", right "
+               << rig().right().Identity().Describe() << " (remembered in " << rig().assignment_path() << ")";
+  emit rigChanged();
+  return {};
+}
 
 std::string CaptureSession::calibrationsDir() const {
   return options_.calibrations_dir.empty() ? DefaultCalibrationsDir() : options_.calibrations_dir;
@@ -113,7 +241,7 @@ void CaptureSession::setCalibrationCheck(const CalibrationCheckOptions& options)
 }
 
 CaptureCalibration CaptureSession::captureCalibration() const {
-  return ChooseRigCalibration(*shared_->rig, shared_->sim_rig.get(), calibrationsDir(), "",
+  return ChooseRigCalibration(rig(), simulatedRig().get(), calibrationsDir(), "",
                               options_.calibration_check);
 }
 
@@ -243,6 +371,7 @@ JobId CaptureSession::start(const SpecimenRecord& specimen, const std::optional<
   const QString problem = checkSpecimenCode(specimen.code);
   if (!problem.isEmpty()) ThrowBadInput(problem.toStdString());
   if (simulated) simulated->Check();
+  if (switching_ && !this->simulated()) ThrowBadInput(tr("The rig is being set up; wait a moment.").toStdString());
   const CaptureCalibration calibration = calibrationToCapture(specimen.code);
   const JobNames names{CaptureJobName(specimen.code).toStdString(), GradeJobName(specimen.code).toStdString(),
                        specimen.code, ""};
@@ -267,6 +396,7 @@ std::string CaptureSession::startRepeatability(const SpecimenRecord& specimen,
   const QString problem = checkSpecimenCode(specimen.code);
   if (!problem.isEmpty()) ThrowBadInput(problem.toStdString());
   if (simulated) simulated->Check();
+  if (switching_ && !this->simulated()) ThrowBadInput(tr("The rig is being set up; wait a moment.").toStdString());
   const CaptureCalibration calibration = calibrationToCapture(specimen.code);
   std::string stamp = UtcNowIso8601().substr(0, 19);
   stamp.erase(std::remove_if(stamp.begin(), stamp.end(), [](char c) { return c == '-' || c == ':'; }), stamp.end());
@@ -344,13 +474,15 @@ JobId CaptureSession::submitCapture(const SpecimenRecord& specimen, const std::o
   step->calibration = calibration.calibration;
   step->calib = calibration.path;
   step->write_calib = calibration.path.empty();
-  capture.stages.push_back({"capture", 3, [shared = shared_, step, simulated, specimen](JobContext& ctx) {
+  // The rig the calibration was chosen for, even if the operator switches rigs meanwhile.
+  capture.stages.push_back({"capture", 3, [shared = shared_, active = shared_->active, step, simulated,
+                                           specimen](JobContext& ctx) {
                               std::lock_guard lock(shared->capture_mutex);
                               fs::create_directories(step->session_dir);
-                              if (simulated) shared->sim_rig->Place(*simulated);
+                              if (simulated && active->sim) active->sim->Place(*simulated);
                               ctx.Progress(0.1, "releasing both shutters");
                               PairCaptureRequest request{step->session_dir, "", step->calibration.meta.id};
-                              const PairCaptureResult pair = shared->rig->CapturePair(request);
+                              const PairCaptureResult pair = active->rig->CapturePair(request);
                               if (!pair.complete) ThrowMeasurement(pair.message);
                               step->left = pair.left.path;
                               step->right = pair.right.path;
@@ -390,6 +522,7 @@ JobId CaptureSession::submitCapture(const SpecimenRecord& specimen, const std::o
                                              grade_name);
                             }});
   const JobId id = queue_.Submit(std::move(capture));
+  ++captures_pending_;
   FQA_LOG_INFO << "specimen " << specimen.code << ": capture queued into " << session_dir;
   return id;
 }
@@ -412,6 +545,7 @@ void CaptureSession::onJobChanged(const JobSnapshot& snapshot) {
     const bool is_capture = snapshot.name == names.capture;
     const bool is_grade = snapshot.name == names.grade;
     if (!is_capture && !is_grade) continue;
+    if (is_capture && it->first.rfind("regrade:", 0) != 0) captures_pending_ = std::max(0, captures_pending_ - 1);
     if (snapshot.state != JobState::kDone) {
       in_progress_.erase(it);
       const QString why = snapshot.state == JobState::kCancelled ? tr("cancelled") : QString::fromStdString(snapshot.error);

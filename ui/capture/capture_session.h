@@ -1,6 +1,6 @@
 #pragma once
-// One operator's capture sessions: the rig (the simulated one, the default device while no
-// camera is attached), the grade models and the two jobs every specimen becomes. Capture is a
+// One operator's capture sessions: the rig (the two tethered cameras, a folder replay, or the
+// simulated one, the device while no pair of cameras is attached; see selectRig), the grade models and the two jobs every specimen becomes. Capture is a
 // camera-priority job that writes the pair (and, for the simulated rig, its calib.yaml) into a
 // session folder before anything is computed; it then submits the analysis job "Grade <ID>"
 // whose stages are GradeJob's. Both run on the queue's workers; the GUI learns how they ended
@@ -19,8 +19,10 @@
 #include "core/pipeline/grade_specimen.h"
 #include "core/sim/specimen.h"
 #include "core/store/records.h"
+#include "ui/capture/rig_choice.h"
 
 namespace fabricqa {
+class GphotoApi;
 class SimulatedRig;
 class StereoRig;
 }  // namespace fabricqa
@@ -40,6 +42,8 @@ struct CaptureSessionOptions {
   std::string calibrations_dir;   // the calibration store; empty: DefaultCalibrationsDir()
   // Settings capture/max_calibration_age_days and capture/refuse_expired_calibration.
   CalibrationCheckOptions calibration_check;
+  // What tethered detection talks to; null: the real libgphoto2 (tests pass the scripted fake).
+  std::shared_ptr<GphotoApi> gphoto_api;
 };
 
 // Where a capture's result goes besides its own specimen record.
@@ -66,9 +70,31 @@ class CaptureSession : public QObject {
 
   const CaptureSessionOptions& options() const { return options_; }
   std::string dbPath() const;
+  // The active rig. simulated() is true while the simulated rig is active (chosen, or the
+  // fallback); simulatedRig() is then that rig, else null.
   bool simulated() const;
   StereoRig& rig() const;
   std::shared_ptr<SimulatedRig> simulatedRig() const;
+
+  // The operator's rig choice; the active rig is the simulated one until it is usable.
+  const RigChoice& rigChoice() const { return choice_; }
+  // Switches to `choice` off the GUI thread (tethered: detect, pair by the persisted serials and
+  // open; folder: scan and open) and emits rigChanged() when the new rig (or the simulated
+  // fallback, rigProblem() saying why) is active. Choosing the tethered cameras again rescans.
+  // The caller stops live view first. Returns why it cannot switch now (a capture is queued or
+  // running, or a switch is under way), or empty when the switch started.
+  QString selectRig(const RigChoice& choice);
+  // Why selectRig would refuse now, or empty.
+  QString rigChangeRefusal() const { return captureBlocksRigChange(); }
+  bool rigSwitching() const { return switching_; }
+  // What is active, for the operator: "Simulated rig", the two cameras by side, the folder.
+  QString rigDescription() const;
+  // Why the chosen rig is not the active one (one camera only, a camera claimed by gvfs, no
+  // camera, a folder without pairs, ...), what to do; empty when the choice is active.
+  QString rigProblem() const { return rig_problem_; }
+  // Exchanges left and right of the active tethered or folder rig and remembers it. The reason
+  // when refused (simulated rig, a capture under way), else empty; rigChanged() follows.
+  QString swapSides();
 
   // Why `code` cannot be used (empty, stored already, or in progress in this session), or an
   // empty string when it is free.
@@ -119,10 +145,16 @@ class CaptureSession : public QObject {
   void gradeFailed(const QString& code, const QString& message);
   // Every repetition of repeatability study `study` has ended; `failed` of them failed.
   void studyFinished(const QString& study, const QString& db_path, int failed);
+  // Another rig is active, or its sides were swapped, or a switch ended with rigProblem().
+  void rigChanged();
 
  private:
   // What the jobs use; they hold it, so a job still running when the session is gone is safe.
   struct Shared;
+  // One rig and, for the simulated one, its renderer; captures hold the one they were queued on.
+  struct ActiveRig;
+  void installRig(const RigChoice& choice, RigOpening opening);
+  QString captureBlocksRigChange() const;
 
   void onJobChanged(const JobSnapshot& snapshot);
   struct JobNames;
@@ -148,6 +180,10 @@ class CaptureSession : public QObject {
     int remaining = 0, failed = 0;
   };
   std::map<std::string, StudyProgress> studies_;
+  RigChoice choice_{RigKind::kSimulated, {}};
+  bool switching_ = false;
+  QString rig_problem_;
+  int captures_pending_ = 0;  // capture jobs queued or running (their rig must stay open)
 };
 
 QString CaptureJobName(const std::string& code);

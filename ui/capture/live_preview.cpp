@@ -454,12 +454,27 @@ LivePreview::LivePreview(std::shared_ptr<CameraDevice> left, std::shared_ptr<Cam
   buttons->addWidget(toggle_);
   buttons->addWidget(same_settings_);
   buttons->addWidget(copy_report_, 1);
-  auto* row = new QHBoxLayout;
-  row->addWidget(cameras_[0], 1);
-  row->addWidget(cameras_[1], 1);
+  row_ = new QHBoxLayout;
+  row_->addWidget(cameras_[0], 1);
+  row_->addWidget(cameras_[1], 1);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(buttons);
-  layout->addLayout(row, 1);
+  layout->addLayout(row_, 1);
+  retranslateUi();
+}
+
+void LivePreview::setDevices(std::shared_ptr<CameraDevice> left, std::shared_ptr<CameraDevice> right) {
+  if (cameras_[0]->device() == left && cameras_[1]->device() == right) return;
+  stop();
+  std::shared_ptr<CameraDevice> devices[2] = {std::move(left), std::move(right)};
+  for (int i = 0; i < 2; ++i) {
+    auto* replacement = new CameraPreview(std::move(devices[i]), i == 0 ? QStringLiteral("left") : QStringLiteral("right"), this);
+    row_->replaceWidget(cameras_[i], replacement);
+    // Deleted now: its destructor detaches the device's callbacks, so none reaches a dead view.
+    delete cameras_[i];
+    cameras_[i] = replacement;
+  }
+  copy_report_->clear();
   retranslateUi();
 }
 

@@ -24,6 +24,7 @@ namespace cv {
 class Mat;
 }
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -139,6 +140,10 @@ class LivePreview : public QWidget {
   void stop();
   bool running() const;
   CameraPreview* camera(int index) const { return cameras_[index]; }
+  // Shows another rig's devices (the session switched rigs or swapped sides): live view is
+  // stopped first and the views (their overlays, settings panel, banners) are made anew for the
+  // new devices. Nothing happens when both are the devices already shown.
+  void setDevices(std::shared_ptr<CameraDevice> left, std::shared_ptr<CameraDevice> right);
 
   // Copies the left camera's settings to the right one (what both offer), off the GUI thread;
   // copyFinished() tells when, copyReport() what could not be copied.
@@ -155,6 +160,7 @@ class LivePreview : public QWidget {
   void retranslateUi();
 
   CameraPreview* cameras_[2];
+  QHBoxLayout* row_;
   QPushButton* toggle_;
   QPushButton* same_settings_;
   QLabel* copy_report_;
