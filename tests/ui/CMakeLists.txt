@@ -15,4 +15,7 @@ fabricqa_add_test(test_ui_camera_preview
   DEPS fabricqa::ui fabricqa::camera QT)
 fabricqa_add_test(test_ui_calib_wizard SOURCES test_calib_wizard.cpp ui_test_main.h DEPS fabricqa::ui fabricqa::ui_calib QT TIMEOUT 600)
 fabricqa_add_test(test_ui_capture_calibration SOURCES test_capture_calibration.cpp ui_test_main.h DEPS fabricqa::ui QT TIMEOUT 600)
+fabricqa_add_test(test_ui_capture_rig
+  SOURCES test_capture_rig.cpp ${PROJECT_SOURCE_DIR}/tests/core/camera/scripted_gphoto_api.cpp ui_test_main.h
+  DEPS fabricqa::ui fabricqa::camera QT TIMEOUT 120)
 fabricqa_add_test(test_ui_workflow_startup SOURCES test_startup_database.cpp ui_test_main.h DEPS fabricqa::ui QT TIMEOUT 120)
