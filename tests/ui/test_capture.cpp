@@ -114,7 +114,10 @@ class TestCapture : public QObject {
     QVERIFY(fs::exists(rows[0].capture.right_path));
     QVERIFY(fs::exists(fs::path(rows[0].capture.left_path).parent_path() / "calib.yaml"));
     QVERIFY(fs::path(rows[0].capture.left_path).string().rfind(SessionsDir(), 0) == 0);
-    QCOMPARE(rows[0].measurement.grades.size(), std::size_t(2));
+    // Smoothness, pilling and (with the shipped fuzzing model) the Cotton Inc. fuzzing grade.
+    QCOMPARE(rows[0].measurement.grades.size(), std::size_t(3));
+    QCOMPARE(QString::fromStdString(rows[0].measurement.grades[2].standard),
+             QStringLiteral("Cotton Incorporated fuzzing scale"));
 
     HistoryPanel* history = window_->historyPanel();
     QVERIFY(history->refresh());

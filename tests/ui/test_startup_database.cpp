@@ -1,7 +1,8 @@
 // The startup path of the workstation against a results database it must not write: the real
 // MainWindow is built on a read-only file and on a damaged one, the message boxes it raises are
 // answered as an operator would (by clicking their buttons), and the outcome is checked on disk
-// and in the window. Also File > Export Reports..., which opens the manager's export dialog.
+// and in the window. Also File > Export Reports..., which opens the manager's export dialog, and
+// the results panel's fuzzing grade card.
 #include <QAbstractButton>
 #include <QAction>
 #include <QDir>
@@ -32,6 +33,7 @@
 #include "ui/main_window.h"
 #include "ui/results/export_dialog.h"
 #include "ui/results/history_panel.h"
+#include "ui/results/result_panel.h"
 #include "ui/results/workflow_links.h"
 
 using namespace fabricqa;
@@ -250,6 +252,43 @@ class TestStartupDatabase : public QObject {
     action->trigger();
     QCOMPARE(links->exportDialog(), first);
     first->close();
+  }
+
+  void resultPanelShowsTheFuzzingGrade() {
+    AddGraded(db_, "FZ-1");
+    {
+      auto store = ResultsStore::Open(db_);
+      ResultQuery q;
+      q.specimen_code = "FZ-1";
+      MeasurementRecord m = store->Query(q).at(0).measurement;
+      for (auto& g : m.grades) g.id = 0;
+      m.grades.push_back({0, "Cotton Incorporated fuzzing scale", 4, 0.7, "fuzzing_cotton_v1"});
+      store->AddRegrade(m);
+      // Stored before fuzzing grades had a record: only result.json has it.
+      AddGraded(db_, "FZ-2");
+      q.specimen_code = "FZ-2";
+      m = store->Query(q).at(0).measurement;
+      for (auto& g : m.grades) g.id = 0;
+      m.result_json = R"({"fuzzing":{"grade":{"value":2,"standard":"Cotton Incorporated fuzzing scale"}}})";
+      store->AddRegrade(m);
+    }
+    auto grade_texts = [](const ResultPanel& panel) {
+      QStringList texts;
+      for (auto* label : panel.findChildren<QLabel*>(QStringLiteral("gradeValue"))) texts << label->text();
+      texts.sort();
+      return texts;
+    };
+    ResultPanel panel;
+    QVERIFY(panel.showSpecimen(QString::fromStdString(db_), QStringLiteral("FZ-1")));
+    QCOMPARE(grade_texts(panel), (QStringList{QStringLiteral("F4"), QStringLiteral("SA-3.5")}));
+    QCOMPARE(panel.findChildren<QPushButton*>(QStringLiteral("overrideButton")).size(), 2);
+    QVERIFY(panel.overrideGrade(QStringLiteral("Cotton Incorporated fuzzing scale"), 3, QStringLiteral("sup"),
+                                QStringLiteral("fuzz seen on the back"), nullptr));
+    QCOMPARE(grade_texts(panel), (QStringList{QStringLiteral("F3"), QStringLiteral("SA-3.5")}));
+
+    QVERIFY(panel.showSpecimen(QString::fromStdString(db_), QStringLiteral("FZ-2")));
+    QCOMPARE(grade_texts(panel), (QStringList{QStringLiteral("F2"), QStringLiteral("SA-3.5")}));
+    QCOMPARE(panel.findChildren<QPushButton*>(QStringLiteral("overrideButton")).size(), 1);  // not overridable
   }
 
   void damagedDatabaseAndQuitChangesNothing() {

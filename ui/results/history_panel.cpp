@@ -153,7 +153,8 @@ bool HistoryPanel::refresh() {
     text(kTest, !r.test_code.empty() ? r.test_code : r.capture.study);
     for (const GradeRecord& g : r.measurement.grades) {
       const GradeView view = GradeOf(r, g.standard);
-      if (!view.present) continue;
+      // The table has columns for the smoothness and the pilling grade; fuzzing is in the results panel.
+      if (!view.present || IsFuzzingStandard(g.standard)) continue;
       const int column = g.standard == kSmoothnessStandard ? kSmoothness : kPilling;
       QString shown = FormatGrade(g.standard, view.effective);
       if (view.effective != view.measured) shown += tr(" (overridden)");

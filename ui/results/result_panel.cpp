@@ -101,6 +101,7 @@ bool IsSmoothness(const std::string& standard) { return standard == kSmoothnessS
 }  // namespace
 
 QString FormatGrade(const std::string& standard, double value) {
+  if (IsFuzzingStandard(standard)) return QString::fromStdString(FuzzingGradeText(value));
   const QString number = QString::number(value, 'f', std::abs(value - std::round(value)) < 1e-9 ? 0 : 1);
   return IsSmoothness(standard) ? QStringLiteral("SA-") + number : number;
 }
@@ -285,18 +286,19 @@ void ResultPanel::rebuild() {
   if (!r.capture.complete) line2 << tr("<b>incomplete pair</b>");
   details_->setText(line1.join(QStringLiteral(" · ")) + QStringLiteral("<br>") + line2.join(QStringLiteral(" · ")));
 
-  for (const GradeRecord& g : r.measurement.grades) {
-    const GradeView view = GradeOf(r, g.standard);
-    if (!view.present) continue;
-    const QString standard = QString::fromStdString(g.standard);
+  // One card per grade; `model_id` empty: a grade read from result.json, which cannot be overridden.
+  auto add_card = [&](const std::string& standard_name, const GradeView& view, const std::string& model_id) {
+    const QString standard = QString::fromStdString(standard_name);
     auto* card = new QFrame(grades_);
     card->setFrameShape(QFrame::StyledPanel);
-    const bool is_method = g.standard == s.test_method;
+    const bool is_method = standard_name == s.test_method;
     card->setStyleSheet(is_method ? QStringLiteral("QFrame { background: #eef5ff; }") : QString());
-    auto* name = new QLabel(IsSmoothness(g.standard) ? tr("%1 smoothness").arg(standard)
-                                                     : tr("%1 pilling").arg(standard),
+    // The fuzzing scale's name says what it grades.
+    auto* name = new QLabel(IsSmoothness(standard_name)       ? tr("%1 smoothness").arg(standard)
+                            : IsFuzzingStandard(standard_name) ? standard
+                                                               : tr("%1 pilling").arg(standard),
                             card);
-    auto* value = new QLabel(FormatGrade(g.standard, view.effective), card);
+    auto* value = new QLabel(FormatGrade(standard_name, view.effective), card);
     value->setObjectName(QStringLiteral("gradeValue"));
     QFont huge = value->font();
     huge.setPointSizeF(huge.pointSizeF() * 2.6);
@@ -305,28 +307,39 @@ void ResultPanel::rebuild() {
     grade_labels_[standard] = value;
     QStringList notes;
     if (view.score) {
-      notes << (IsSmoothness(g.standard) ? tr("continuous score %1").arg(*view.score, 0, 'f', 2)
-                                         : tr("confidence %1").arg(*view.score, 0, 'f', 2));
+      notes << (IsSmoothness(standard_name) ? tr("continuous score %1").arg(*view.score, 0, 'f', 2)
+                                            : tr("confidence %1").arg(*view.score, 0, 'f', 2));
     }
     if (view.effective != view.measured || !view.override_reason.empty()) {
       notes << tr("overridden by %1 (measured %2): %3")
-                   .arg(QString::fromStdString(view.override_who), FormatGrade(g.standard, view.measured),
+                   .arg(QString::fromStdString(view.override_who), FormatGrade(standard_name, view.measured),
                         QString::fromStdString(view.override_reason));
     }
-    notes << tr("model %1").arg(QString::fromStdString(g.model_id));
+    if (!model_id.empty()) notes << tr("model %1").arg(QString::fromStdString(model_id));
     auto* note = new QLabel(notes.join(QStringLiteral("<br>")), card);
     note->setWordWrap(true);
-    auto* override_button = new QPushButton(tr("Override..."), card);
-    override_button->setObjectName(QStringLiteral("overrideButton"));
-    connect(override_button, &QPushButton::clicked, this, [this, standard] { askOverride(standard); });
     auto* grid = new QGridLayout(card);
     grid->addWidget(name, 0, 0, 1, 2);
     grid->addWidget(value, 1, 0, 2, 1);
     grid->addWidget(note, 1, 1);
-    grid->addWidget(override_button, 2, 1, Qt::AlignRight);
+    if (!model_id.empty()) {
+      auto* override_button = new QPushButton(tr("Override..."), card);
+      override_button->setObjectName(QStringLiteral("overrideButton"));
+      connect(override_button, &QPushButton::clicked, this, [this, standard] { askOverride(standard); });
+      grid->addWidget(override_button, 2, 1, Qt::AlignRight);
+    }
     grid->setColumnStretch(1, 1);
     grades_layout_->addWidget(card);
+  };
+  bool fuzzing_stored = false;
+  for (const GradeRecord& g : r.measurement.grades) {
+    const GradeView view = GradeOf(r, g.standard);
+    if (!view.present) continue;
+    fuzzing_stored = fuzzing_stored || IsFuzzingStandard(g.standard);
+    add_card(g.standard, view, g.model_id);
   }
+  // A result stored before the fuzzing grade had its own record still shows the grade it computed.
+  if (const GradeView fuzz = FuzzingGradeOf(r); fuzz.present && !fuzzing_stored) add_card(kFuzzingStandard, fuzz, {});
 
   if (r.measurement.regrade_of > 0) {
     auto* note = new QLabel(tr("Re-graded with the current model; the earlier result is kept in the history."), grades_);
@@ -422,7 +435,8 @@ void ResultPanel::askOverride(const QString& standard) {
   if (!row_) return;
   const GradeView view = GradeOf(*row_, standard.toStdString());
   const QString who = operator_name_.isEmpty() ? QString::fromStdString(row_->specimen.operator_name) : operator_name_;
-  OverrideDialog dialog(standard, view.effective, 1, 5, who, this);
+  const bool fuzz = IsFuzzingStandard(standard.toStdString());
+  OverrideDialog dialog(standard, view.effective, 1, fuzz ? 6 : 5, who, this);
   if (dialog.exec() != QDialog::Accepted) return;
   QString problem;
   if (!overrideGrade(standard, dialog.grade(), dialog.who(), dialog.reason(), &problem)) {

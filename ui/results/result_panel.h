@@ -89,7 +89,7 @@ class ResultPanel : public QWidget {
   std::map<QString, QLabel*> grade_labels_;
 };
 
-// "SA-3.5" for AATCC TM124, the plain number for the pilling scales.
+// "SA-3.5" for AATCC TM124, the plain number for the pilling scales, "F3" for fuzzing.
 QString FormatGrade(const std::string& standard, double value);
 
 }  // namespace fabricqa::ui
