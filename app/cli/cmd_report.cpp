@@ -67,13 +67,10 @@ int RunReport(CliArgs& args) {
   std::vector<ResultRow> rows;
   std::string selection;
   if (!test_code.empty()) {
-    const auto test = store->GetTest(test_code);
-    if (!test) ThrowBadInput("test '" + test_code + "' is not in '" + db_path + "'");
-    for (std::int64_t id : test->specimen_ids) {
-      ResultQuery one;
-      one.specimen_code = store->GetSpecimen(id)->code;
-      for (auto& r : store->Query(one)) rows.push_back(std::move(r));
-    }
+    if (!store->GetTest(test_code)) ThrowBadInput("test '" + test_code + "' is not in '" + db_path + "'");
+    ResultQuery of_test;
+    of_test.test_code = test_code;
+    rows = store->Query(of_test);  // one batched query, in the test's specimen order
     selection = "test " + test_code;
   } else {
     rows = store->Query(query);
