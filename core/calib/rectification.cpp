@@ -167,6 +167,12 @@ Rectification ComputeRectification(const StereoCalibration& calibration, cv::Siz
   r.K1 = c.K1, r.K2 = c.K2, r.D1 = c.D1, r.D2 = c.D2;
   cv::initUndistortRectifyMap(c.K1, c.D1, r.R1, r.P1, rectified_size, CV_16SC2, r.left_map1, r.left_map2);
   cv::initUndistortRectifyMap(c.K2, c.D2, r.R2, r.P2, rectified_size, CV_16SC2, r.right_map1, r.right_map2);
+  // Inside = all four bilinear neighbours in the image: a white image stays 255 exactly there.
+  const cv::Mat white(image_size, CV_8U, cv::Scalar(255));
+  cv::remap(white, r.left_inside, r.left_map1, r.left_map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+  cv::remap(white, r.right_inside, r.right_map1, r.right_map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+  cv::compare(r.left_inside, 255, r.left_inside, cv::CMP_EQ);
+  cv::compare(r.right_inside, 255, r.right_inside, cv::CMP_EQ);
   std::lock_guard<std::mutex> lock(g_cache_mutex);
   g_cache.emplace_front(key, r);
   if (g_cache.size() > kCacheEntries) g_cache.pop_back();
@@ -181,8 +187,13 @@ void Rectification::RectifyPair(const cv::Mat& left, const cv::Mat& right, cv::M
                   " but the rectification is for " + std::to_string(image_size.width) + " x " +
                   std::to_string(image_size.height));
   }
-  cv::remap(left, left_rectified, left_map1, left_map2, interpolation, cv::BORDER_CONSTANT);
-  cv::remap(right, right_rectified, right_map1, right_map2, interpolation, cv::BORDER_CONSTANT);
+  // Covering views have areas outside each image. Black there puts a strong edge along every
+  // image border that the coarse pyramid levels match (half-scale plain weave: valid 0.956 ->
+  // 0.971, RMS 0.557 -> 0.266 mm with replicated borders); what is matched there is removed
+  // afterwards with left_inside / right_inside (core/pipeline reconstruct).
+  const int border = cover ? cv::BORDER_REPLICATE : cv::BORDER_CONSTANT;
+  cv::remap(left, left_rectified, left_map1, left_map2, interpolation, border);
+  cv::remap(right, right_rectified, right_map1, right_map2, interpolation, border);
 }
 
 cv::Point2d Rectification::RectifiedLeftToOriginal(const cv::Point2d& p) const {

@@ -30,6 +30,10 @@ struct Rectification {
   cv::Rect roi1, roi2;    // valid pixels of each rectified image
   // cv::initUndistortRectifyMap tables, fixed point (CV_16SC2 + CV_16UC1): rectified <- original.
   cv::Mat left_map1, left_map2, right_map1, right_map2;
+  // CV_8U, 255 where the rectified pixel shows its original image (all of it but the corners at
+  // alpha 0; covering views also have areas outside, which RectifyPair fills by replicating the
+  // border, so results there must be dropped).
+  cv::Mat left_inside, right_inside;
   // Rectified-left coordinates of every ORIGINAL left pixel (CV_32FC2), for cv::remap of
   // rectified-grid results onto the original grid. Computed on first use (OriginalToRectifiedGridMap)
   // and shared by every copy, so per calibration and size (ComputeRectification caches).
@@ -41,6 +45,7 @@ struct Rectification {
   double DisparityOffsetPx() const { return P2(0, 2) - P1(0, 2); }
 
   // Rectifies both images (any type cv::remap accepts). Throws Error(kBadInput) if a size differs.
+  // Outside the original image: black, or the replicated border for covering views.
   void RectifyPair(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified, cv::Mat& right_rectified,
                    int interpolation = 1 /* cv::INTER_LINEAR */) const;
   // Rectified-left pixel -> original (distorted) left pixel, exact (no iteration).

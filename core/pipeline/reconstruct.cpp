@@ -1,7 +1,9 @@
 #include "core/pipeline/reconstruct.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -9,6 +11,7 @@
 #include "core/common/log.h"
 #include "core/common/pfm.h"
 #include "core/common/stopwatch.h"
+#include "core/pipeline/pair_orientation.h"
 #include "core/stereo/matcher.h"
 #include "core/surface/ply_writer.h"
 #include "core/surface/triangulation.h"
@@ -39,6 +42,7 @@ void ReconstructOptions::Describe(OptionSet& set) {
   set.Add("rectify_alpha", &rectify_alpha, "with rectify-cover off: rectification free scaling (0 = valid pixels only)",
           -1, 1);
   set.Add("mesh_step", &mesh_step, "surface.ply keeps every n-th height-map cell", 1, 64);
+  set.Add("check_orientation", &check_orientation, "refuse a pair whose left and right images are swapped");
 }
 
 std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_depth_mm, double max_depth_mm) {
@@ -49,6 +53,12 @@ std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_dep
 }
 
 namespace {
+
+std::string Percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  return text;
+}
 
 cv::Mat ToEightBit(const cv::Mat& image, const std::string& which) {
   if (image.empty()) ThrowBadInput("the " + which + " image is empty");
@@ -80,6 +90,34 @@ RectifiedGeometry GeometryOf(const Rectification& r, const StereoCalibration& c)
   return g;
 }
 
+// Covering views extend past both images (filled by replicating their borders): a disparity is a
+// measurement only where the left pixel and its match lie inside the original images. The valid
+// fraction is then of the rectified left pixels that show the left image.
+void KeepInsideBothImages(Reconstruction& rec) {
+  const cv::Mat& left_inside = rec.rectification.left_inside;
+  const cv::Mat& right_inside = rec.rectification.right_inside;
+  const int w = rec.disparity.cols;
+  long long shown = 0, valid = 0;
+  for (int y = 0; y < rec.disparity.rows; ++y) {
+    float* d = rec.disparity.ptr<float>(y);
+    float* c = rec.confidence.empty() ? nullptr : rec.confidence.ptr<float>(y);
+    const uchar* li = left_inside.ptr<uchar>(y);
+    const uchar* ri = right_inside.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) {
+      shown += li[x] != 0;
+      if (!std::isfinite(d[x])) continue;
+      const long xr = std::lround(x - d[x]);
+      if (li[x] && xr >= 0 && xr < w && ri[xr]) {
+        ++valid;
+        continue;
+      }
+      d[x] = std::numeric_limits<float>::infinity();
+      if (c) c[x] = 0;
+    }
+  }
+  rec.valid_fraction = shown ? static_cast<double>(valid) / static_cast<double>(shown) : 0;
+}
+
 }  // namespace
 
 void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const StereoCalibration& calibration_in,
@@ -104,6 +142,17 @@ void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const S
                   " mm has a negative disparity: the left and right images (or cameras) are swapped");
   }
   rec.timings_ms.emplace_back("rectify", watch.ElapsedMs());
+  if (options.check_orientation) {
+    Stopwatch check_watch;
+    const PairOrientation o =
+        CheckPairOrientation(left, right, calibration, options.min_depth_mm, options.max_depth_mm);
+    rec.timings_ms.emplace_back("orientation_check", check_watch.ElapsedMs());
+    if (o.swapped) {
+      ThrowBadInput("the left and right images look swapped: with them exchanged " + Percent(o.swapped_share) +
+                    " of the view matches, as given only " + Percent(o.as_given_share) +
+                    "; pass the left camera's image as the left one (or use the rig's swap action)");
+    }
+  }
 }
 
 void ReconstructMatch(const cv::Mat& right_rectified, const ReconstructOptions& options, Reconstruction& rec,
@@ -119,6 +168,7 @@ void ReconstructMatch(const cv::Mat& right_rectified, const ReconstructOptions& 
   rec.disparity = match.disparity;
   rec.confidence = match.confidence;
   rec.valid_fraction = match.valid_fraction;
+  if (rec.rectification.cover) KeepInsideBothImages(rec);
   for (const auto& [stage, ms] : match.timings_ms) rec.timings_ms.emplace_back("match." + stage, ms);
   rec.timings_ms.emplace_back("match", watch.ElapsedMs());
 }

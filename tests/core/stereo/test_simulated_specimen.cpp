@@ -38,7 +38,7 @@ sim::SurfaceScore Reconstruct(const std::string& texture, double wrinkle_severit
   return sim::ScoreSurfaceAgainstTruth(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
 }
 
-// Measured 2026-12-13: valid 0.997, RMS 0.24 mm, median 0.089 mm (alpha-0 framing: valid 0.940,
+// Measured 2026-12-13: valid 0.997, RMS 0.21 mm, median 0.087 mm (alpha-0 framing: valid 0.940,
 // RMS 0.24 mm; before the flat set-up prior: valid 0.926, RMS 0.26 mm).
 TEST(SimulatedSpecimen, PilledKnitAtQuarterScale) {
   const sim::SurfaceScore s = Reconstruct("knit", 0.0, 2);
@@ -47,7 +47,7 @@ TEST(SimulatedSpecimen, PilledKnitAtQuarterScale) {
   EXPECT_LT(s.median_abs_mm, 0.11);
 }
 
-// Measured 2026-12-13: valid 1.000, RMS 0.217 mm, median 0.072 mm (alpha-0 framing: valid 0.940,
+// Measured 2026-12-13: valid 1.000, RMS 0.211 mm, median 0.072 mm (alpha-0 framing: valid 0.940,
 // RMS 0.188 mm; before the flat set-up prior: RMS 0.41 mm).
 TEST(SimulatedSpecimen, WrinkledPilledPrintAtQuarterScale) {
   const sim::SurfaceScore s = Reconstruct("print", 0.4, 3);
