@@ -63,8 +63,8 @@ class SpecimenScene : public Scene {
   // Rasterizes Specimen::Albedo (prefiltered for sample_footprint_mm) at 0.7 x the pixel
   // footprint over the height grid's extent, once per scene, for full-resolution rigs: the
   // renderer then samples it bilinearly instead of evaluating the procedural texture per
-  // supersample. Samples whose footprint is more than 1.5 x the raster's (steep facets, other
-  // rigs) and coarse rigs stay procedural.
+  // supersample. Samples whose footprint differs from the raster's by more than 1.5 x (steep
+  // facets, other supersampling) and coarse rigs stay procedural.
   void PrepareAlbedo(double sample_footprint_mm, double pixel_footprint_mm) const override;
 
   const Specimen& specimen() const { return *specimen_; }
@@ -81,6 +81,7 @@ class SpecimenScene : public Scene {
     cv::Point2d origin;
     double inv_spacing = 1, footprint = 0;
   };
+  static bool RasterFits(const AlbedoRaster& raster, double footprint_mm);
   static bool RasterAlbedo(const AlbedoRaster& raster, double x, double y, cv::Vec3f& out);
 
   std::shared_ptr<const Specimen> specimen_;

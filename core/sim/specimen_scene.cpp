@@ -82,6 +82,12 @@ void SpecimenScene::PrepareAlbedo(double sample_footprint_mm, double pixel_footp
   raster_.store(raster_storage_.get(), std::memory_order_release);
 }
 
+bool SpecimenScene::RasterFits(const AlbedoRaster& raster, double footprint_mm) {
+  // Much finer samples (another renderer's supersampling) would get a blurred texture, much
+  // coarser ones an aliased one: both stay procedural.
+  return footprint_mm <= 1.5 * raster.footprint && footprint_mm >= raster.footprint / 1.5;
+}
+
 bool SpecimenScene::RasterAlbedo(const AlbedoRaster& raster, double x, double y, cv::Vec3f& out) {
   const double gx = (x - raster.origin.x) * raster.inv_spacing, gy = (y - raster.origin.y) * raster.inv_spacing;
   if (!(gx >= 0 && gy >= 0)) return false;
@@ -99,14 +105,14 @@ bool SpecimenScene::RasterAlbedo(const AlbedoRaster& raster, double x, double y,
 cv::Vec3f SpecimenScene::Albedo(const SurfaceHit& hit, double footprint_mm) const {
   const AlbedoRaster* raster = raster_.load(std::memory_order_acquire);
   cv::Vec3f a;
-  if (raster && footprint_mm <= 1.5 * raster->footprint && RasterAlbedo(*raster, hit.point[0], hit.point[1], a)) return a;
+  if (raster && RasterFits(*raster, footprint_mm) && RasterAlbedo(*raster, hit.point[0], hit.point[1], a)) return a;
   return specimen_->Albedo(hit.point[0], hit.point[1], footprint_mm);
 }
 
 cv::Vec3f SpecimenScene::AlbedoMean(const SurfaceHit& /*hit*/, const cv::Vec3d* points, int count,
                                     double footprint_mm) const {
   const AlbedoRaster* raster = raster_.load(std::memory_order_acquire);
-  const bool use_raster = raster && footprint_mm <= 1.5 * raster->footprint;
+  const bool use_raster = raster && RasterFits(*raster, footprint_mm);
   cv::Vec3f sum(0, 0, 0), a;
   for (int k = 0; k < count; ++k) {
     if (!use_raster || !RasterAlbedo(*raster, points[k][0], points[k][1], a))
