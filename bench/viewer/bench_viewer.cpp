@@ -2,7 +2,8 @@
 // camera turns, for a reference-size height map (2500 x 1700 samples, what a 3888 x 2592
 // stereo pair gives at 0.1 mm) and half of it. Needs an X server with GLX: xvfb-run -a.
 //
-//   fabricqa-bench-viewer [--frames N] [--view WxH]
+//   fabricqa-bench-viewer [--frames N] [--view WxH] [--map WxH] [--still-triangles N]
+//                         [--moving-triangles N] [--tile-triangles N] [--no-still] [--log-stalls]
 #include <time.h>
 
 #include <algorithm>
@@ -24,6 +25,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "core/common/process_memory.h"
 #include "core/surface/height_map.h"
 #include "tests/ui/viewer/viewer_test_scenes.h"
 #include "ui/viewer/surface_viewer.h"
@@ -95,6 +97,7 @@ int main(int argc, char** argv) {
   int frames = 90;
   QSize view_size(1024, 768);
   bool still_frames = true;
+  bool log_stalls = false;  // every GUI-thread stall over 20 ms of its CPU, to stderr
   ViewerOptions options;
   std::vector<cv::Size> sizes = {cv::Size(2500, 1700), cv::Size(1250, 850)};
   for (int i = 1; i < argc; ++i) {
@@ -112,11 +115,17 @@ int main(int argc, char** argv) {
       options.max_interactive_triangles = std::max(2LL, std::atoll(argv[++i]));
     } else if (!std::strcmp(argv[i], "--no-still")) {
       still_frames = false;
+    } else if (!std::strcmp(argv[i], "--tile-triangles") && i + 1 < argc) {
+      options.max_tile_triangles = std::max(2LL, std::atoll(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--log-stalls")) {
+      log_stalls = true;
     } else {
-      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH] [--map WxH] [--still-triangles N] [--moving-triangles N] [--no-still]\n");
+      std::fprintf(stderr, "usage: fabricqa-bench-viewer [--frames N] [--view WxH] [--map WxH] [--still-triangles N] [--moving-triangles N] [--tile-triangles N] [--no-still] [--log-stalls]\n");
       return 2;
     }
   }
+  // As app/gui/main.cpp: llvmpipe's per-frame bin memory then stays in the heap.
+  fabricqa::RetainFreedMemory();
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "xcb");
   if (qEnvironmentVariableIsEmpty("DISPLAY")) {
     std::fprintf(stderr, "fabricqa-bench-viewer needs an X display: run it under xvfb-run -a\n");
@@ -170,7 +179,7 @@ int main(int argc, char** argv) {
         first_shown = true;
         first_wall = now_wall, first_cpu = now_cpu;
       }
-      if (!full_shown && !viewer.scene().interactive()) {
+      if (!full_shown && !viewer.scene().interactive() && viewer.scene().pendingStillTiles() == 0) {
         full_shown = true;
         full_wall = now_wall, full_cpu = now_cpu;
       }
@@ -185,6 +194,12 @@ int main(int argc, char** argv) {
       const double now = WallSeconds(), now_cpu = ThreadCpuSeconds();
       longest_gap = std::max(longest_gap, now - last_tick);
       longest_gap_cpu = std::max(longest_gap_cpu, now_cpu - last_tick_cpu);
+      if (log_stalls && now_cpu - last_tick_cpu > 0.02) {
+        std::fprintf(stderr, "GUI stall %.0f ms wall / %.0f ms GUI cpu: %s, %d still tiles not yet shown, %s\n",
+                     1000 * (now - last_tick), 1000 * (now_cpu - last_tick_cpu),
+                     loaded.isEmpty() ? "loading" : "loaded", viewer.scene().pendingStillTiles(),
+                     viewer.scene().interactive() ? "moving" : "at rest");
+      }
       last_tick = now, last_tick_cpu = now_cpu;
     });
     const double wall = WallSeconds(), cpu = CpuSeconds();
@@ -209,9 +224,9 @@ int main(int argc, char** argv) {
     const Rates moving = Rotate(viewer, frames);
     viewer.scene().setInteractive(false);
     const Rates still = still_frames ? Rotate(viewer, std::max(10, frames / 6)) : Rates{};
-    std::printf("| %d x %d | %lld tri (%d) | %lld tri (%d) | %.2f / %.2f | %.2f / %.2f | %.0f / %.0f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
+    std::printf("| %d x %d | %lld tri (%d) in %d tiles | %lld tri (%d) | %.2f / %.2f | %.2f / %.2f | %.0f / %.0f | %.0f | %.1f (%.1f) | %.1f (%.1f) |\n",
                 size.width, size.height, static_cast<long long>(viewer.scene().stillTriangles()),
-                viewer.scene().stillStride(), static_cast<long long>(viewer.scene().interactiveTriangles()),
+                viewer.scene().stillStride(), viewer.scene().stillTileCount(), static_cast<long long>(viewer.scene().interactiveTriangles()),
                 viewer.scene().interactiveStride(), first_wall, first_cpu, full_wall, full_cpu, 1000.0 * longest_gap, 1000.0 * longest_gap_cpu, memory,
                 moving.wall_fps, moving.cpu_ms_per_frame, still.wall_fps, still.cpu_ms_per_frame);
     std::fflush(stdout);

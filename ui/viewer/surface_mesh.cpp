@@ -47,19 +47,19 @@ int StrideForTriangleBudget(const HeightMap& map, std::int64_t max_triangles) {
   return stride;
 }
 
-vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
-                                              bool texture_coordinates) {
-  if (map.empty() || map.height_mm.type() != CV_32FC1) {
-    ThrowBadInput("3D viewer: the height map is empty or not CV_32FC1");
-  }
-  stride = std::max(1, stride);
-  const std::vector<int> cols = StridedIndices(map.cols(), stride);
-  const std::vector<int> rows = StridedIndices(map.rows(), stride);
-  const int nx = static_cast<int>(cols.size());
-  const int ny = static_cast<int>(rows.size());
-  const vtkIdType point_count = vtkIdType{nx} * ny;
+namespace {
 
-  const HeightRange range = ComputeHeightRange(map);
+// The grid rows first_row..last_row (strided indices) of the mesh of every stride-th sample.
+// Normals look past the first and last row into the whole grid, so neighbouring bands have
+// identical border vertices (no crack, no lighting seam).
+vtkSmartPointer<vtkPolyData> BuildGridBand(const HeightMap& map, const std::vector<int>& cols,
+                                           const std::vector<int>& all_rows, int first_row,
+                                           int last_row, const HeightRange& range,
+                                           bool texture_coordinates) {
+  const int nx = static_cast<int>(cols.size());
+  const int ny = last_row - first_row + 1;
+  const int grid_rows = static_cast<int>(all_rows.size());
+  const vtkIdType point_count = vtkIdType{nx} * ny;
   // Unknown samples get a point too (grid indexing stays trivial) but no triangle; keep them
   // inside the known height range so they never widen the bounds.
   const float fill = range.valid ? static_cast<float>(range.min_mm) : 0.0f;
@@ -87,13 +87,15 @@ vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
     st = tcoords->GetPointer(0);
   }
 
+  // gy: row of the whole grid; the band's points start at first_row.
+  const std::vector<int>& rows = all_rows;
   auto height_at = [&](int gx, int gy) { return map.height_mm.at<float>(rows[gy], cols[gx]); };
-  cv::parallel_for_(cv::Range(0, ny), [&](const cv::Range& span) {
+  cv::parallel_for_(cv::Range(first_row, last_row + 1), [&](const cv::Range& span) {
     for (int gy = span.start; gy < span.end; ++gy) {
       const int r = rows[gy];
       const float y = static_cast<float>(WorldY(map, r));
       for (int gx = 0; gx < nx; ++gx) {
-        const vtkIdType id = vtkIdType{gy} * nx + gx;
+        const vtkIdType id = vtkIdType{gy - first_row} * nx + gx;
         const int c = cols[gx];
         const float h = height_at(gx, gy);
         const bool known = std::isfinite(h);
@@ -113,7 +115,7 @@ vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
         double dh_du = 0.0, dh_dv = 0.0;
         if (known) {
           const int left = std::max(gx - 1, 0), right = std::min(gx + 1, nx - 1);
-          const int up = std::max(gy - 1, 0), down = std::min(gy + 1, ny - 1);
+          const int up = std::max(gy - 1, 0), down = std::min(gy + 1, grid_rows - 1);
           dh_du = slope(left, gy, right, gy, (cols[right] - cols[left]) * map.spacing_mm);
           if (dh_du == 0.0 && left != gx) dh_du = slope(left, gy, gx, gy, (c - cols[left]) * map.spacing_mm);
           if (dh_du == 0.0 && right != gx) dh_du = slope(gx, gy, right, gy, (cols[right] - c) * map.spacing_mm);
@@ -137,7 +139,8 @@ vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
   // Two passes over the cell rows: count, then fill at prefix-summed offsets, both parallel.
   const int cell_rows = std::max(0, ny - 1);
   std::vector<std::int32_t> row_triangles(static_cast<size_t>(cell_rows) + 1, 0);
-  auto known_at = [&](int gx, int gy) { return std::isfinite(height_at(gx, gy)); };
+  // Here gy counts the band's cell rows; its points are grid rows first_row + gy.
+  auto known_at = [&](int gx, int gy) { return std::isfinite(height_at(gx, first_row + gy)); };
   cv::parallel_for_(cv::Range(0, cell_rows), [&](const cv::Range& span) {
     for (int gy = span.start; gy < span.end; ++gy) {
       std::int32_t count = 0;
@@ -200,6 +203,68 @@ vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
     mesh->GetPointData()->SetTCoords(tcoords);
   }
   return mesh;
+}
+
+void CheckHeightMap(const HeightMap& map) {
+  if (map.empty() || map.height_mm.type() != CV_32FC1) {
+    ThrowBadInput("3D viewer: the height map is empty or not CV_32FC1");
+  }
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
+                                              bool texture_coordinates) {
+  CheckHeightMap(map);
+  stride = std::max(1, stride);
+  const std::vector<int> cols = StridedIndices(map.cols(), stride);
+  const std::vector<int> rows = StridedIndices(map.rows(), stride);
+  return BuildGridBand(map, cols, rows, 0, static_cast<int>(rows.size()) - 1, ComputeHeightRange(map),
+                       texture_coordinates);
+}
+
+std::vector<vtkSmartPointer<vtkPolyData>> BuildSurfaceMeshTiles(const HeightMap& map, int stride,
+                                                                bool texture_coordinates,
+                                                                std::int64_t max_tile_triangles,
+                                                                std::vector<cv::Vec2i>* map_rows) {
+  CheckHeightMap(map);
+  stride = std::max(1, stride);
+  const std::vector<int> cols = StridedIndices(map.cols(), stride);
+  const std::vector<int> rows = StridedIndices(map.rows(), stride);
+  const HeightRange range = ComputeHeightRange(map);
+  const int cell_rows = std::max(1, static_cast<int>(rows.size()) - 1);
+  const std::int64_t row_triangles = 2 * std::int64_t{std::max(1, static_cast<int>(cols.size()) - 1)};
+  const std::int64_t per_tile = std::max<std::int64_t>(max_tile_triangles, row_triangles);
+  const int tiles = static_cast<int>(std::min<std::int64_t>(
+      cell_rows, (row_triangles * cell_rows + per_tile - 1) / per_tile));
+  std::vector<vtkSmartPointer<vtkPolyData>> bands;
+  bands.reserve(static_cast<size_t>(tiles));
+  for (int t = 0; t < tiles; ++t) {
+    // Bands of (nearly) equal height; band t's last grid row is band t+1's first.
+    const int first = static_cast<int>(std::int64_t{cell_rows} * t / tiles);
+    const int last = std::min(static_cast<int>(std::int64_t{cell_rows} * (t + 1) / tiles),
+                              static_cast<int>(rows.size()) - 1);
+    bands.push_back(BuildGridBand(map, cols, rows, first, last, range, texture_coordinates));
+    if (map_rows != nullptr) {
+      map_rows->push_back({rows[static_cast<size_t>(first)], rows[static_cast<size_t>(last)]});
+    }
+  }
+  return bands;
+}
+
+vtkSmartPointer<vtkPolyData> BuildSurfaceMeshRows(const HeightMap& map, int stride,
+                                                  bool texture_coordinates, cv::Vec2i map_rows) {
+  CheckHeightMap(map);
+  stride = std::max(1, stride);
+  const int first = std::clamp(map_rows[0], 0, map.rows() - 1);
+  const int last = std::clamp(map_rows[1], first, map.rows() - 1);
+  std::vector<int> rows;
+  for (int r = first; r < last; r += stride) {
+    rows.push_back(r);
+  }
+  rows.push_back(last);
+  return BuildGridBand(map, StridedIndices(map.cols(), stride), rows, 0, static_cast<int>(rows.size()) - 1,
+                       ComputeHeightRange(map), texture_coordinates);
 }
 
 vtkSmartPointer<vtkLookupTable> MakeViridisLookupTable(int colours) {

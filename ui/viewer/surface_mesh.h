@@ -4,6 +4,7 @@
 // keeps the frame right-handed with z = height up, and a camera above the specimen sees it the
 // way the photo shows it. Vertical exaggeration is an actor scale on z, never baked in.
 #include <cstdint>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -28,6 +29,21 @@ int StrideForTriangleBudget(const HeightMap& map, std::int64_t max_triangles);
 // Built with 32-bit cell storage: a 2500 x 1700 grid fits with room to spare.
 vtkSmartPointer<vtkPolyData> BuildSurfaceMesh(const HeightMap& map, int stride,
                                               bool texture_coordinates);
+
+// The same mesh as BuildSurfaceMesh, cut into bands of whole grid rows of at most about
+// max_tile_triangles each (at least one grid row). Neighbouring bands share their border row of
+// vertices with identical positions, normals and scalars, so together they draw exactly the
+// single mesh. The viewer puts one band on screen per event-loop turn instead of all in one
+// frame. map_rows, when given, receives each band's first and last map row.
+std::vector<vtkSmartPointer<vtkPolyData>> BuildSurfaceMeshTiles(const HeightMap& map, int stride,
+                                                                bool texture_coordinates,
+                                                                std::int64_t max_tile_triangles,
+                                                                std::vector<cv::Vec2i>* map_rows = nullptr);
+
+// Every stride-th sample of the map rows map_rows[0]..map_rows[1] (both always included): the
+// coarse mesh cut at a still band's rows, shown in its place until that band is on screen.
+vtkSmartPointer<vtkPolyData> BuildSurfaceMeshRows(const HeightMap& map, int stride,
+                                                  bool texture_coordinates, cv::Vec2i map_rows);
 
 // Viridis (perceptually uniform, colour-blind safe), sampled into a lookup table. NaN: grey.
 vtkSmartPointer<vtkLookupTable> MakeViridisLookupTable(int colours = 256);

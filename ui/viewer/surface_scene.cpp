@@ -64,6 +64,7 @@ void ViewerOptions::Check() const {
   CheckOption(max_still_triangles >= 2, "max_still_triangles", "at least 2");
   CheckOption(max_interactive_triangles >= 2 && max_interactive_triangles <= max_still_triangles,
               "max_interactive_triangles", "at least 2 and at most max_still_triangles");
+  CheckOption(max_tile_triangles >= 2, "max_tile_triangles", "at least 2");
 }
 
 SurfaceScene::SurfaceScene(ViewerOptions options)
@@ -82,25 +83,14 @@ SurfaceScene::SurfaceScene(ViewerOptions options)
   surface_property_->SetSpecularPower(20.0);
   surface_property_->SetInterpolationToGouraud();
 
-  for (auto* slot : {&still_mapper_, &interactive_mapper_}) {
-    *slot = vtkSmartPointer<vtkPolyDataMapper>::New();
-    (*slot)->SetLookupTable(lookup_table_);
-    (*slot)->SetScalarModeToUsePointData();
-    (*slot)->SetColorModeToMapScalars();
-    // Per-vertex colours: texture interpolation wraps values above the range (pill tops) to
-    // the bottom colour on VTK 9.1.
-    (*slot)->InterpolateScalarsBeforeMappingOff();
-    (*slot)->UseLookupTableScalarRangeOn();
-  }
-  still_actor_ = vtkSmartPointer<vtkActor>::New();
-  still_actor_->SetMapper(still_mapper_);
+  interactive_mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+  configureSurfaceMapper(interactive_mapper_);
   interactive_actor_ = vtkSmartPointer<vtkActor>::New();
   interactive_actor_->SetMapper(interactive_mapper_);
-  for (vtkActor* actor : {still_actor_.Get(), interactive_actor_.Get()}) {
-    actor->SetProperty(surface_property_);
-    actor->VisibilityOff();
-    renderer_->AddActor(actor);
-  }
+  interactive_actor_->SetProperty(surface_property_);
+  interactive_actor_->VisibilityOff();
+  renderer_->AddActor(interactive_actor_);
+
 
   color_bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
   color_bar_->SetLookupTable(lookup_table_);
@@ -165,9 +155,65 @@ SurfaceScene::SurfaceScene(ViewerOptions options)
 
 SurfaceScene::~SurfaceScene() = default;
 
+void SurfaceScene::configureSurfaceMapper(vtkPolyDataMapper* mapper) const {
+  mapper->SetLookupTable(lookup_table_);
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToMapScalars();
+  // Per-vertex colours: texture interpolation wraps values above the range (pill tops) to
+  // the bottom colour on VTK 9.1.
+  mapper->InterpolateScalarsBeforeMappingOff();
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->SetScalarVisibility(!textured_);
+}
+
 std::int64_t SurfaceScene::stillTriangles() const {
-  vtkPolyData* mesh = still_mapper_->GetInput();
-  return mesh != nullptr ? mesh->GetNumberOfPolys() : 0;
+  std::int64_t triangles = 0;
+  for (const auto& mapper : still_mappers_) {
+    vtkPolyData* mesh = mapper->GetInput();
+    triangles += mesh != nullptr ? mesh->GetNumberOfPolys() : 0;
+  }
+  return triangles;
+}
+
+std::vector<vtkActor*> SurfaceScene::allSurfaceActors() const {
+  std::vector<vtkActor*> actors{interactive_actor_.Get()};
+  for (const auto& actor : still_actors_) actors.push_back(actor.Get());
+  for (const auto& actor : band_actors_) actors.push_back(actor.Get());
+  return actors;
+}
+
+int SurfaceScene::pendingStillTiles() const {
+  return static_cast<int>(still_actors_.size()) - revealed_tiles_;
+}
+
+bool SurfaceScene::revealNextStillTile() {
+  if (revealed_tiles_ >= static_cast<int>(still_actors_.size())) {
+    return false;
+  }
+  ++revealed_tiles_;
+  updateSurfaceVisibility();
+  return true;
+}
+
+void SurfaceScene::revealAllStillTiles() {
+  revealed_tiles_ = static_cast<int>(still_actors_.size());
+  updateSurfaceVisibility();
+}
+
+void SurfaceScene::updateSurfaceVisibility() {
+  const bool has = hasSurface();
+  interactive_actor_->SetVisibility(has && interactive_);
+  for (int tile = 0; tile < static_cast<int>(still_actors_.size()); ++tile) {
+    const bool revealed = tile < revealed_tiles_;
+    still_actors_[static_cast<size_t>(tile)]->SetVisibility(has && !interactive_ && revealed);
+    if (tile < static_cast<int>(band_actors_.size())) {
+      band_actors_[static_cast<size_t>(tile)]->SetVisibility(has && !interactive_ && !revealed);
+    }
+  }
+  // The axes' labels are laid out and drawn again every frame (~3 ms of CPU of a 1024 x 768
+  // llvmpipe frame), and their first frame costs more: shown at rest with the whole still
+  // mesh only.
+  axes_->SetVisibility(has && axes_visible_ && !interactive_ && pendingStillTiles() == 0);
 }
 
 PreparedSurface PrepareSurface(HeightMap map, const ViewerOptions& options) {
@@ -184,10 +230,18 @@ PreparedSurface PrepareSurface(HeightMap map, const ViewerOptions& options) {
   prepared.still_stride = StrideForTriangleBudget(map, options.max_still_triangles);
   prepared.interactive_stride =
       std::max(prepared.still_stride, StrideForTriangleBudget(map, options.max_interactive_triangles));
-  prepared.still = BuildSurfaceMesh(map, prepared.still_stride, true);
-  prepared.interactive = prepared.interactive_stride == prepared.still_stride
-                             ? prepared.still
-                             : BuildSurfaceMesh(map, prepared.interactive_stride, true);
+  std::vector<cv::Vec2i> tile_rows;
+  prepared.still_tiles =
+      BuildSurfaceMeshTiles(map, prepared.still_stride, true, options.max_tile_triangles, &tile_rows);
+  if (prepared.interactive_stride == prepared.still_stride) {
+    prepared.interactive = prepared.still_tiles.size() == 1 ? prepared.still_tiles.front()
+                                                            : BuildSurfaceMesh(map, prepared.interactive_stride, true);
+  } else {
+    prepared.interactive = BuildSurfaceMesh(map, prepared.interactive_stride, true);
+    for (const cv::Vec2i& rows : tile_rows) {
+      prepared.coarse_bands.push_back(BuildSurfaceMeshRows(map, prepared.interactive_stride, true, rows));
+    }
+  }
   prepared.map = std::move(map);
   return prepared;
 }
@@ -195,7 +249,7 @@ PreparedSurface PrepareSurface(HeightMap map, const ViewerOptions& options) {
 void SurfaceScene::setHeightMap(HeightMap map) { setSurface(PrepareSurface(std::move(map), options_)); }
 
 void SurfaceScene::setSurface(PreparedSurface prepared) {
-  if (prepared.map.empty() || !prepared.still || !prepared.interactive) {
+  if (prepared.map.empty() || prepared.still_tiles.empty() || !prepared.interactive) {
     ThrowUsage("3D viewer: setSurface needs the result of PrepareSurface");
   }
   const bool first = map_.empty();
@@ -203,7 +257,31 @@ void SurfaceScene::setSurface(PreparedSurface prepared) {
   range_ = prepared.range;
   still_stride_ = prepared.still_stride;
   interactive_stride_ = prepared.interactive_stride;
-  still_mapper_->SetInputData(prepared.still);
+  for (const auto& actor : still_actors_) renderer_->RemoveActor(actor);
+  for (const auto& actor : band_actors_) renderer_->RemoveActor(actor);
+  still_mappers_.clear();
+  still_actors_.clear();
+  band_actors_.clear();
+  auto add_surface_actor = [this](vtkPolyData* mesh, std::vector<vtkSmartPointer<vtkActor>>& actors) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    configureSurfaceMapper(mapper);
+    mapper->SetInputData(mesh);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->SetProperty(surface_property_);
+    actor->VisibilityOff();
+    renderer_->AddActor(actor);
+    actors.push_back(actor);
+  };
+  for (const vtkSmartPointer<vtkPolyData>& tile : prepared.still_tiles) {
+    add_surface_actor(tile, still_actors_);
+    still_mappers_.push_back(static_cast<vtkPolyDataMapper*>(still_actors_.back()->GetMapper()));
+  }
+  for (const vtkSmartPointer<vtkPolyData>& band : prepared.coarse_bands) {
+    add_surface_actor(band, band_actors_);
+  }
+  // Without coarse bands to stand in, the still tiles go on screen together.
+  revealed_tiles_ = band_actors_.size() == still_actors_.size() ? 0 : static_cast<int>(still_actors_.size());
   interactive_mapper_->SetInputData(prepared.interactive);
   hovered_pill_ = -1;
   if (prepared.colour_range.valid) {
@@ -220,7 +298,13 @@ void SurfaceScene::setSurface(PreparedSurface prepared) {
 
 vtkBillboardTextActor3D* SurfaceScene::pillLabel() const { return pill_label_; }
 
-vtkActor* SurfaceScene::surfaceActor() const { return interactive_ ? interactive_actor_ : still_actor_; }
+std::vector<vtkActor*> SurfaceScene::surfaceActors() const {
+  std::vector<vtkActor*> actors;
+  for (vtkActor* actor : allSurfaceActors()) {
+    if (actor->GetVisibility()) actors.push_back(actor);
+  }
+  return actors;
+}
 
 std::int64_t SurfaceScene::interactiveTriangles() const {
   vtkPolyData* mesh = interactive_mapper_->GetInput();
@@ -262,14 +346,13 @@ void SurfaceScene::setTextured(bool textured) {
 
 void SurfaceScene::applyColoring() {
   lookup_table_->SetRange(color_range_[0], color_range_[1]);
-  for (vtkActor* actor : {still_actor_.Get(), interactive_actor_.Get()}) {
+  for (vtkActor* actor : allSurfaceActors()) {
     actor->SetTexture(textured_ ? texture_.Get() : nullptr);
+    actor->GetMapper()->SetScalarVisibility(!textured_);
   }
-  still_mapper_->SetScalarVisibility(!textured_);
-  interactive_mapper_->SetScalarVisibility(!textured_);
   surface_property_->SetColor(1.0, 1.0, 1.0);
   color_bar_->SetVisibility(hasSurface() && color_bar_visible_ && !textured_);
-  axes_->SetVisibility(hasSurface() && axes_visible_ && !interactive_);
+  updateSurfaceVisibility();
 }
 
 void SurfaceScene::setColorRange(double min_mm, double max_mm) {
@@ -304,8 +387,12 @@ void SurfaceScene::setExaggeration(double factor) {
 }
 
 void SurfaceScene::updateWorldBounds() {
-  vtkActor* all[] = {still_actor_, interactive_actor_, ridges_, valleys_, pills_, boundary_,
-                     hovered_pill_outline_, cross_section_, leveling_, reference_plane_};
+  std::vector<vtkActor*> all = allSurfaceActors();
+  for (vtkActor* actor : {ridges_.Get(), valleys_.Get(), pills_.Get(), boundary_.Get(),
+                          hovered_pill_outline_.Get(), cross_section_.Get(), leveling_.Get(),
+                          reference_plane_.Get()}) {
+    all.push_back(actor);
+  }
   for (vtkActor* actor : all) {
     actor->SetScale(1.0, 1.0, exaggeration_);
   }
@@ -328,12 +415,7 @@ void SurfaceScene::updateWorldBounds() {
 
 void SurfaceScene::setInteractive(bool interactive) {
   interactive_ = interactive;
-  const bool has = hasSurface();
-  still_actor_->SetVisibility(has && !interactive_);
-  interactive_actor_->SetVisibility(has && interactive_);
-  // The axes' labels are laid out and drawn again every frame (~3 ms of CPU of a 1024 x 768
-  // llvmpipe frame): shown at rest only, like the full mesh.
-  axes_->SetVisibility(has && axes_visible_ && !interactive_);
+  updateSurfaceVisibility();
 }
 
 double SurfaceScene::overlayLift() const {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <QImage>
 #include <vtkPolyData.h>
@@ -38,6 +39,11 @@ struct ViewerOptions {
   // of CPU plus ~0.3 us per triangle (bench/viewer): 40 k triangles (a 1.5 mm grid on the
   // reference specimen) keep a frame near 20 ms of CPU, under the 33 ms of 30 fps.
   std::int64_t max_interactive_triangles = 40'000;
+  // The still mesh goes on screen in bands of at most this many triangles, one per event-loop
+  // turn, each replacing its coarse band: its first frame with 0.9 M triangles froze the
+  // window for ~0.6 s of GUI-thread CPU (upload and llvmpipe's first draw); ~120 k keep each
+  // turn near 1/8 of that.
+  std::int64_t max_tile_triangles = 120'000;
   void Check() const;
 };
 
@@ -50,7 +56,11 @@ struct PreparedSurface {
   HeightRange colour_range;  // 1 %..99 % height quantiles
   int still_stride = 1;
   int interactive_stride = 1;
-  vtkSmartPointer<vtkPolyData> still, interactive;
+  std::vector<vtkSmartPointer<vtkPolyData>> still_tiles;  // BuildSurfaceMeshTiles
+  vtkSmartPointer<vtkPolyData> interactive;
+  // The coarse mesh cut at the still tiles' rows (BuildSurfaceMeshRows), one per tile; empty
+  // when both levels of detail are the same mesh.
+  std::vector<vtkSmartPointer<vtkPolyData>> coarse_bands;
 };
 // Throws fabricqa::Error(kBadInput) for an empty, non-float or all-unknown map.
 PreparedSurface PrepareSurface(HeightMap map, const ViewerOptions& options);
@@ -68,7 +78,8 @@ class SurfaceScene {
   vtkRenderer* renderer() const { return renderer_; }
   const ViewerOptions& options() const { return options_; }
 
-  // Builds both meshes; the colour range becomes the 1 %..99 % height quantiles.
+  // Builds both meshes; the colour range becomes the 1 %..99 % height quantiles. With two
+  // levels of detail the still tiles start hidden behind their coarse bands.
   void setHeightMap(HeightMap map);
   void setSurface(PreparedSurface prepared);
   const HeightMap& heightMap() const { return map_; }
@@ -105,8 +116,18 @@ class SurfaceScene {
   // hovered pill's label; for tests and embedding code that styles them.
   vtkActor* overlayActor(OverlayKind kind) const;
   vtkBillboardTextActor3D* pillLabel() const;
-  // The surface actor on screen now (the moving or the still mesh).
-  vtkActor* surfaceActor() const;
+  // The surface actors shown now: the moving mesh, or the still tiles and coarse bands.
+  std::vector<vtkActor*> surfaceActors() const;
+  int stillTileCount() const { return static_cast<int>(still_actors_.size()); }
+
+  // Loading without a freeze: drawing a still tile for the first time costs llvmpipe ~60 ms
+  // of GUI-thread CPU (buffer upload and first draw), so the tiles go on screen one per
+  // event-loop turn (SurfaceViewer), each replacing the coarse band cut at the same rows.
+  // At rest, tiles not yet revealed show as their coarse band.
+  int pendingStillTiles() const;
+  // Shows the next still tile in place of its coarse band (false: all are on screen).
+  bool revealNextStillTile();
+  void revealAllStillTiles();
 
   void setCrossSection(const cv::Point2d& start_uv_mm, const cv::Point2d& end_uv_mm);
   void clearCrossSection();
@@ -130,6 +151,9 @@ class SurfaceScene {
 
  private:
   void updateWorldBounds();
+  void configureSurfaceMapper(vtkPolyDataMapper* mapper) const;
+  void updateSurfaceVisibility();
+  std::vector<vtkActor*> allSurfaceActors() const;
   void rebuildOverlays();
   void applyColoring();
   void updatePillHighlight();
@@ -154,8 +178,11 @@ class SurfaceScene {
   vtkSmartPointer<vtkLookupTable> lookup_table_;
   vtkSmartPointer<vtkProperty> surface_property_;
   vtkSmartPointer<vtkTexture> texture_;
-  vtkSmartPointer<vtkPolyDataMapper> still_mapper_, interactive_mapper_;
-  vtkSmartPointer<vtkActor> still_actor_, interactive_actor_;
+  vtkSmartPointer<vtkPolyDataMapper> interactive_mapper_;
+  vtkSmartPointer<vtkActor> interactive_actor_;
+  std::vector<vtkSmartPointer<vtkPolyDataMapper>> still_mappers_;
+  std::vector<vtkSmartPointer<vtkActor>> still_actors_, band_actors_;
+  int revealed_tiles_ = 0;  // still_actors_[0, revealed_tiles_) replace their bands
   vtkSmartPointer<vtkScalarBarActor> color_bar_;
   vtkSmartPointer<vtkCubeAxesActor> axes_;
   vtkSmartPointer<vtkActor> ridges_, valleys_, pills_, reference_plane_, leveling_, boundary_;

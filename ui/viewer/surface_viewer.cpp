@@ -82,6 +82,18 @@ SurfaceViewer::SurfaceViewer(QWidget* parent, ViewerOptions options)
     }
   });
 
+  // One still tile per event-loop turn: input and other widgets get their turn in between.
+  reveal_timer_ = new QTimer(this);
+  reveal_timer_->setSingleShot(true);
+  reveal_timer_->setInterval(0);
+  connect(reveal_timer_, &QTimer::timeout, this, [this] {
+    // While the camera moves the coarse mesh is on screen: the next tile waits for rest.
+    if (!scene_->interactive() && scene_->revealNextStillTile()) {
+      view_->scheduleRender();
+    }
+  });
+  connect(view_, &VtkOpenGLWidget::frameRendered, this, [this] { onFrameRendered(); });
+
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   splitter->addWidget(view_);
   splitter->addWidget(chart_);
@@ -323,13 +335,9 @@ void SurfaceViewer::setSurface(PreparedSurface surface) {
                        .arg(scene_->heightMap().spacing_mm, 0, 'f', 3)
                        .arg(scene_->stillStride())
                        .arg(scene_->interactiveStride()));
-  // Level of detail on loading too: the coarse mesh reaches the screen at once, the full one
-  // (whose upload into the driver costs ~1 s of CPU on llvmpipe for the reference size) with
-  // the still render that follows.
-  if (scene_->interactiveStride() != scene_->stillStride()) {
-    scene_->setInteractive(true);
-    still_timer_->start();
-  }
+  // Level of detail on loading too: the coarse mesh (in bands) reaches the screen at once;
+  // the still one, whose first frame costs llvmpipe ~0.6 s of GUI-thread CPU for the
+  // reference size, replaces it tile by tile, one per frame (onFrameRendered).
   syncControls();
   render();
 }
@@ -405,6 +413,14 @@ void SurfaceViewer::setOrthographic(bool orthographic) {
   scene_->setOrthographic(orthographic);
   syncControls();
   render();
+}
+
+void SurfaceViewer::onFrameRendered() {
+  // Runs inside paintGL, where a render request would be dropped: the next tile waits for
+  // the next event-loop turn.
+  if (scene_->pendingStillTiles() > 0 && !scene_->interactive()) {
+    reveal_timer_->start();
+  }
 }
 
 void SurfaceViewer::beginInteraction() {
@@ -560,6 +576,7 @@ QImage SurfaceViewer::renderImage(const QSize& size) {
     still_timer_->stop();
     scene_->setInteractive(false);
   }
+  scene_->revealAllStillTiles();
   scene_->renderer()->ResetCameraClippingRange();
   QImage image = view_->renderToImage(target);
   if (image.isNull()) {

@@ -131,6 +131,7 @@ class SurfaceViewer : public QWidget {
   void askScreenshot();
   void askExport();
   void stopLoader();
+  void onFrameRendered();
 
   std::unique_ptr<SurfaceScene> scene_;
   VtkOpenGLWidget* view_ = nullptr;
@@ -146,6 +147,7 @@ class SurfaceViewer : public QWidget {
   QAction* section_action_ = nullptr;
   QAction* link_action_ = nullptr;
   QTimer* still_timer_ = nullptr;
+  QTimer* reveal_timer_ = nullptr;
   QProgressBar* load_progress_ = nullptr;
   std::thread loader_;
   std::shared_ptr<std::atomic<bool>> cancel_load_;

@@ -1,5 +1,6 @@
 // The 3D viewer under a real X server (xvfb-run): VTK needs GLX, so the xcb platform, never
 // offscreen. Render baselines, picking, cross-section, linked cameras, screenshot, export.
+#include <algorithm>
 #include <cmath>
 
 #include <QApplication>
@@ -13,6 +14,7 @@
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkMapper.h>
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
@@ -21,6 +23,8 @@
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 #include <vtkPointData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -132,6 +136,25 @@ vtkIdType CellsOf(vtkActor* actor) {
   auto* mesh = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
   return mesh != nullptr ? mesh->GetNumberOfPolys() + mesh->GetNumberOfLines() : 0;
 }
+vtkIdType CellsOf(const std::vector<vtkActor*>& actors) {
+  vtkIdType cells = 0;
+  for (vtkActor* actor : actors) cells += CellsOf(actor);
+  return cells;
+}
+bool AllVisible(const std::vector<vtkActor*>& actors) {
+  return !actors.empty() && std::all_of(actors.begin(), actors.end(), [](vtkActor* a) { return a->GetVisibility() != 0; });
+}
+void UnionBounds(const std::vector<vtkActor*>& actors, double bounds[6]) {
+  for (int k = 0; k < 3; ++k) bounds[2 * k] = 1e300, bounds[2 * k + 1] = -1e300;
+  for (vtkActor* actor : actors) {
+    double b[6];
+    actor->GetBounds(b);
+    for (int k = 0; k < 3; ++k) {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
+  }
+}
 
 // A graded specimen's folder as core/pipeline writes it, reduced to what the viewer reads: a
 // flat 200 x 150 map at 0.2 mm with one ridge along row 30 and one 1 mm pill around (100, 100).
@@ -218,8 +241,8 @@ class TestViewer : public QObject {
   Q_OBJECT
 
  private:
-  std::unique_ptr<SurfaceViewer> makeViewer(HeightMap map, bool settle = true) {
-    auto viewer = std::make_unique<SurfaceViewer>();
+  std::unique_ptr<SurfaceViewer> makeViewer(HeightMap map, bool settle = true, ViewerOptions options = {}) {
+    auto viewer = std::make_unique<SurfaceViewer>(nullptr, options);
     viewer->profileChart()->hide();
     viewer->resize(kViewSize + QSize(0, 80));
     viewer->show();
@@ -254,6 +277,95 @@ class TestViewer : public QObject {
     reference.height_mm = cv::Mat(1700, 2500, CV_32FC1, cv::Scalar(0));
     const int stride = StrideForTriangleBudget(reference, 200'000);
     QVERIFY(stride >= 6 && stride <= 7);
+  }
+
+  // The still mesh in bands: together exactly the single mesh, border rows shared with
+  // identical positions, normals and heights (no crack, no lighting seam), holes included.
+  void meshTilesPartitionTheSingleMesh() {
+    HeightMap map = testing::FabricSurface(301, 203, 0.2);
+    map.height_mm(cv::Rect(40, 60, 30, 25)).setTo(NAN);
+    map.height_mm.row(101).setTo(NAN);
+    const int stride = 2;
+    vtkSmartPointer<vtkPolyData> full = BuildSurfaceMesh(map, stride, true);
+    const std::vector<vtkSmartPointer<vtkPolyData>> tiles = BuildSurfaceMeshTiles(map, stride, true, 5'000);
+    QVERIFY2(tiles.size() >= 5, qPrintable(QString::number(tiles.size())));
+    const vtkIdType nx = 151;  // columns 0, 2, ..., 300
+    vtkIdType triangles = 0, first_row = 0;
+    for (size_t t = 0; t < tiles.size(); ++t) {
+      vtkPolyData* tile = tiles[t];
+      QVERIFY(tile->GetNumberOfPolys() <= 5'000 + 2 * (nx - 1));
+      triangles += tile->GetNumberOfPolys();
+      QCOMPARE(tile->GetNumberOfPoints() % nx, vtkIdType{0});
+      for (vtkIdType p = 0; p < tile->GetNumberOfPoints(); ++p) {
+        const vtkIdType q = first_row * nx + p;
+        double a[3], b[3];
+        tile->GetPoint(p, a);
+        full->GetPoint(q, b);
+        QVERIFY(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]);
+        tile->GetPointData()->GetNormals()->GetTuple(p, a);
+        full->GetPointData()->GetNormals()->GetTuple(q, b);
+        QVERIFY2(a[0] == b[0] && a[1] == b[1] && a[2] == b[2], qPrintable(QString("tile %1 point %2").arg(t).arg(p)));
+        QCOMPARE(tile->GetPointData()->GetScalars()->GetTuple1(p), full->GetPointData()->GetScalars()->GetTuple1(q));
+        QCOMPARE(tile->GetPointData()->GetTCoords()->GetTuple2(p)[1], full->GetPointData()->GetTCoords()->GetTuple2(q)[1]);
+      }
+      first_row += tile->GetNumberOfPoints() / nx - 1;  // the last row is the next band's first
+    }
+    QCOMPARE(first_row, vtkIdType{102 - 1});  // rows 0, 2, ..., 202
+    QCOMPARE(triangles, full->GetNumberOfPolys());
+    QCOMPARE(BuildSurfaceMeshTiles(map, stride, false, 10'000'000).size(), size_t{1});
+  }
+
+  // Loading puts the still mesh on screen one tile per frame, each in place of the coarse band
+  // cut at its rows: every frame shows the whole surface once, with more detail each time.
+  void stillTilesReplaceTheCoarseBandsOnePerFrame() {
+    ViewerOptions options;
+    options.max_tile_triangles = 60'000;
+    const HeightMap map = testing::FabricSurface(600, 400, 0.2);
+    auto viewer = makeViewer(map, false, options);
+    SurfaceScene& scene = viewer->scene();
+    const int tiles = scene.stillTileCount();
+    QVERIFY2(tiles >= 7, qPrintable(QString::number(tiles)));
+    struct Frame {
+      bool moving;
+      int pending;
+      vtkIdType cells;
+      double bounds[6];
+    };
+    // What each render draws, taken as it starts (the viewer reacts to the finished frame).
+    struct Recorder {
+      SurfaceScene* scene;
+      std::vector<Frame> frames;
+      void onStart(vtkObject*, unsigned long, void*) {
+        Frame frame{scene->interactive(), scene->pendingStillTiles(), CellsOf(scene->surfaceActors()), {}};
+        UnionBounds(scene->surfaceActors(), frame.bounds);
+        frames.push_back(frame);
+      }
+    } recorder{&scene, {}};
+    const unsigned long observer =
+        viewer->view()->renderWindow()->AddObserver(vtkCommand::StartEvent, &recorder, &Recorder::onStart);
+    const std::vector<Frame>& frames = recorder.frames;
+    QTRY_VERIFY_WITH_TIMEOUT(!frames.empty() && frames.back().pending == 0, 10000);
+    viewer->view()->renderWindow()->RemoveObserver(observer);
+    QVERIFY2(frames.size() >= size_t(tiles) + 1, qPrintable(QString::number(frames.size())));
+    QCOMPARE(frames.front().pending, tiles);  // the first image: the coarse bands alone
+    const vtkIdType full = BuildSurfaceMesh(map, 1, false)->GetNumberOfPolys();
+    QVERIFY(frames.front().cells * 4 < full);
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const Frame& f = frames[i];
+      QVERIFY(!f.moving);
+      for (int k = 0; k < 4; ++k) {
+        QVERIFY2(std::abs(f.bounds[k] - frames.back().bounds[k]) < 1e-3, qPrintable(QString("frame %1").arg(i)));
+      }
+      if (i > 0) {
+        // At most one tile per frame (a repaint of the window may come without one), never a
+        // tile together with its band.
+        QVERIFY(frames[i - 1].pending - f.pending == 0 || frames[i - 1].pending - f.pending == 1);
+        QVERIFY(f.cells >= frames[i - 1].cells);
+      }
+    }
+    QCOMPARE(frames.back().cells, full);
+    QCOMPARE(int(scene.surfaceActors().size()), tiles);
+    QVERIFY(AllVisible(scene.surfaceActors()));
   }
 
   void probeSamplesTheFullResolutionMap() {
@@ -519,21 +631,23 @@ class TestViewer : public QObject {
     QVERIFY2(scene.interactiveTriangles() * 4 < scene.stillTriangles(),
              qPrintable(QString("%1 vs %2").arg(scene.interactiveTriangles()).arg(scene.stillTriangles())));
     QVERIFY(scene.interactiveTriangles() <= scene.options().max_interactive_triangles);
-    QVERIFY2(scene.interactive(), "the first frame after loading shows the coarse mesh");
-    QCOMPARE(CellsOf(scene.surfaceActor()), vtkIdType{scene.interactiveTriangles()});
-    QTRY_VERIFY_WITH_TIMEOUT(!scene.interactive(), 2000);
-    QVERIFY(scene.surfaceActor()->GetVisibility());
-    QCOMPARE(CellsOf(scene.surfaceActor()), vtkIdType{scene.stillTriangles()});
+    QVERIFY2(scene.stillTileCount() > 1 && scene.pendingStillTiles() == scene.stillTileCount(),
+             "the first frame after loading shows the coarse mesh");
+    QVERIFY(CellsOf(scene.surfaceActors()) * 4 < scene.stillTriangles());
+    QTRY_VERIFY_WITH_TIMEOUT(scene.pendingStillTiles() == 0, 5000);
+    QVERIFY(!scene.interactive());
+    QVERIFY(AllVisible(scene.surfaceActors()));
+    QCOMPARE(CellsOf(scene.surfaceActors()), vtkIdType{scene.stillTriangles()});
     QSignalSpy rendered(viewer->view(), &VtkOpenGLWidget::frameRendered);
     viewer->beginInteraction();
     viewer->render();
     QVERIFY(rendered.wait(2000));
-    QCOMPARE(CellsOf(scene.surfaceActor()), vtkIdType{scene.interactiveTriangles()});
+    QCOMPARE(CellsOf(scene.surfaceActors()), vtkIdType{scene.interactiveTriangles()});
     double coarse[6], full[6];
-    scene.surfaceActor()->GetBounds(coarse);
+    UnionBounds(scene.surfaceActors(), coarse);
     viewer->endInteraction();
     QTRY_VERIFY_WITH_TIMEOUT(!scene.interactive(), 2000);
-    scene.surfaceActor()->GetBounds(full);
+    UnionBounds(scene.surfaceActors(), full);
     for (int k = 0; k < 4; ++k) QVERIFY(std::abs(coarse[k] - full[k]) < 1e-3);
     // A screenshot never shows the coarse mesh.
     viewer->beginInteraction();
