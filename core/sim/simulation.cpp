@@ -89,6 +89,8 @@ Json PillsJson(const Specimen& specimen, const VirtualRig& rig) {
     o["center_mm"] = Point(p.center_mm);
     o["height_mm"] = p.height_mm;
     o["height_above_reference_mm"] = p.height_above_reference_mm;
+    // The top with the fuzz the pill stands on (what the measurement reads from the fabric level).
+    o["top_above_base_mm"] = p.top_above_base_mm;
     o["radius_mm"] = p.radius_mm;
     o["area_mm2"] = p.area_mm2;
     const cv::Vec3d top = SurfacePoint(specimen, p.center_mm);
