@@ -131,6 +131,13 @@ TEST(Rectification, CoveringFramingKeepsEveryPixelOfBothImages) {
     const cv::Vec4d q = r.Q * cv::Vec4d(ul[0].x, ul[0].y, d, 1);
     EXPECT_NEAR(cv::norm(r.R1.t() * cv::Vec3d(q[0] / q[3], q[1] / q[3], q[2] / q[3]) - X), 0, 1e-6);
   }
+  // The masks of what shows each image: about the image's area, less than the wider view's.
+  const double left_shown = cv::countNonZero(r.left_inside), right_shown = cv::countNonZero(r.right_inside);
+  EXPECT_GT(left_shown, 0.9 * truth.image_size.area());
+  EXPECT_LT(left_shown, 0.98 * r.rectified_size.area());
+  EXPECT_GT(right_shown, 0.9 * truth.image_size.area());
+  EXPECT_LT(right_shown, 0.98 * r.rectified_size.area());
+  EXPECT_EQ(r.left_inside.at<uchar>(r.rectified_size.height / 2, r.rectified_size.width / 2), 255);
   // The remap tables are those of the wider view, and the way back to the original grid holds.
   cv::Mat fx, fy;
   cv::convertMaps(r.left_map1, r.left_map2, fx, fy, CV_32FC1);
