@@ -315,6 +315,20 @@ class TestViewer : public QObject {
     QCOMPARE(BuildSurfaceMeshTiles(map, stride, false, 10'000'000).size(), size_t{1});
   }
 
+  // A screenshot right after loading does not wait for the tiles: it shows all of them.
+  void screenshotDuringLoadingShowsTheWholeStillMesh() {
+    ViewerOptions options;
+    options.max_tile_triangles = 60'000;
+    const HeightMap map = testing::FabricSurface(600, 400, 0.2);
+    auto viewer = makeViewer(map, false, options);
+    SurfaceScene& scene = viewer->scene();
+    QVERIFY(scene.pendingStillTiles() > 1);
+    const QImage image = viewer->renderImage(QSize(200, 150));
+    QCOMPARE(image.size(), QSize(200, 150));
+    QCOMPARE(scene.pendingStillTiles(), 0);
+    QCOMPARE(CellsOf(scene.surfaceActors()), vtkIdType{BuildSurfaceMesh(map, 1, false)->GetNumberOfPolys()});
+  }
+
   // Loading puts the still mesh on screen one tile per frame, each in place of the coarse band
   // cut at its rows: every frame shows the whole surface once, with more detail each time.
   void stillTilesReplaceTheCoarseBandsOnePerFrame() {
