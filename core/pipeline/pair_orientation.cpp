@@ -67,10 +67,10 @@ PairOrientation CheckPairOrientation(const cv::Mat& left, const cv::Mat& right, 
   if (num >= l.cols - 16) return o;  // no room to match at this size: nothing to say
   o.as_given_share = AcceptedShare(rect, l, r, dmin, num);
   o.swapped_share = AcceptedShare(rect, r, l, dmin, num);
-  // Periodic texture gives either orientation some matches; the right one gets 3-7x more on the
-  // simulated fabrics (quarter scale: knit 0.45 / 0.06, print 0.60 / 0.20, plain weave 0.13 /
+  // Periodic texture gives either orientation some matches; the right one gets 2.4-7x more on the
+  // simulated fabrics (quarter scale: knit 0.45 / 0.06, print 0.60 / 0.20, plain weave 0.09-0.13 /
   // 0.04, the weakest texture).
-  o.swapped = o.swapped_share >= 0.1 && o.swapped_share > 2 * o.as_given_share;
+  o.swapped = o.swapped_share >= 0.05 && o.swapped_share > 2 * o.as_given_share;
   return o;
 }
 

@@ -1,6 +1,7 @@
 #include "core/pipeline/reconstruct.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -10,6 +11,7 @@
 #include "core/common/log.h"
 #include "core/common/pfm.h"
 #include "core/common/stopwatch.h"
+#include "core/pipeline/pair_orientation.h"
 #include "core/stereo/matcher.h"
 #include "core/surface/ply_writer.h"
 #include "core/surface/triangulation.h"
@@ -40,6 +42,7 @@ void ReconstructOptions::Describe(OptionSet& set) {
   set.Add("rectify_alpha", &rectify_alpha, "with rectify-cover off: rectification free scaling (0 = valid pixels only)",
           -1, 1);
   set.Add("mesh_step", &mesh_step, "surface.ply keeps every n-th height-map cell", 1, 64);
+  set.Add("check_orientation", &check_orientation, "refuse a pair whose left and right images are swapped");
 }
 
 std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_depth_mm, double max_depth_mm) {
@@ -50,6 +53,12 @@ std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_dep
 }
 
 namespace {
+
+std::string Percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  return text;
+}
 
 cv::Mat ToEightBit(const cv::Mat& image, const std::string& which) {
   if (image.empty()) ThrowBadInput("the " + which + " image is empty");
@@ -133,6 +142,17 @@ void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const S
                   " mm has a negative disparity: the left and right images (or cameras) are swapped");
   }
   rec.timings_ms.emplace_back("rectify", watch.ElapsedMs());
+  if (options.check_orientation) {
+    Stopwatch check_watch;
+    const PairOrientation o =
+        CheckPairOrientation(left, right, calibration, options.min_depth_mm, options.max_depth_mm);
+    rec.timings_ms.emplace_back("orientation_check", check_watch.ElapsedMs());
+    if (o.swapped) {
+      ThrowBadInput("the left and right images look swapped: with them exchanged " + Percent(o.swapped_share) +
+                    " of the view matches, as given only " + Percent(o.as_given_share) +
+                    "; pass the left camera's image as the left one (or use the rig's swap action)");
+    }
+  }
 }
 
 void ReconstructMatch(const cv::Mat& right_rectified, const ReconstructOptions& options, Reconstruction& rec,

@@ -22,6 +22,11 @@
 namespace fabricqa {
 
 struct ReconstructOptions {
+  // A specimen pair must match far more of the view than the matcher's own floor (made for any
+  // rectified pair): the simulated specimens match 0.84-0.95 of it at every scale, a blank pair
+  // ~0.011 (the texture of its rectification border), which passed as a surface.
+  ReconstructOptions() { match.min_valid_fraction = 0.1; }
+
   stereo::MatchOptions match;
   PlaneFitOptions plane;
   HeightMapOptions height;
@@ -38,6 +43,9 @@ struct ReconstructOptions {
   bool rectify_cover = true;
   double rectify_alpha = 0;  // with rectify_cover off: cv::stereoRectify alpha, 0 keeps only valid pixels
   int mesh_step = 2;         // surface.ply: every n-th height-map cell
+  // A swapped pair (left and right images, or cameras, exchanged) is refused as bad input
+  // instead of being reconstructed into a broken surface (CheckPairOrientation).
+  bool check_orientation = true;
 
   void Check() const;
   void Describe(OptionSet& set);

@@ -42,7 +42,7 @@ TEST(PairOrientation, TellsTheRealPairFromTheSwappedOne) {
     const PairOrientation swapped = Check(s, true);
     EXPECT_FALSE(as_taken.swapped) << texture << ": as given " << as_taken.as_given_share << ", swapped "
                                    << as_taken.swapped_share;
-    EXPECT_GT(as_taken.as_given_share, 0.1) << texture;
+    EXPECT_GT(as_taken.as_given_share, 0.05) << texture;
     EXPECT_TRUE(swapped.swapped) << texture << ": as given " << swapped.as_given_share << ", swapped "
                                  << swapped.swapped_share;
   }
