@@ -3,7 +3,7 @@
 // remembers, swapped by that file or by the swap action; one camera, none, or a camera claimed
 // by gvfs (-53) leave the simulated rig active and say why; a real rig without a calibration for
 // its serials refuses Capture & Grade; with one, the pair is written from the fake cameras; the
-// panel remembers the choice and shows the tethered cameras' live view.
+// panel remembers the choice and shows the tethered cameras' live view; a folder is replayed.
 #include <QComboBox>
 #include <QGroupBox>
 #include <QLabel>
@@ -234,6 +234,29 @@ class TestCaptureRig : public QObject {
     const int previews = api_->Calls("1001", GphotoOp::kPreview);
     QTest::qWait(100);
     QCOMPARE(api_->Calls("1001", GphotoOp::kPreview), previews);  // closed: no more frames asked for
+  }
+
+  void aFolderIsReplayedAndABadOneSaysWhy() {
+    MakeSession();
+    const fs::path folder = fs::path(Path("archive"));
+    fs::create_directories(folder);
+    for (const char* side : {"left", "right"}) {
+      std::ofstream out(folder / (std::string(side) + "_0001.jpg"), std::ios::binary);
+      out << fabricqa::testing::EncodedImage(".jpg", 96, 64, 3);
+    }
+    QVERIFY(Switch({RigKind::kFolder, folder.string()}));
+    QVERIFY2(session_->rigProblem().isEmpty(), qPrintable(session_->rigProblem()));
+    QVERIFY(!session_->simulated());
+    QVERIFY2(session_->rigDescription().contains(QStringLiteral("Folder replay")), qPrintable(session_->rigDescription()));
+    QCOMPARE(session_->rigChoice().DeviceName(), "folder:" + folder.string());
+    // Not calibrated for the folder's devices: refused like any real rig.
+    QVERIFY(session_->captureCalibration().check.refused());
+
+    const fs::path empty = fs::path(Path("empty"));
+    fs::create_directories(empty);
+    QVERIFY(Switch({RigKind::kFolder, empty.string()}));
+    QVERIFY(session_->simulated());
+    QVERIFY2(session_->rigProblem().contains(QStringLiteral("cannot be replayed")), qPrintable(session_->rigProblem()));
   }
 
   void deviceNamesAreTheClis() {
