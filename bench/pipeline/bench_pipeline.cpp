@@ -129,13 +129,15 @@ double RightVisibleShare(const cv::Mat& truth_xyz, const sim::Specimen& specimen
 
 }  // namespace
 
-// Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1 [DUMP_DIR]]]; CASE_INDEX -1 = all,
-// DUMP_DIR: error maps of every case there; capture-and-grade timing only when all cases run.
+// Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1|cg [DUMP_DIR]]]; CASE_INDEX -1 = all,
+// DUMP_DIR: error maps of every case there; capture-and-grade timing when all cases run, or
+// alone with "cg" (the surface cases with SGBM cost minutes of CPU at full resolution).
 int main(int argc, char** argv) {
   // The same memory policy as fabricqa and fabricqa-cli, so Capture & Grade is timed as they run it.
   fabricqa::RetainFreedMemory();
   const double scale = argc > 1 ? std::atof(argv[1]) : 0.5;
-  const int only_case = argc > 2 ? std::atoi(argv[2]) : -1;
+  const bool grade_only = argc > 2 && std::string(argv[2]) == "cg";
+  const int only_case = argc > 2 && !grade_only ? std::atoi(argv[2]) : -1;
   const std::string dump_dir = argc > 3 ? argv[3] : "";
   std::printf("## End to end (simulated rig, scale %.3g)\n\n", scale);
   std::printf("| specimen | method | valid | height RMS mm | median abs mm | p95 abs mm | match ms (wall / CPU) |\n|---|---|---|---|---|---|---|\n");
@@ -147,7 +149,7 @@ int main(int argc, char** argv) {
                         {"pilled grade 2, knit", "knit", 0.0, 2},
                         {"wrinkled + pilled, print", "print", 0.4, 3},
                         {"smooth, denim", "denim", 0.0, 5}};
-  for (int case_index = 0; case_index < 4; ++case_index) {
+  for (int case_index = 0; case_index < (grade_only ? 0 : 4); ++case_index) {
     if (only_case >= 0 && case_index != only_case) continue;
     const Case& c = cases[case_index];
     sim::SimulationSpec spec;
@@ -239,9 +241,11 @@ int main(int argc, char** argv) {
   request.grade.db_path = (dir / "results.sqlite").string();
   request.grade.specimen.code = "BENCH-1";
   Stopwatch w;
+  const double cpu0 = CpuMs();
   const auto result = CaptureAndGrade(rig, request, grade_options, models);
-  const double total = w.ElapsedMs();
+  const double total = w.ElapsedMs(), total_cpu = CpuMs() - cpu0;
   std::printf("\n| Capture & Grade (scale %.3g) | ms |\n|---|---|\n| trigger to stored grade | %.0f |\n", scale, total);
+  std::printf("| (process CPU over it, both threads) | %.0f |\n", total_cpu);
   const Json& timings = result.job->output().summary.At("timings_ms");
   for (const auto& [k, v] : timings.AsObject()) {
     if (k.find('.') == std::string::npos) std::printf("| %s | %.0f |\n", k.c_str(), v.AsDouble());
