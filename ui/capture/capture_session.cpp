@@ -206,7 +206,11 @@ void CaptureSession::installRig(const RigChoice& choice, RigOpening opening) {
                            : tr("The tethered cameras cannot be used: %1").arg(why);
         break;
     }
-    if (!rig_problem_.isEmpty()) rig_problem_ += QLatin1Char(' ') + tr("Using the simulated rig until then.");
+    if (!rig_problem_.isEmpty()) {
+      // The camera layer's messages end without a full stop.
+      if (!rig_problem_.endsWith(QLatin1Char('.'))) rig_problem_ += QLatin1Char('.');
+      rig_problem_ += QLatin1Char(' ') + tr("Using the simulated rig until then.");
+    }
   }
   if (rig_problem_.isEmpty()) {
     FQA_LOG_INFO << "rig: " << rigDescription().toStdString();
