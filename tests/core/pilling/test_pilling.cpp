@@ -270,6 +270,8 @@ TEST(YarnTexture, ReliefKeepsItsAmplitudeUpToTheRegionEdge) {
   cv::Mat inner = map.height_mm(region) - cv::mean(map.height_mm(region))[0];
   inner.copyTo(leveled(region));
   YarnTextureOptions corrected, uncorrected;
+  corrected.edge_correction_mm = 10;  // opt-in (its CPU cost, yarn_texture.h)
+  corrected.edge_iterations = 2;
   uncorrected.edge_correction_mm = 0;
   const YarnTexture with = EstimateYarnTexture(leveled, s.spacing_mm, corrected);
   const YarnTexture without = EstimateYarnTexture(leveled, s.spacing_mm, uncorrected);
