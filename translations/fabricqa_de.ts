@@ -1009,6 +1009,62 @@ Eine neue wird angelegt unter
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
+    <message>
+        <source>Looking for the tethered cameras...</source>
+        <translation>Angeschlossene Kameras werden gesucht …</translation>
+    </message>
+    <message>
+        <source>Setting up the rig...</source>
+        <translation>Messaufbau wird eingerichtet …</translation>
+    </message>
+    <message>
+        <source>Folder of image pairs to replay</source>
+        <translation>Ordner mit abzuspielenden Bildpaaren</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Messaufbau</translation>
+    </message>
+    <message>
+        <source>Simulated rig</source>
+        <translation>Simulierter Messaufbau</translation>
+    </message>
+    <message>
+        <source>Tethered cameras (libgphoto2)</source>
+        <translation>Angeschlossene Kameras (libgphoto2)</translation>
+    </message>
+    <message>
+        <source>Folder replay</source>
+        <translation>Ordner abspielen</translation>
+    </message>
+    <message>
+        <source>The device Capture &amp; Grade uses (setting capture/device; the CLI&apos;s --device)</source>
+        <translation>Das Gerät, das „Aufnehmen &amp; Bewerten“ verwendet (Einstellung capture/device; --device der Kommandozeile)</translation>
+    </message>
+    <message>
+        <source>Rescan</source>
+        <translation>Erneut suchen</translation>
+    </message>
+    <message>
+        <source>Detect the tethered cameras again (after plugging one in or freeing it)</source>
+        <translation>Angeschlossene Kameras erneut erkennen (nach dem Einstecken oder Freigeben einer Kamera)</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>Ordner …</translation>
+    </message>
+    <message>
+        <source>Choose another folder of image pairs to replay</source>
+        <translation>Einen anderen Ordner mit abzuspielenden Bildpaaren wählen</translation>
+    </message>
+    <message>
+        <source>Swap left/right</source>
+        <translation>Links/rechts tauschen</translation>
+    </message>
+    <message>
+        <source>Exchanges the two cameras&apos; sides and remembers it for these serials</source>
+        <translation>Vertauscht die Seiten der beiden Kameras und merkt sich das für diese Seriennummern</translation>
+    </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
@@ -1083,6 +1139,61 @@ Eine neue wird angelegt unter
     <message>
         <source>Prepare re-grade %1</source>
         <translation>Neubewertung %1 vorbereiten</translation>
+    </message>
+    <message>
+        <source>Simulated rig (renders simulated specimens; not a real measurement)</source>
+        <translation>Simulierter Messaufbau (rendert simulierte Proben; keine echte Messung)</translation>
+    </message>
+    <message>
+        <source>Folder replay: %1 (left %2, right %3)</source>
+        <translation>Ordner abspielen: %1 (links %2, rechts %3)</translation>
+    </message>
+    <message>
+        <source>Tethered cameras: left %1, right %2</source>
+        <translation>Angeschlossene Kameras: links %1, rechts %2</translation>
+    </message>
+    <message>
+        <source>The rig is being set up; wait a moment.</source>
+        <translation>Der Messaufbau wird eingerichtet; bitte einen Moment warten.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n capture(s) are queued or running on this rig; change the rig when they are saved.</source>
+        <translation>
+            <numerusform>%n Aufnahme wartet oder läuft auf diesem Messaufbau; den Messaufbau erst wechseln, wenn sie gespeichert ist.</numerusform>
+            <numerusform>%n Aufnahmen warten oder laufen auf diesem Messaufbau; den Messaufbau erst wechseln, wenn sie gespeichert sind.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Choose the folder to replay first.</source>
+        <translation>Zuerst den abzuspielenden Ordner wählen.</translation>
+    </message>
+    <message>
+        <source>Only one camera detected: %1. The stereo rig needs a second camera: connect and switch on the second one, then Rescan.</source>
+        <translation>Nur eine Kamera erkannt: %1. Der Stereo-Messaufbau braucht eine zweite Kamera: die zweite anschließen und einschalten, dann „Erneut suchen“.</translation>
+    </message>
+    <message>
+        <source>A camera was detected but cannot be used: %1. Then Rescan.</source>
+        <translation>Eine Kamera wurde erkannt, kann aber nicht verwendet werden: %1. Danach „Erneut suchen“.</translation>
+    </message>
+    <message>
+        <source>The folder %1 cannot be replayed: %2</source>
+        <translation>Der Ordner %1 kann nicht abgespielt werden: %2</translation>
+    </message>
+    <message>
+        <source>The tethered cameras cannot be used: %1</source>
+        <translation>Die angeschlossenen Kameras können nicht verwendet werden: %1</translation>
+    </message>
+    <message>
+        <source>Using the simulated rig until then.</source>
+        <translation>Bis dahin wird der simulierte Messaufbau verwendet.</translation>
+    </message>
+    <message>
+        <source>The simulated rig&apos;s sides are fixed; swapping is for tethered cameras and folders.</source>
+        <translation>Die Seiten des simulierten Messaufbaus sind fest; Tauschen gibt es für angeschlossene Kameras und Ordner.</translation>
+    </message>
+    <message>
+        <source>No tethered camera detected: %1</source>
+        <translation>Keine angeschlossene Kamera erkannt: %1</translation>
     </message>
 </context>
 <context>
@@ -1528,6 +1639,14 @@ Eine neue wird angelegt unter
     <message>
         <source>Installed grade models, their fit, and refitting them from rated specimens</source>
         <translation>Installierte Notenmodelle, ihre Anpassungsgüte und ihre Neuanpassung anhand bewerteter Proben</translation>
+    </message>
+    <message>
+        <source>&amp;Export Reports...</source>
+        <translation>Berichte &amp;exportieren …</translation>
+    </message>
+    <message>
+        <source>One PDF summary report and a CSV of a date range, lot and method (the History tab&apos;s filters)</source>
+        <translation>Ein PDF-Übersichtsbericht und eine CSV-Datei für Zeitraum, Charge und Methode (die Filter des Verlaufs)</translation>
     </message>
 </context>
 <context>

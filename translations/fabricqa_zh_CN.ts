@@ -1003,6 +1003,62 @@ A new one is created at
         <source>Warning: %1</source>
         <translation>警告：%1</translation>
     </message>
+    <message>
+        <source>Looking for the tethered cameras...</source>
+        <translation>正在查找联机相机…</translation>
+    </message>
+    <message>
+        <source>Setting up the rig...</source>
+        <translation>正在设置测量装置…</translation>
+    </message>
+    <message>
+        <source>Folder of image pairs to replay</source>
+        <translation>要回放的图像对文件夹</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>测量装置</translation>
+    </message>
+    <message>
+        <source>Simulated rig</source>
+        <translation>模拟测量装置</translation>
+    </message>
+    <message>
+        <source>Tethered cameras (libgphoto2)</source>
+        <translation>联机相机（libgphoto2）</translation>
+    </message>
+    <message>
+        <source>Folder replay</source>
+        <translation>文件夹回放</translation>
+    </message>
+    <message>
+        <source>The device Capture &amp; Grade uses (setting capture/device; the CLI&apos;s --device)</source>
+        <translation>“拍摄并评级”使用的设备（设置 capture/device；命令行的 --device）</translation>
+    </message>
+    <message>
+        <source>Rescan</source>
+        <translation>重新扫描</translation>
+    </message>
+    <message>
+        <source>Detect the tethered cameras again (after plugging one in or freeing it)</source>
+        <translation>重新检测联机相机（在插入或释放相机之后）</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>文件夹…</translation>
+    </message>
+    <message>
+        <source>Choose another folder of image pairs to replay</source>
+        <translation>选择另一个要回放的图像对文件夹</translation>
+    </message>
+    <message>
+        <source>Swap left/right</source>
+        <translation>交换左右</translation>
+    </message>
+    <message>
+        <source>Exchanges the two cameras&apos; sides and remembers it for these serials</source>
+        <translation>交换两台相机的左右位置，并按这些序列号记住</translation>
+    </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
@@ -1077,6 +1133,60 @@ A new one is created at
     <message>
         <source>Prepare re-grade %1</source>
         <translation>准备重新评级 %1</translation>
+    </message>
+    <message>
+        <source>Simulated rig (renders simulated specimens; not a real measurement)</source>
+        <translation>模拟测量装置（渲染模拟试样；不是真实测量）</translation>
+    </message>
+    <message>
+        <source>Folder replay: %1 (left %2, right %3)</source>
+        <translation>文件夹回放：%1（左 %2，右 %3）</translation>
+    </message>
+    <message>
+        <source>Tethered cameras: left %1, right %2</source>
+        <translation>联机相机：左 %1，右 %2</translation>
+    </message>
+    <message>
+        <source>The rig is being set up; wait a moment.</source>
+        <translation>测量装置正在设置，请稍候。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n capture(s) are queued or running on this rig; change the rig when they are saved.</source>
+        <translation>
+            <numerusform>此测量装置上有 %n 个拍摄正在排队或进行中；请在保存后再更换测量装置。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Choose the folder to replay first.</source>
+        <translation>请先选择要回放的文件夹。</translation>
+    </message>
+    <message>
+        <source>Only one camera detected: %1. The stereo rig needs a second camera: connect and switch on the second one, then Rescan.</source>
+        <translation>只检测到一台相机：%1。立体测量装置需要第二台相机：连接并打开第二台相机，然后点击“重新扫描”。</translation>
+    </message>
+    <message>
+        <source>A camera was detected but cannot be used: %1. Then Rescan.</source>
+        <translation>检测到相机但无法使用：%1。处理后点击“重新扫描”。</translation>
+    </message>
+    <message>
+        <source>The folder %1 cannot be replayed: %2</source>
+        <translation>文件夹 %1 无法回放：%2</translation>
+    </message>
+    <message>
+        <source>The tethered cameras cannot be used: %1</source>
+        <translation>联机相机无法使用：%1</translation>
+    </message>
+    <message>
+        <source>Using the simulated rig until then.</source>
+        <translation>在此之前使用模拟测量装置。</translation>
+    </message>
+    <message>
+        <source>The simulated rig&apos;s sides are fixed; swapping is for tethered cameras and folders.</source>
+        <translation>模拟测量装置的左右是固定的；交换仅适用于联机相机和文件夹。</translation>
+    </message>
+    <message>
+        <source>No tethered camera detected: %1</source>
+        <translation>未检测到联机相机：%1</translation>
     </message>
 </context>
 <context>
@@ -1518,6 +1628,14 @@ A new one is created at
     <message>
         <source>Installed grade models, their fit, and refitting them from rated specimens</source>
         <translation>已安装的评级模型、其拟合情况，以及基于已评定试样重新拟合</translation>
+    </message>
+    <message>
+        <source>&amp;Export Reports...</source>
+        <translation>导出报告(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>One PDF summary report and a CSV of a date range, lot and method (the History tab&apos;s filters)</source>
+        <translation>按日期范围、批次和方法生成一份 PDF 汇总报告和一个 CSV 文件（即“历史”页的筛选条件）</translation>
     </message>
 </context>
 <context>

@@ -190,7 +190,10 @@ void CaptureSession::installRig(const RigChoice& choice, RigOpening opening) {
     switch (choice.kind == RigKind::kSimulated ? Outcome::kOpened : opening.outcome) {
       case Outcome::kOpened: break;
       case Outcome::kNoCamera:
-        rig_problem_ = tr("No tethered camera detected. %1").arg(QString::fromStdString(GphotoBackend::NoCameraMessage()));
+        // The camera layer's sentence starts with the same news; keep only its advice.
+        rig_problem_ = tr("No tethered camera detected: %1")
+                           .arg(QString::fromStdString(GphotoBackend::NoCameraMessage())
+                                    .remove(QStringLiteral("no camera detected by libgphoto2: ")));
         break;
       case Outcome::kOneCamera:
         rig_problem_ = tr("Only one camera detected: %1. The stereo rig needs a second camera: connect and switch "
