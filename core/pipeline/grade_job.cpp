@@ -1,6 +1,7 @@
 #include "core/pipeline/grade_job.h"
 
 #include <filesystem>
+#include <future>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -74,8 +75,13 @@ void GradeJob::RunAll(const StageProgress& progress, const CancellationToken* ca
 }
 
 void GradeJob::Rectify() {
+  Stopwatch watch;
+  // A full-resolution PNG takes ~0.3 s to decode: the two images on two cores.
+  std::future<cv::Mat> right_future =
+      std::async(std::launch::async, [this] { return ReadImage(input_.right_path, cv::IMREAD_COLOR); });
   left_ = ReadImage(input_.left_path, cv::IMREAD_COLOR);
-  const cv::Mat right = ReadImage(input_.right_path, cv::IMREAD_COLOR);
+  const cv::Mat right = right_future.get();
+  output_.reconstruction.timings_ms.emplace_back("read_images", watch.ElapsedMs());
   ReconstructRectify(left_, right, input_.calibration, options_.reconstruct, output_.reconstruction, right_rectified_);
 }
 
