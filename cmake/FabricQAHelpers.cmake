@@ -53,7 +53,9 @@ function(fabricqa_add_test name)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "ui;${ARG_LABELS}")
   else()
-    target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+    # tests/gtest_main.cpp: a temp folder per test process (ctest -j runs cases side by side).
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/gtest_main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest)
     include(GoogleTest)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
       PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "core;${ARG_LABELS}")
