@@ -47,6 +47,17 @@ std::string PillingStandardOf(const ResultRow& row) {
 
 bool IsFuzzingStandard(const std::string& standard) { return standard == kFuzzingStandard; }
 
+std::vector<double> GradesOfStandard(const std::string& standard) {
+  if (standard == kSmoothnessStandard) return {1, 2, 3, 3.5, 4, 5};
+  std::vector<double> grades;
+  if (IsFuzzingStandard(standard)) grades = GetScale(GradeScale::kCottonFuzzing).grades;
+  else if (standard == "ASTM D3512" || standard == "ASTM D4970" || standard == "ISO 12945") {
+    grades = GetScale(GradeScale::kAstmPilling).grades;
+  }
+  std::sort(grades.begin(), grades.end());
+  return grades;
+}
+
 GradeView FuzzingGradeOf(const ResultRow& row) {
   GradeView view = GradeOf(row, kFuzzingStandard);
   if (view.present) return view;

@@ -41,6 +41,11 @@ GradeView FuzzingGradeOf(const ResultRow& row);
 // "F3".
 std::string FuzzingGradeText(double grade);
 
+// Every grade an observer (or an override) may give under `standard`, worst first: AATCC TM124
+// the six replicas 1, 2, 3, 3.5, 4, 5; the pilling scales 1 .. 5 in half grades; the fuzzing scale
+// 1 .. 6. Empty for a standard this program does not grade.
+std::vector<double> GradesOfStandard(const std::string& standard);
+
 // A test's grade from its specimens' grades, as the standard reports it: AATCC TM124 the mean to
 // the nearest tenth (GradeTriplicate), the pilling scales the mean to the nearest half grade, the
 // fuzzing scale to the nearest whole grade (AverageTriplicate).

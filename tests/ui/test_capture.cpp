@@ -2,8 +2,10 @@
 // Grade writes the pair, grades it in the queue, stores a row and the results panel shows the
 // grades; a used specimen ID is refused before capture; an override needs a reason; exports are
 // written from the stored row; the live preview delivers frames on the GUI thread.
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QTableWidget>
@@ -15,6 +17,7 @@
 
 #include "core/common/paths.h"
 #include "core/jobs/job_queue.h"
+#include "core/report/result_fields.h"
 #include "core/store/results_store.h"
 #include "tests/ui/ui_test_main.h"
 #include "ui/capture/capture_panel.h"
@@ -146,12 +149,22 @@ class TestCapture : public QObject {
     QVERIFY(problem.contains(QStringLiteral("reason")));
     QCOMPARE(results->gradeText(QStringLiteral("ASTM D3512")), before);
 
-    OverrideDialog dialog(QStringLiteral("ASTM D3512"), 3, 1, 5, QStringLiteral("tester"));
+    OverrideDialog dialog(QStringLiteral("ASTM D3512"), 3, GradesOfStandard("ASTM D3512"), QStringLiteral("tester"));
     dialog.show();
     dialog.accept();
     QVERIFY(dialog.isVisible());
     QVERIFY(dialog.result() != QDialog::Accepted);
     QVERIFY(!dialog.findChild<QLabel*>(QStringLiteral("overrideProblem"))->text().isEmpty());
+    // A value between the scale's grades is refused, in the dialog and in the panel.
+    dialog.findChild<QPlainTextEdit*>(QStringLiteral("overrideReasonEdit"))->setPlainText(QStringLiteral("by eye"));
+    dialog.findChild<QDoubleSpinBox*>(QStringLiteral("overrideGradeSpin"))->setValue(3.7);
+    dialog.accept();
+    QVERIFY(dialog.result() != QDialog::Accepted);
+    QVERIFY(dialog.findChild<QLabel*>(QStringLiteral("overrideProblem"))->text().contains(QStringLiteral("3.7")));
+    QVERIFY(!results->overrideGrade(QStringLiteral("ASTM D3512"), 3.7, QStringLiteral("tester"), QStringLiteral("by eye"),
+                                    &problem));
+    QVERIFY(problem.contains(QStringLiteral("3.7")));
+    QCOMPARE(results->gradeText(QStringLiteral("ASTM D3512")), before);
 
     QVERIFY2(results->overrideGrade(QStringLiteral("ASTM D3512"), 1.5, QStringLiteral("tester"),
                                     QStringLiteral("pills hidden by lint, rated by eye"), &problem),

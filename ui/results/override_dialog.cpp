@@ -6,20 +6,36 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QStringList>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
 
 namespace fabricqa::ui {
 
-OverrideDialog::OverrideDialog(const QString& standard, double current, double min_grade, double max_grade,
+bool IsGradeOf(const std::vector<double>& grades, double value) {
+  return std::any_of(grades.begin(), grades.end(), [&](double g) { return std::abs(g - value) < 1e-6; });
+}
+
+QString GradeList(const std::vector<double>& grades) {
+  QStringList texts;
+  for (double g : grades) texts << QString::number(g);
+  return texts.join(QStringLiteral(", "));
+}
+
+OverrideDialog::OverrideDialog(const QString& standard, double current, std::vector<double> grades,
                                const QString& who, QWidget* parent)
-    : QDialog(parent) {
+    : QDialog(parent), standard_(standard), grades_(std::move(grades)) {
+  std::sort(grades_.begin(), grades_.end());
+  const bool halves = std::any_of(grades_.begin(), grades_.end(), [](double g) { return g != std::floor(g); });
   setObjectName(QStringLiteral("overrideDialog"));
   setWindowTitle(tr("Override the %1 grade").arg(standard));
   grade_ = new QDoubleSpinBox(this);
   grade_->setObjectName(QStringLiteral("overrideGradeSpin"));
-  grade_->setRange(min_grade, max_grade);
-  grade_->setSingleStep(0.5);
-  grade_->setDecimals(1);
+  if (!grades_.empty()) grade_->setRange(grades_.front(), grades_.back());
+  grade_->setSingleStep(halves ? 0.5 : 1.0);
+  grade_->setDecimals(halves ? 1 : 0);
   grade_->setValue(current);
   who_ = new QLineEdit(who, this);
   who_->setObjectName(QStringLiteral("overrideWhoEdit"));
@@ -56,6 +72,11 @@ void OverrideDialog::accept() {
   if (who().isEmpty()) {
     problem_->setText(tr("An override needs the name of who makes it."));
     who_->setFocus();
+    return;
+  }
+  if (!IsGradeOf(grades_, grade())) {
+    problem_->setText(tr("%1 is no grade of %2 (%3).").arg(grade()).arg(standard_, GradeList(grades_)));
+    grade_->setFocus();
     return;
   }
   QDialog::accept();

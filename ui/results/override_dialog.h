@@ -3,6 +3,8 @@
 // reason, so the dialog does not accept without one.
 #include <QDialog>
 
+#include <vector>
+
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
@@ -10,13 +12,17 @@ class QPlainTextEdit;
 
 namespace fabricqa::ui {
 
+// Whether `value` is one of `grades`; "1, 2, 3, 3.5, 4, 5" for messages.
+bool IsGradeOf(const std::vector<double>& grades, double value);
+QString GradeList(const std::vector<double>& grades);
+
 class OverrideDialog : public QDialog {
   Q_OBJECT
 
  public:
-  // grade_step: 0.5 for the pilling scales and AATCC TM124's SA grades.
-  OverrideDialog(const QString& standard, double current, double min_grade, double max_grade,
-                 const QString& who, QWidget* parent = nullptr);
+  // grades: every grade of the standard (GradesOfStandard); only those are accepted.
+  OverrideDialog(const QString& standard, double current, std::vector<double> grades, const QString& who,
+                 QWidget* parent = nullptr);
 
   double grade() const;
   QString who() const;
@@ -29,6 +35,8 @@ class OverrideDialog : public QDialog {
   QLineEdit* who_;
   QPlainTextEdit* reason_;
   QLabel* problem_;
+  QString standard_;
+  std::vector<double> grades_;
 };
 
 }  // namespace fabricqa::ui

@@ -416,6 +416,10 @@ bool ResultPanel::overrideGrade(const QString& standard, double value, const QSt
     if (QString::fromStdString(g.standard) == standard) grade = &g;
   }
   if (!grade) return fail(tr("This result has no %1 grade.").arg(standard));
+  const std::vector<double> grades = GradesOfStandard(standard.toStdString());
+  if (!IsGradeOf(grades, value)) {
+    return fail(tr("%1 is no grade of %2 (%3).").arg(value).arg(standard, GradeList(grades)));
+  }
   try {
     {
       auto store = ResultsStore::Open(db_path_.toStdString());
@@ -435,8 +439,7 @@ void ResultPanel::askOverride(const QString& standard) {
   if (!row_) return;
   const GradeView view = GradeOf(*row_, standard.toStdString());
   const QString who = operator_name_.isEmpty() ? QString::fromStdString(row_->specimen.operator_name) : operator_name_;
-  const bool fuzz = IsFuzzingStandard(standard.toStdString());
-  OverrideDialog dialog(standard, view.effective, 1, fuzz ? 6 : 5, who, this);
+  OverrideDialog dialog(standard, view.effective, GradesOfStandard(standard.toStdString()), who, this);
   if (dialog.exec() != QDialog::Accepted) return;
   QString problem;
   if (!overrideGrade(standard, dialog.grade(), dialog.who(), dialog.reason(), &problem)) {
