@@ -1972,6 +1972,10 @@ Eine neue wird angelegt unter
         <source>An override needs the name of who makes it.</source>
         <translation>Zum Überschreiben ist der Name der ausführenden Person erforderlich.</translation>
     </message>
+    <message>
+        <source>%1 is no grade of %2 (%3).</source>
+        <translation>%1 ist keine Note von %2 (%3).</translation>
+    </message>
 </context>
 <context>
     <name>fabricqa::ui::ProfileChart</name>
@@ -2243,6 +2247,10 @@ Eine neue wird angelegt unter
     <message>
         <source>Test %1 (%2 of %3 specimens graded): %4</source>
         <translation>Prüfung %1 (%2 von %3 Proben bewertet): %4</translation>
+    </message>
+    <message>
+        <source>%1 is no grade of %2 (%3).</source>
+        <translation>%1 ist keine Note von %2 (%3).</translation>
     </message>
 </context>
 <context>

@@ -1956,6 +1956,10 @@ A new one is created at
         <source>An override needs the name of who makes it.</source>
         <translation>人工修正必须填写修正人姓名。</translation>
     </message>
+    <message>
+        <source>%1 is no grade of %2 (%3).</source>
+        <translation>%1 不是 %2 的等级（%3）。</translation>
+    </message>
 </context>
 <context>
     <name>fabricqa::ui::ProfileChart</name>
@@ -2226,6 +2230,10 @@ A new one is created at
     <message>
         <source>Test %1 (%2 of %3 specimens graded): %4</source>
         <translation>测试 %1（已评级 %2 / %3 个试样）：%4</translation>
+    </message>
+    <message>
+        <source>%1 is no grade of %2 (%3).</source>
+        <translation>%1 不是 %2 的等级（%3）。</translation>
     </message>
 </context>
 <context>
