@@ -34,13 +34,19 @@ std::vector<std::string> CliRun::ErrorLines() const {
   return lines;
 }
 
-CliRun RunCli(const std::vector<std::string>& args, const std::string& scratch_dir) {
+CliRun RunCli(const std::vector<std::string>& args, const std::string& scratch_dir,
+              const std::vector<std::string>& environment) {
   namespace fs = std::filesystem;
   fs::create_directories(scratch_dir);
   const fs::path out = fs::path(scratch_dir) / "cli_stdout.txt";
   const fs::path err = fs::path(scratch_dir) / "cli_stderr.txt";
   std::string command = "XDG_DATA_HOME=" + Quote(scratch_dir + "/data") + " XDG_CONFIG_HOME=" +
-                        Quote(scratch_dir + "/config") + " " + Quote(FABRICQA_CLI_PATH);
+                        Quote(scratch_dir + "/config");
+  for (const auto& e : environment) {
+    const std::size_t eq = e.find('=');
+    command += " " + e.substr(0, eq) + "=" + Quote(eq == std::string::npos ? "" : e.substr(eq + 1));
+  }
+  command += " " + Quote(FABRICQA_CLI_PATH);
   for (const auto& a : args) command += " " + Quote(a);
   command += " >" + Quote(out.string()) + " 2>" + Quote(err.string()) + " </dev/null";
   const int status = std::system(command.c_str());

@@ -15,7 +15,8 @@ struct CliRun {
 };
 
 // `args` are passed through a shell, each single-quoted. XDG_DATA_HOME / XDG_CONFIG_HOME point
-// into `scratch_dir`.
-CliRun RunCli(const std::vector<std::string>& args, const std::string& scratch_dir);
+// into `scratch_dir`; `environment` adds NAME=value settings for the child.
+CliRun RunCli(const std::vector<std::string>& args, const std::string& scratch_dir,
+              const std::vector<std::string>& environment = {});
 
 }  // namespace fabricqa::test

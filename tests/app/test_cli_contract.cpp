@@ -222,8 +222,12 @@ TEST_F(CliContract, ReportForAnEmptyDateRangeIsBadInputAndWritesNoFiles) {
 
 TEST_F(CliContract, MissingCameraIsADeviceError) {
   // libgphoto2 finds no camera on this machine (none is attached in CI either).
-  const CliRun run = Run({"capture-grade", "--device", "gphoto2", "--out", Path("session"), "--db",
-                          Path("results.sqlite"), "--specimen-id", "X1"});
+  // libgphoto2's usb1 port driver leaks libusb's device list on a machine without USB devices and
+  // then unloads itself, so a sanitizer build's leak check would turn exit 5 into its own code
+  // (the camera tests suppress it in-process, tests/core/camera/scripted_gphoto_api.cpp).
+  const CliRun run = test::RunCli({"capture-grade", "--device", "gphoto2", "--out", Path("session"), "--db",
+                                   Path("results.sqlite"), "--specimen-id", "X1"},
+                                  (dir_ / "scratch").string(), {"ASAN_OPTIONS=detect_leaks=0"});
   if (run.exit_code == 0) GTEST_SKIP() << "a camera is attached";
   ExpectFailure(run, 5, "camera");
 }
