@@ -127,6 +127,14 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
     const cv::Vec2f* m = rays.ptr<cv::Vec2f>(r);
     for (int c = 0; c <= size.width; ++c) out[c] = to_world * cv::Vec3d(m[c][0], m[c][1], 1.0);
   };
+  // The truth of a pixel: the specimen's surface point it sees, in the left camera frame; NaN
+  // where it sees no specimen.
+  const auto truth_xyz = [&](bool has_hit, const SurfaceHit& hit) {
+    if (!has_hit || hit.surface != 1) return cv::Vec3f(nan, nan, nan);
+    const cv::Vec3d X = left.R * hit.point + left.t;
+    return cv::Vec3f(static_cast<float>(X[0]), static_cast<float>(X[1]), static_cast<float>(X[2]));
+  };
+
   auto render_field_rows = [&](const cv::Range& range) {
     std::vector<cv::Vec3d> top(size.width + 1), bottom(size.width + 1);
     cv::Vec3d points[64];
@@ -144,14 +152,7 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
         const cv::Vec3d centre_dir = centre_raw * (1.0 / std::sqrt(centre_raw.dot(centre_raw)));
         SurfaceHit hit;
         const bool has_hit = scene.Intersect(origin, centre_dir, hit);
-        if (xyz) {
-          if (has_hit && hit.surface == 1) {
-            const cv::Vec3d X = left.R * hit.point + left.t;
-            xyz[c] = cv::Vec3f(static_cast<float>(X[0]), static_cast<float>(X[1]), static_cast<float>(X[2]));
-          } else {
-            xyz[c] = cv::Vec3f(nan, nan, nan);
-          }
-        }
+        if (xyz) xyz[c] = truth_xyz(has_hit, hit);
         cv::Vec3f sum(0, 0, 0);
         if (has_hit) {
           const double facing = std::abs(hit.normal.dot(centre_dir));
@@ -189,14 +190,7 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, int index, cv::Mat* xyz_lef
         const cv::Vec3d centre_dir = ray(top, bottom, c, 0.5, 0.5);
         SurfaceHit hit;
         const bool has_hit = scene.Intersect(origin, centre_dir, hit);
-        if (xyz) {
-          if (has_hit && hit.surface == 1) {
-            const cv::Vec3d X = left.R * hit.point + left.t;
-            xyz[c] = cv::Vec3f(static_cast<float>(X[0]), static_cast<float>(X[1]), static_cast<float>(X[2]));
-          } else {
-            xyz[c] = cv::Vec3f(nan, nan, nan);
-          }
-        }
+        if (xyz) xyz[c] = truth_xyz(has_hit, hit);
         // Calibration targets: every supersample intersected exactly.
         cv::Vec3f sum(0, 0, 0);
         {
