@@ -7,6 +7,7 @@
 #include "core/common/image_io.h"
 #include "core/common/log.h"
 #include "core/pipeline/reconstruct.h"
+#include "core/stereo/matcher.h"
 
 namespace fabricqa::cli {
 namespace {
@@ -26,9 +27,20 @@ int RunReconstruct(CliArgs& args) {
   const StereoCalibration calibration = ReadCalibration(calib_path);
   const cv::Mat left = ReadImage(left_path, cv::IMREAD_COLOR);
   const cv::Mat right = ReadImage(right_path, cv::IMREAD_COLOR);
-  const Reconstruction rec = Reconstruct(left, right, calibration, options, [](double f, const std::string& stage) {
-    FQA_LOG_DEBUG << "reconstruct " << static_cast<int>(100 * f) << " % " << stage;
-  });
+  Reconstruction rec;
+  try {
+    rec = Reconstruct(left, right, calibration, options, [](double f, const std::string& stage) {
+      FQA_LOG_DEBUG << "reconstruct " << static_cast<int>(100 * f) << " % " << stage;
+    });
+  } catch (const stereo::MatchFailure& e) {
+    // valid_fraction is always reported, also when the measurement fails (as `match` does).
+    Json summary = Json::MakeObject();
+    summary["valid_fraction"] = e.valid_fraction();
+    summary["image_size"] = std::vector<int>{left.cols, left.rows};
+    summary["error"] = std::string(e.what());
+    PrintSummary(summary);
+    throw;
+  }
   WriteReconstruction(out, rec, options.mesh_step);
   Json summary = ReconstructionSummary(rec);
   summary["out"] = out;

@@ -171,7 +171,12 @@ TEST_F(CliContract, UntexturedPairCannotBeMeasured) {
   const std::string blank = WriteImage(dir_ / "blank.png", grey);
   const CliRun run = Run({"reconstruct", "--left", blank, "--right", blank, "--calib", Sim("calib.yaml"), "--out",
                           Path("blank_rec")});
-  ExpectFailure(run, 4, "texture");
+  EXPECT_EQ(run.exit_code, 4) << run.err;
+  ASSERT_EQ(run.ErrorLines().size(), 1u) << run.err;
+  EXPECT_NE(run.ErrorLines()[0].find("texture"), std::string::npos) << run.err;
+  // valid_fraction is reported also when the measurement fails (issue 5, as `match` does).
+  const Json summary = Summary(run);
+  EXPECT_LT(summary.At("valid_fraction").AsDouble(), 0.1);
   ExpectNoResultFiles(Path("blank_rec"));
 }
 
