@@ -105,28 +105,6 @@ std::string HolesByRightBorderDistance(const cv::Mat& error_map, const cv::Mat& 
          std::to_string(counts[1]) + ", 32-64 " + std::to_string(counts[2]) + ", >= 64 " + std::to_string(counts[3]);
 }
 
-// Share of the specimen pixels of the left image (away from the rim, as ScoreSurfaceAgainstTruth
-// takes them) that the right camera sees too: the ceiling of `valid`, which scores only those.
-double RightVisibleShare(const cv::Mat& truth_xyz, const sim::Specimen& specimen, const sim::VirtualRig& rig) {
-  const cv::Matx33d Rt = rig.world_to_left_R().t();
-  const cv::Vec3d t = rig.world_to_left_t();
-  const double rim = specimen.edge_zone_mm() + 3.0;
-  const cv::Size2d size = specimen.spec().size_mm;
-  long on_specimen = 0, seen = 0;
-  for (int r = 0; r < truth_xyz.rows; ++r) {
-    for (int c = 0; c < truth_xyz.cols; ++c) {
-      const cv::Vec3f tp = truth_xyz.at<cv::Vec3f>(r, c);
-      if (!std::isfinite(tp[2])) continue;
-      const cv::Vec3d tw = Rt * (cv::Vec3d(tp) - t);
-      if (std::abs(tw[0]) > size.width / 2 - rim || std::abs(tw[1]) > size.height / 2 - rim) continue;
-      ++on_specimen;
-      const cv::Point2d pr = rig.right().Project(tw);
-      seen += pr.x >= 8 && pr.y >= 8 && pr.x <= rig.image_size().width - 9 && pr.y <= rig.image_size().height - 9;
-    }
-  }
-  return on_specimen ? static_cast<double>(seen) / on_specimen : 0;
-}
-
 }  // namespace
 
 // Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1|cg [DUMP_DIR]]]; CASE_INDEX -1 = all,
@@ -201,7 +179,7 @@ int main(int argc, char** argv) {
                 ours.rms_mm, ours.median_abs_mm, ours.p95_abs_mm, ours_ms, ours_cpu);
     std::fprintf(stderr, "%s: rectified %d x %d; %.4f of the specimen pixels (left image, off the rim) are seen by "
                  "the right camera too (valid's denominator)\n", c.name.c_str(), rec.left_rectified.cols,
-                 rec.left_rectified.rows, RightVisibleShare(pair.left.xyz, scene->specimen(), rig));
+                 rec.left_rectified.rows, ours.right_visible);
     std::fprintf(stderr, "%s: %s\n", c.name.c_str(), HolesByRightBorderDistance(error_map, pair.left.xyz, rig).c_str());
     double sgbm_ms = 0, sgbm_cpu = 0;
     Reconstruction peer = rec;

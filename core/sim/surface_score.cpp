@@ -13,13 +13,14 @@ SurfaceScore ScoreSurfaceAgainstTruth(const cv::Mat& xyz, const cv::Mat& truth_x
   const double rim = specimen.edge_zone_mm() + 3.0;
   const cv::Size2d size = specimen.spec().size_mm;
   std::vector<double> errors;
-  long considered = 0, valid = 0;
+  long on_specimen = 0, considered = 0, valid = 0;
   for (int r = 0; r < xyz.rows; ++r) {
     for (int c = 0; c < xyz.cols; ++c) {
       const cv::Vec3f tp = truth_xyz.at<cv::Vec3f>(r, c);
       if (!std::isfinite(tp[2])) continue;
       const cv::Vec3d tw = Rt * (cv::Vec3d(tp) - t);
       if (std::abs(tw[0]) > size.width / 2 - rim || std::abs(tw[1]) > size.height / 2 - rim) continue;
+      ++on_specimen;
       const cv::Point2d pr = rig.right().Project(tw);
       if (pr.x < 8 || pr.y < 8 || pr.x > rig.image_size().width - 9 || pr.y > rig.image_size().height - 9) continue;
       ++considered;
@@ -36,6 +37,7 @@ SurfaceScore ScoreSurfaceAgainstTruth(const cv::Mat& xyz, const cv::Mat& truth_x
   }
   SurfaceScore s;
   s.valid = considered ? static_cast<double>(valid) / considered : 0;
+  s.right_visible = on_specimen ? static_cast<double>(considered) / on_specimen : 0;
   if (errors.empty()) return s;
   double sq = 0;
   std::vector<double> abs_errors;

@@ -13,6 +13,9 @@ namespace fabricqa::sim {
 struct SurfaceScore {
   double rms_mm = NAN, median_abs_mm = NAN, p95_abs_mm = NAN;
   double valid = 0;  // share of the scored pixels that have a reconstructed point
+  // Share of the specimen pixels of the left image (off the rim) that the right camera sees too,
+  // i.e. that are scored: the ceiling of what a reconstruction can cover.
+  double right_visible = 0;
 };
 
 // Heights of the reconstructed points (CV_32FC3, left camera frame, original left grid) against
