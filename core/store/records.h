@@ -105,7 +105,11 @@ struct ResultQuery {
   std::string lot, specimen_code, test_method;
   std::string test_code;  // only the specimens of this test
   std::string study;      // only the captures of this repeatability study
-  std::optional<double> grade_min, grade_max;  // on the effective grade of test_method's standard
+  // grade_min / grade_max bound the effective grade of the first of the row's grades whose standard
+  // is one of grade_standards (e.g. the three pilling standards, or the fuzzing scale's, which no
+  // specimen has as its test method); empty: test_method's standard, or the row's first grade.
+  std::optional<double> grade_min, grade_max;
+  std::vector<std::string> grade_standards;
   bool latest_only = true;  // only each capture's newest measurement (re-grades keep the old)
 };
 

@@ -552,7 +552,11 @@ std::vector<ResultRow> ResultsStore::Query(const ResultQuery& q) {
     if (q.grade_min || q.grade_max) {
       double grade = std::nan("");
       for (const auto& g : row.measurement.grades) {
-        if (q.test_method.empty() || g.standard == q.test_method) {
+        const bool bounded = !q.grade_standards.empty()
+                                 ? std::find(q.grade_standards.begin(), q.grade_standards.end(), g.standard) !=
+                                       q.grade_standards.end()
+                                 : q.test_method.empty() || g.standard == q.test_method;
+        if (bounded) {
           grade = row.EffectiveGrade(g.standard);
           break;
         }

@@ -142,6 +142,51 @@ TEST(ResultsStore, QueryFiltersByDateLotMethodAndGrade) {
   EXPECT_TRUE(store->Query(q).empty());
 }
 
+TEST(ResultsStore, QueryFiltersByTheGradeOfANamedStandard) {
+  // A fuzzing grade is no specimen's test method: the filter names the standard it bounds.
+  constexpr const char* kFuzzing = "Cotton Incorporated fuzzing scale";
+  auto store = ResultsStore::Open(FreshPath("grade_standard.sqlite"));
+  const std::int64_t f2 = AddGraded(*store, "F2", "L", 5.0, "2026-01-10T08:00:00.000Z");
+  AddGraded(*store, "F5", "L", 2.0, "2026-01-11T08:00:00.000Z");
+  AddGraded(*store, "NONE", "L", 3.0, "2026-01-12T08:00:00.000Z");  // no fuzzing grade
+  auto rows = store->Query({});
+  ASSERT_EQ(rows.size(), 3u);
+  // Re-grade F2 and F5 with a fuzzing grade each (the newest measurement is the one queried).
+  for (const ResultRow& row : rows) {
+    if (row.specimen.code == "NONE") continue;
+    MeasurementRecord m = Measurement(row.capture.id, row.EffectiveGrade("AATCC TM124"), 4);
+    m.grades.push_back({0, kFuzzing, row.specimen.code == "F2" ? 2.0 : 5.0, {}, "fuzzing_cotton_v1"});
+    store->AddMeasurement(m);
+  }
+  ResultQuery q;
+  q.grade_standards = {kFuzzing};
+  q.grade_min = 1;
+  q.grade_max = 3;
+  rows = store->Query(q);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].specimen.code, "F2");
+  EXPECT_NE(rows[0].measurement.id, f2);  // the re-grade, not the first measurement
+  q.grade_min = 4;
+  q.grade_max = 6;
+  rows = store->Query(q);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].specimen.code, "F5");
+  // Without grade_standards the bound is on test_method's grade (smoothness SA-2..5 here), as before.
+  q.grade_standards.clear();
+  q.test_method = "AATCC TM124";
+  q.grade_min = 4.5;
+  rows = store->Query(q);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].specimen.code, "F2");
+  // One of several standards: the pilling grade is stored under the specimen's method.
+  q = {};
+  q.grade_standards = {"ASTM D4970", "ASTM D3512", "ISO 12945"};
+  q.grade_min = 4;
+  EXPECT_EQ(store->Query(q).size(), 3u);
+  q.grade_min = 4.5;
+  EXPECT_TRUE(store->Query(q).empty());
+}
+
 TEST(ResultsStore, RegradeKeepsTheOldMeasurement) {
   auto store = ResultsStore::Open(FreshPath("regrade.sqlite"));
   AddGraded(*store, "R1", "L", 2.0, "2026-01-10T08:00:00.000Z");
