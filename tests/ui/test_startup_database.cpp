@@ -2,15 +2,17 @@
 // MainWindow is built on a read-only file and on a damaged one, the message boxes it raises are
 // answered as an operator would (by clicking their buttons), and the outcome is checked on disk
 // and in the window. Also File > Export Reports..., which opens the manager's export dialog, and
-// the results panel's fuzzing grade card.
+// the results panel's fuzzing grade card, and the fuzzing grade's column and filter in the history.
 #include <QAbstractButton>
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QTableWidget>
 #include <QTimer>
 #include <QToolBar>
 
@@ -289,6 +291,91 @@ class TestStartupDatabase : public QObject {
     QVERIFY(panel.showSpecimen(QString::fromStdString(db_), QStringLiteral("FZ-2")));
     QCOMPARE(grade_texts(panel), (QStringList{QStringLiteral("F2"), QStringLiteral("SA-3.5")}));
     QCOMPARE(panel.findChildren<QPushButton*>(QStringLiteral("overrideButton")).size(), 1);  // not overridable
+  }
+
+  void historyShowsAndFiltersTheFuzzingGrade() {
+    AddGraded(db_, "HF-4");    // F4, as its own grade record
+    AddGraded(db_, "HF-2");    // F2, only in result.json (stored before the grade had a record)
+    AddGraded(db_, "HF-NONE");  // no fuzzing model graded it
+    {
+      auto store = ResultsStore::Open(db_);
+      for (const char* code : {"HF-4", "HF-2"}) {
+        ResultQuery q;
+        q.specimen_code = code;
+        MeasurementRecord m = store->Query(q).at(0).measurement;
+        for (auto& g : m.grades) g.id = 0;
+        if (std::string(code) == "HF-4") {
+          m.grades.push_back({0, "Cotton Incorporated fuzzing scale", 4, 0.7, "fuzzing_cotton_v1"});
+        } else {
+          m.result_json = R"({"fuzzing":{"grade":{"value":2,"standard":"Cotton Incorporated fuzzing scale"}}})";
+        }
+        store->AddRegrade(m);
+      }
+    }
+    HistoryPanel history;
+    history.setDatabase(QString::fromStdString(db_));
+    QVERIFY(history.refresh());
+    QTableWidget* table = history.table();
+    int fuzzing = -1;
+    for (int c = 0; c < table->columnCount(); ++c) {
+      if (table->horizontalHeaderItem(c)->text() == QLatin1String("Fuzzing")) fuzzing = c;
+    }
+    QVERIFY(fuzzing >= 0);
+    QCOMPARE(table->rowCount(), 3);
+    QMap<QString, QString> shown;
+    for (int r = 0; r < table->rowCount(); ++r) {
+      shown[table->item(r, 1)->text()] = table->item(r, fuzzing) ? table->item(r, fuzzing)->text() : QString();
+    }
+    QCOMPARE(shown.value(QStringLiteral("HF-4")), QStringLiteral("F4"));
+    QCOMPARE(shown.value(QStringLiteral("HF-2")), QStringLiteral("F2"));
+    QCOMPARE(shown.value(QStringLiteral("HF-NONE")), QString());
+
+    // The grade filter on the fuzzing scale: its boxes offer F1..F6, the whole scale at first.
+    auto* scale = history.findChild<QComboBox*>(QStringLiteral("historyGradeScaleCombo"));
+    auto* from = history.findChild<QComboBox*>(QStringLiteral("historyGradeMinCombo"));
+    auto* to = history.findChild<QComboBox*>(QStringLiteral("historyGradeMaxCombo"));
+    QVERIFY(scale && from && to);
+    QVERIFY(!from->isEnabled());
+    scale->setCurrentIndex(scale->findText(QStringLiteral("Fuzzing (Cotton Inc.)")));
+    QVERIFY(from->isEnabled());
+    QCOMPARE(from->count(), 6);
+    QCOMPARE(from->itemText(0), QStringLiteral("F1"));
+    QCOMPARE(to->currentText(), QStringLiteral("F6"));
+    QVERIFY(history.refresh());
+    // The store filters on grade records: HF-2's grade, only in its result.json, is shown but not
+    // filtered on (such rows can be re-graded to get a record).
+    QCOMPARE(history.rows().size(), std::size_t(1));
+    QCOMPARE(history.rows()[0].specimen.code, std::string("HF-4"));
+    from->setCurrentIndex(from->findText(QStringLiteral("F5")));
+    QVERIFY(history.refresh());
+    QVERIFY(history.rows().empty());
+    from->setCurrentIndex(from->findText(QStringLiteral("F3")));
+    to->setCurrentIndex(to->findText(QStringLiteral("F4")));
+    QVERIFY(history.refresh());
+    QCOMPARE(history.rows().size(), std::size_t(1));
+    QCOMPARE(history.query().grade_min, std::optional<double>(3));
+    QCOMPARE(history.query().grade_max, std::optional<double>(4));
+    // An override counts: HF-4 overridden to F2 leaves the F3..F4 range.
+    {
+      auto store = ResultsStore::Open(db_);
+      for (const GradeRecord& g : history.rows()[0].measurement.grades) {
+        if (g.standard == "Cotton Incorporated fuzzing scale") store->OverrideGrade(g.id, 2, "sup", "fuzz on the back");
+      }
+    }
+    QVERIFY(history.refresh());
+    QVERIFY(history.rows().empty());
+    // The smoothness scale filters as before, and "any" drops the grade bounds.
+    scale->setCurrentIndex(scale->findText(QStringLiteral("Smoothness (AATCC TM124)")));
+    QCOMPARE(from->itemText(0), QStringLiteral("SA-1"));
+    QVERIFY(history.refresh());
+    QCOMPARE(history.rows().size(), std::size_t(3));
+    from->setCurrentIndex(from->findText(QStringLiteral("SA-4")));
+    QVERIFY(history.refresh());
+    QVERIFY(history.rows().empty());  // all SA-3.5
+    scale->setCurrentIndex(0);
+    QVERIFY(!history.query().grade_min && history.query().grade_standards.empty());
+    QVERIFY(history.refresh());
+    QCOMPARE(history.rows().size(), std::size_t(3));
   }
 
   void damagedDatabaseAndQuitChangesNothing() {

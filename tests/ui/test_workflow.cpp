@@ -342,7 +342,7 @@ class TestWorkflow : public QObject {
       if (history->table()->item(i, 1)->text() == QLatin1String("TRI-2")) row = i;
     }
     QVERIFY(row >= 0);
-    QCOMPARE(history->table()->item(row, 6)->text(), QStringLiteral("T-101"));
+    QCOMPARE(history->table()->item(row, 7)->text(), QStringLiteral("T-101"));  // Test / study
     history->table()->selectRow(row);
     QCOMPARE(history->selectedRow(), row);
     history->findChild<QPushButton*>(QStringLiteral("historyRegradeButton"))->click();

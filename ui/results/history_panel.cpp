@@ -12,7 +12,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
 
 #include "core/common/error.h"
 #include "core/report/result_fields.h"
@@ -22,7 +24,20 @@
 namespace fabricqa::ui {
 namespace {
 
-enum Column { kCaptured, kSpecimen, kLot, kMethod, kSmoothness, kPilling, kTest, kOperator, kColumnCount };
+enum Column { kCaptured, kSpecimen, kLot, kMethod, kSmoothness, kPilling, kFuzzing, kTest, kOperator, kColumnCount };
+
+// The grade filter's scales, in the order of the scale box (index 0 = no grade filter).
+enum GradeFilter { kAnyGrade, kSmoothnessGrade, kPillingGrade, kFuzzingGrade };
+
+// The standards a scale's grades are stored under: pilling under the specimen's method.
+std::vector<std::string> StandardsOf(int filter) {
+  switch (filter) {
+    case kSmoothnessGrade: return {kSmoothnessStandard};
+    case kPillingGrade: return {"ASTM D3512", "ASTM D4970", "ISO 12945"};
+    case kFuzzingGrade: return {kFuzzingStandard};
+    default: return {};
+  }
+}
 
 }  // namespace
 
@@ -47,6 +62,15 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   method_combo_->addItem(QString());
   method_combo_->addItems({QStringLiteral("AATCC TM124"), QStringLiteral("ASTM D3512"), QStringLiteral("ASTM D4970"),
                            QStringLiteral("ISO 12945")});
+  grade_label_ = new QLabel(this);
+  grade_scale_combo_ = new QComboBox(this);
+  grade_scale_combo_->setObjectName(QStringLiteral("historyGradeScaleCombo"));
+  grade_scale_combo_->addItems({QString(), QString(), QString(), QString()});  // texts in retranslateUi
+  grade_min_combo_ = new QComboBox(this);
+  grade_min_combo_->setObjectName(QStringLiteral("historyGradeMinCombo"));
+  grade_to_label_ = new QLabel(this);
+  grade_max_combo_ = new QComboBox(this);
+  grade_max_combo_->setObjectName(QStringLiteral("historyGradeMaxCombo"));
   search_button_ = new QPushButton(this);
   search_button_->setObjectName(QStringLiteral("historySearchButton"));
   regrade_button_ = new QPushButton(this);
@@ -78,9 +102,17 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   filters->addWidget(specimen_edit_);
   filters->addWidget(method_label_);
   filters->addWidget(method_combo_);
-  filters->addWidget(search_button_);
+  auto* grade_filter = new QHBoxLayout;
+  grade_filter->addWidget(grade_label_);
+  grade_filter->addWidget(grade_scale_combo_);
+  grade_filter->addWidget(grade_min_combo_);
+  grade_filter->addWidget(grade_to_label_);
+  grade_filter->addWidget(grade_max_combo_);
+  grade_filter->addStretch(1);
+  grade_filter->addWidget(search_button_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(filters);
+  layout->addLayout(grade_filter);
   auto* actions = new QHBoxLayout;
   actions->addWidget(regrade_button_);
   actions->addWidget(study_button_);
@@ -91,6 +123,7 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(table_, 1);
 
   connect(search_button_, &QPushButton::clicked, this, [this] { refresh(); });
+  connect(grade_scale_combo_, &QComboBox::currentIndexChanged, this, [this] { fillGradeRange(); });
   connect(lot_edit_, &QLineEdit::returnPressed, this, [this] { refresh(); });
   connect(specimen_edit_, &QLineEdit::returnPressed, this, [this] { refresh(); });
   connect(table_, &QTableWidget::cellActivated, this, [this](int row, int) { openRow(row); });
@@ -106,6 +139,19 @@ HistoryPanel::HistoryPanel(QWidget* parent) : QWidget(parent) {
   regrade_button_->setEnabled(false);
   study_button_->setEnabled(false);
   retranslateUi();
+  fillGradeRange();
+}
+
+void HistoryPanel::fillGradeRange() {
+  const std::vector<std::string> standards = StandardsOf(grade_scale_combo_->currentIndex());
+  const std::vector<double> grades = standards.empty() ? std::vector<double>{} : GradesOfStandard(standards.front());
+  for (QComboBox* box : {grade_min_combo_, grade_max_combo_}) {
+    box->clear();
+    for (double grade : grades) box->addItem(FormatGrade(standards.front(), grade), grade);
+    box->setEnabled(!grades.empty());
+  }
+  // The whole scale until the operator narrows it: "has a fuzzing grade" is a filter already.
+  if (!grades.empty()) grade_max_combo_->setCurrentIndex(grade_max_combo_->count() - 1);
 }
 
 void HistoryPanel::setDatabase(const QString& db_path) { db_path_ = db_path; }
@@ -117,6 +163,13 @@ ResultQuery HistoryPanel::query() const {
   q.lot = lot_edit_->text().trimmed().toStdString();
   q.specimen_code = specimen_edit_->text().trimmed().toStdString();
   if (method_combo_->currentIndex() > 0) q.test_method = method_combo_->currentText().toStdString();
+  q.grade_standards = StandardsOf(grade_scale_combo_->currentIndex());
+  if (!q.grade_standards.empty() && grade_min_combo_->count() > 0) {
+    const double a = grade_min_combo_->currentData().toDouble();
+    const double b = grade_max_combo_->currentData().toDouble();
+    q.grade_min = std::min(a, b);
+    q.grade_max = std::max(a, b);
+  }
   return q;
 }
 
@@ -151,15 +204,18 @@ bool HistoryPanel::refresh() {
     text(kMethod, r.specimen.test_method);
     text(kOperator, r.specimen.operator_name);
     text(kTest, !r.test_code.empty() ? r.test_code : r.capture.study);
-    for (const GradeRecord& g : r.measurement.grades) {
-      const GradeView view = GradeOf(r, g.standard);
-      // The table has columns for the smoothness and the pilling grade; fuzzing is in the results panel.
-      if (!view.present || IsFuzzingStandard(g.standard)) continue;
-      const int column = g.standard == kSmoothnessStandard ? kSmoothness : kPilling;
-      QString shown = FormatGrade(g.standard, view.effective);
+    auto grade = [&](int column, const std::string& standard, const GradeView& view) {
+      if (!view.present) return;
+      QString shown = FormatGrade(standard, view.effective);
       if (view.effective != view.measured) shown += tr(" (overridden)");
       table_->setItem(i, column, new QTableWidgetItem(shown));
+    };
+    for (const GradeRecord& g : r.measurement.grades) {
+      if (IsFuzzingStandard(g.standard)) continue;
+      grade(g.standard == kSmoothnessStandard ? kSmoothness : kPilling, g.standard, GradeOf(r, g.standard));
     }
+    // Also the fuzzing grade of rows stored before it had a grade record of its own (in result.json).
+    grade(kFuzzing, kFuzzingStandard, FuzzingGradeOf(r));
   }
   table_->resizeColumnsToContents();
   status_->setText(tr("%n result(s) in %1", nullptr, static_cast<int>(rows_.size())).arg(db_path_));
@@ -211,6 +267,13 @@ void HistoryPanel::retranslateUi() {
   specimen_label_->setText(tr("Specimen:"));
   method_label_->setText(tr("Method:"));
   method_combo_->setItemText(0, tr("any"));
+  grade_label_->setText(tr("Grade:"));
+  grade_scale_combo_->setItemText(kAnyGrade, tr("any"));
+  grade_scale_combo_->setItemText(kSmoothnessGrade, tr("Smoothness (AATCC TM124)"));
+  grade_scale_combo_->setItemText(kPillingGrade, tr("Pilling"));
+  grade_scale_combo_->setItemText(kFuzzingGrade, tr("Fuzzing (Cotton Inc.)"));
+  grade_scale_combo_->setToolTip(tr("Only results with a grade of this scale in the range on the right"));
+  grade_to_label_->setText(tr("to"));
   search_button_->setText(tr("Search"));
   regrade_button_->setText(tr("Re-grade with current model"));
   regrade_button_->setToolTip(tr("Grades the selected capture again; its earlier result is kept."));
@@ -218,7 +281,7 @@ void HistoryPanel::retranslateUi() {
   export_button_->setText(tr("Export report..."));
   export_button_->setToolTip(tr("One PDF summary report and a CSV of the date range, lot and method chosen"));
   table_->setHorizontalHeaderLabels({tr("Captured (UTC)"), tr("Specimen"), tr("Lot"), tr("Method"), tr("Smoothness"),
-                                     tr("Pilling"), tr("Test / study"), tr("Operator")});
+                                     tr("Pilling"), tr("Fuzzing"), tr("Test / study"), tr("Operator")});
 }
 
 }  // namespace fabricqa::ui

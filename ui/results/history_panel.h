@@ -1,6 +1,7 @@
 #pragma once
-// The engineer's history browser: the stored results filtered by date range, lot, specimen and
-// method, newest first; opening a row shows it in the results panel.
+// The engineer's history browser: the stored results filtered by date range, lot, specimen, method
+// and a range of one scale's grade (smoothness, pilling or fuzzing), newest first; opening a row
+// shows it in the results panel.
 #include <QWidget>
 
 #include <vector>
@@ -53,6 +54,8 @@ class HistoryPanel : public QWidget {
 
  private:
   void retranslateUi();
+  // Fills the grade range boxes with the grades of the chosen scale (worst .. best).
+  void fillGradeRange();
 
   QString db_path_;
   std::vector<ResultRow> rows_;
@@ -66,6 +69,11 @@ class HistoryPanel : public QWidget {
   QLineEdit* specimen_edit_;
   QLabel* method_label_;
   QComboBox* method_combo_;
+  QLabel* grade_label_;
+  QComboBox* grade_scale_combo_;
+  QComboBox* grade_min_combo_;
+  QLabel* grade_to_label_;
+  QComboBox* grade_max_combo_;
   QPushButton* search_button_;
   QPushButton* regrade_button_;
   QPushButton* study_button_;
