@@ -51,6 +51,11 @@ void MatchOptions::Check() const {
   CheckOption(plane_relief_px >= 0.0, "plane_relief_px", ">= 0 (0 = off)");
   CheckOption(phase2_max_pixels >= 0.0, "phase2_max_pixels", ">= 0");
   CheckOption(verify_min_pixels >= 0.0, "verify_min_pixels", ">= 0");
+  CheckOption(cost_filter_radius_px >= 0 && cost_filter_radius_px <= 64, "cost_filter_radius_px",
+              "in [0, 64] (0 = off)");
+  CheckOption(cost_filter_eps > 0.0, "cost_filter_eps", "> 0 (grey levels squared)");
+  CheckOption(cost_filter_refine_passes >= 0 && cost_filter_refine_passes <= 10,
+              "cost_filter_refine_passes", "in [0, 10]");
   CheckOption(verify_rho_t >= -1.0 && verify_rho_t < 1.0, "verify_rho_t", "in [-1, 1) (-1 = off)");
 }
 
@@ -85,6 +90,13 @@ void MatchOptions::Describe(OptionSet& set) {
   set.Add("verify_min_pixels", &verify_min_pixels, "verify only images of at least this many pixels", 0.0, 1e300);
   set.Add("verify_rho_t", &verify_rho_t,
           "textured pixels whose NCC at the final disparity is below this are invalid (-1 = off)", -1.0, 0.99);
+  set.Add("cost_filter_radius_px", &cost_filter_radius_px,
+          "scenes with depth edges: search the whole range at full resolution with the NCC "
+          "filtered edge-aware (guided filter radius, px; 0 = off, the coarse-to-fine method)", 0, 64);
+  set.Add("cost_filter_eps", &cost_filter_eps,
+          "guided filter regularization of the cost filter (grey levels squared)", 1e-6, 1e9);
+  set.Add("cost_filter_refine_passes", &cost_filter_refine_passes,
+          "sub-pixel passes of the cost filter along its estimate", 0, 10);
 }
 
 }  // namespace fabricqa::stereo

@@ -58,6 +58,14 @@ struct MatchOptions {
   // ... on images of at least this many pixels: below (quarter scale of the reference rig) the
   // weaves alias and even right estimates correlate weakly (measured: valid 0.94 -> 0.64).
   double verify_min_pixels = 2e6;
+  // Beyond the thesis, for scenes with depth edges and thin objects (core/stereo/cost_filter.h):
+  // > 0 = the full-resolution estimate comes from the whole range searched at full resolution,
+  // each disparity's NCC filtered by a guided filter of this radius steered by the left image
+  // (edge-aware cost-volume filtering), with a left-right check. 0 = off (the thesis' coarse to
+  // fine estimate: a fabric specimen is one smooth layer).
+  int cost_filter_radius_px = 0;
+  double cost_filter_eps = 100.0;     // the guided filter's regularization (grey levels^2)
+  int cost_filter_refine_passes = 2;  // sub-pixel passes along the estimate (resampled right view)
 
   SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
   void Check() const;

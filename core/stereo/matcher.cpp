@@ -14,6 +14,7 @@
 #include "core/common/stopwatch.h"
 #include "core/jobs/job.h"
 #include "core/stereo/bspline.h"
+#include "core/stereo/cost_filter.h"
 #include "core/stereo/grey.h"
 #include "core/stereo/narrow_fit.h"
 #include "core/stereo/ncc.h"
@@ -530,6 +531,12 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   }
   if (proposed && !control.empty()) BsplineEvaluate(control, disparity);
   control.release();
+  const bool cost_filter = proposed && opt.cost_filter_radius_px > 0;
+  if (cost_filter) {
+    // (core/stereo/cost_filter.h) Its left-right failures are NaN: invalid below.
+    disparity = CostFilterMatch(pl[0], pr[0], min_d, max_d, opt).disparity;
+    clock.Lap("cost_filter");
+  }
   // Verification (beyond the thesis): a textured left window outside M that does not correlate
   // with the right view at its final disparity holds a wrong estimate, whatever its neighbours
   // say. (Good matches are left alone: at quarter scale aliased weaves correlate weakly even at
@@ -538,7 +545,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   // simulated rig these were the pixels beyond the right view's edge that the smoothing had
   // carried in, 3-9 px off (most of the height RMS along that edge).
   cv::Mat refuted;
-  if (proposed && opt.verify_rho_t > -1.0 && static_cast<double>(w) * h >= opt.verify_min_pixels) {
+  if (proposed && !cost_filter && opt.verify_rho_t > -1.0 && static_cast<double>(w) * h >= opt.verify_min_pixels) {
     cv::Mat rho = final_rho;
     if (rho.empty()) {
       cv::Mat warped, product, box;

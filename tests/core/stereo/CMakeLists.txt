@@ -1,5 +1,5 @@
 fabricqa_add_test(test_stereo
-  SOURCES test_bspline.cpp test_evaluate.cpp test_match_contract.cpp test_match_accuracy.cpp
+  SOURCES test_bspline.cpp test_cost_filter.cpp test_evaluate.cpp test_match_contract.cpp test_match_accuracy.cpp
           test_narrow_fit.cpp
   DEPS fabricqa::stereo)
 # Surface accuracy on the simulated rig (needs the whole reconstruction path).

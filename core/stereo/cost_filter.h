@@ -1,0 +1,34 @@
+#pragma once
+// Beyond the thesis, for scenes with depth discontinuities (MatchOptions::cost_filter_radius_px,
+// off by default: a fabric specimen is one smooth layer, which the coarse-to-fine B-spline
+// method suits). Coarse to fine, a thin object or a depth edge that the coarse levels lost
+// cannot come back within the finer levels' +/- band_px, and the B-spline smoothing blurs the
+// edges that survive (Middlebury: the lamp arm and the camera of Tsukuba are missing from the
+// map even before phase 2). Here the whole range is searched at full resolution instead, with
+// each disparity's NCC (the thesis' similarity) filtered by a guided filter steered by the left
+// grey image (edge-aware cost-volume filtering, Hosni et al., TPAMI 2013): the filter averages the
+// correlation over a large window, but only across pixels of similar colour, so the support
+// stops at object edges. Then:
+// - sub-pixel: a Gaussian through the filtered NCC at the winner and its neighbours, followed by
+//   `cost_filter_refine_passes` passes that resample the right image along that estimate (as the
+//   thesis' finer levels do: the window follows slanted surfaces) and fit again at shifts
+//   -1, 0, +1;
+// - left-right check on the filtered volume: a pixel whose right-view winner disagrees by more
+//   than lr_tolerance_px is occluded (or mismatched) and is returned as not finite.
+#include <opencv2/core/mat.hpp>
+
+#include "core/stereo/match_options.h"
+
+namespace fabricqa::stereo {
+
+struct CostFilterResult {
+  cv::Mat disparity;  // CV_32F, left view; NaN where the left-right check fails
+  cv::Mat rho;        // CV_32F, filtered NCC at the winner
+};
+
+// left_grey (also the filter's guide), right_grey: the matcher's grey images (CV_32F, 0..255
+// scale). [min_d, max_d]: search range (full-resolution px).
+CostFilterResult CostFilterMatch(const cv::Mat& left_grey, const cv::Mat& right_grey, int min_d,
+                                 int max_d, const MatchOptions& options);
+
+}  // namespace fabricqa::stereo

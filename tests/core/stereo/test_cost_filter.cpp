@@ -1,0 +1,148 @@
+// The cost-volume filtering option (core/stereo/cost_filter.h) on a scene with depth steps and a
+// thin object, which the coarse-to-fine default blurs or loses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/stereo/evaluate.h"
+#include "core/stereo/matcher.h"
+
+namespace fabricqa::stereo {
+namespace {
+
+// Band-limited random texture (grey levels, std ~contrast).
+cv::Mat Texture(cv::Size size, std::uint64_t seed, double mean_grey, double contrast) {
+  cv::RNG rng(seed);
+  cv::Mat t(size, CV_32F);
+  rng.fill(t, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::GaussianBlur(t, t, cv::Size(0, 0), 1.0);
+  cv::Scalar mean, std;
+  cv::meanStdDev(t, mean, std);
+  t = (t - mean[0]) * (contrast / std[0]) + mean_grey;
+  return t;
+}
+
+struct StepScene {
+  cv::Mat left, right;  // CV_8U
+  cv::Mat disparity;    // CV_32F, left view
+  cv::Mat visible;      // CV_8U, 255 = seen by both views
+  cv::Mat near_edge;    // CV_8U, 255 = visible and within 6 px of a depth step
+};
+
+// Three fronto-parallel layers at integer disparities (so both views sample the textures
+// exactly): a background at 6 px, a block at 16 px and a bar 5 px wide at 13 px, each with its
+// own texture and brightness (objects differ in colour; the edge-aware filter relies on it);
+// 1 grey level of noise per view.
+StepScene MakeStepScene() {
+  const cv::Size size(320, 240);
+  const cv::Rect block(120, 60, 90, 110), bar(60, 20, 5, 200);
+  const int d_back = 6, d_block = 16, d_bar = 13;
+  const cv::Mat back = Texture(size, 1, 80.0, 25.0), front = Texture(size, 2, 150.0, 25.0),
+                thin = Texture(size, 3, 200.0, 20.0);
+  StepScene s;
+  s.disparity.create(size, CV_32F);
+  cv::Mat left(size, CV_32F), right(size, CV_32F);
+  // Layer of a left pixel (front to back) and the right view by painting back to front.
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const cv::Point p(x, y);
+      if (block.contains(p)) {
+        left.at<float>(y, x) = front.at<float>(y, x);
+        s.disparity.at<float>(y, x) = static_cast<float>(d_block);
+      } else if (bar.contains(p)) {
+        left.at<float>(y, x) = thin.at<float>(y, x);
+        s.disparity.at<float>(y, x) = static_cast<float>(d_bar);
+      } else {
+        left.at<float>(y, x) = back.at<float>(y, x);
+        s.disparity.at<float>(y, x) = static_cast<float>(d_back);
+      }
+    }
+  }
+  for (int y = 0; y < size.height; ++y) {
+    for (int xr = 0; xr < size.width; ++xr) {
+      float v = back.at<float>(y, std::min(xr + d_back, size.width - 1));
+      const int xb = xr + d_bar, xf = xr + d_block;
+      if (xb < size.width && bar.contains(cv::Point(xb, y))) v = thin.at<float>(y, xb);
+      if (xf < size.width && block.contains(cv::Point(xf, y))) v = front.at<float>(y, xf);
+      right.at<float>(y, xr) = v;
+    }
+  }
+  // A left pixel is visible when its right-view position shows the same layer point.
+  s.visible.create(size, CV_8U);
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const float d = s.disparity.at<float>(y, x);
+      const int xr = x - static_cast<int>(d);
+      bool vis = xr >= 0 && x < size.width - 8;
+      if (vis) {
+        const int xb = xr + d_bar, xf = xr + d_block;
+        const bool block_in_front = xf < size.width && block.contains(cv::Point(xf, y));
+        const bool bar_in_front = xb < size.width && bar.contains(cv::Point(xb, y));
+        if (d == d_back) vis = !block_in_front && !bar_in_front;
+        if (d == d_bar) vis = !block_in_front;
+      }
+      s.visible.at<uchar>(y, x) = vis ? 255 : 0;
+    }
+  }
+  cv::RNG rng(4);
+  cv::Mat noise(size, CV_32F);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat(left + noise).convertTo(s.left, CV_8U);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat(right + noise).convertTo(s.right, CV_8U);
+  cv::Mat gx, gy, step;
+  cv::Sobel(s.disparity, gx, CV_32F, 1, 0);
+  cv::Sobel(s.disparity, gy, CV_32F, 0, 1);
+  step = (cv::abs(gx) + cv::abs(gy)) > 0.5f;
+  cv::dilate(step, s.near_edge, cv::Mat::ones(13, 13, CV_8U));
+  s.near_edge &= s.visible;
+  return s;
+}
+
+TEST(CostFilter, KeepsDepthStepsAndThinObjectsTheCoarseToFineMethodBlurs) {
+  const StepScene scene = MakeStepScene();
+  ASSERT_GT(cv::countNonZero(scene.near_edge), 3000);
+  MatchOptions coarse_to_fine;
+  MatchOptions filtered;
+  filtered.cost_filter_radius_px = 9;
+  const MatchResult a = Match(scene.left, scene.right, 0, 23, coarse_to_fine);
+  const MatchResult b = Match(scene.left, scene.right, 0, 23, filtered);
+  const cv::Mat da = DensifyForEvaluation(a.disparity), db = DensifyForEvaluation(b.disparity);
+  const DisparityErrors edge_a = EvaluateDisparity(da, scene.disparity, scene.near_edge, {0.5, 2.0});
+  const DisparityErrors edge_b = EvaluateDisparity(db, scene.disparity, scene.near_edge, {0.5, 2.0});
+  const DisparityErrors all_b = EvaluateDisparity(db, scene.disparity, scene.visible, {0.5});
+  RecordProperty("edge_bad05_default", std::to_string(edge_a.bad_percent[0]));
+  RecordProperty("edge_bad05_cost_filter", std::to_string(edge_b.bad_percent[0]));
+  std::printf("near the steps: bad>0.5 %.2f %% -> %.2f %%, bad>2 %.2f %% -> %.2f %%, RMS %.3f -> "
+              "%.3f px; visible: bad>0.5 %.2f %%, RMS %.3f px\n",
+              edge_a.bad_percent[0], edge_b.bad_percent[0], edge_a.bad_percent[1],
+              edge_b.bad_percent[1], edge_a.rms, edge_b.rms, all_b.bad_percent[0], all_b.rms);
+  // Measured: bad>0.5 near the steps 67.0 % -> 1.8 %, RMS 3.11 -> 1.06 px; over everything
+  // visible 0.27 % bad, RMS 0.36 px.
+  EXPECT_GT(edge_a.bad_percent[0], 30.0);  // the default blurs the steps and loses the bar
+  EXPECT_LT(edge_b.bad_percent[0], 5.0);
+  EXPECT_LT(edge_b.rms, 0.5 * edge_a.rms);
+  EXPECT_LT(all_b.bad_percent[0], 1.0);
+}
+
+TEST(CostFilter, MarksTheOccludedStripInvalid) {
+  const StepScene scene = MakeStepScene();
+  MatchOptions o;
+  o.cost_filter_radius_px = 9;
+  const MatchResult r = Match(scene.left, scene.right, 0, 23, o);
+  // Just left of the block (10 px = its disparity minus the background's) the right view sees
+  // the block instead of the background. Invalid pixels are +inf.
+  const cv::Mat strip = r.disparity(cv::Rect(110, 70, 10, 90));
+  const cv::Mat finite = strip < 1e30f;
+  EXPECT_LT(cv::countNonZero(finite), static_cast<int>(strip.total() / 3));
+  // ... and the default does not know it (it interpolates across).
+  const MatchResult d = Match(scene.left, scene.right, 0, 23, MatchOptions{});
+  EXPECT_GT(cv::countNonZero(d.disparity(cv::Rect(110, 70, 10, 90)) < 1e30f),
+            static_cast<int>(strip.total() * 2 / 3));
+}
+
+}  // namespace
+}  // namespace fabricqa::stereo
