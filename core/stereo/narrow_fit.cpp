@@ -110,6 +110,45 @@ FQA_HOT_LOOP void NccTriple(const float* __restrict s_m, const float* __restrict
   for (int x = 1; x < w; ++x) rp[x] = ncc(s_p[x], x, x - 1);
 }
 
+// The peak fit of one row: where the centre is a good peak, the Gaussian's centre becomes the
+// disparity; elsewhere the upsampled estimate stays. A kernel of its own with selects only, so
+// the fit (log / exp included) runs 8 pixels at a time.
+inline void FitPixel(int x, float slope, float rm, float rc, float rp, const uchar* lr,
+                     const float* sd, const float* du, int w, float sigma_t, float rho_t,
+                     float* d, uchar* good, float* ik, float* r0) {
+  // (& rather than &&: no branches in the loop.)
+  const float xr = static_cast<float>(x) - du[x];
+  const bool ok = (lr[x] != 0) & (sd[x] > sigma_t) & (rc > rho_t) & (rc >= rm) & (rc >= rp) &
+                  (xr >= 0.0f) & (xr <= static_cast<float>(w - 1));
+  // Shift k of the resampled image is disparity d_up + k (1 - dD/dx): the resampling followed
+  // the estimate's slope.
+  const float f = std::clamp(1.0f - slope, 0.5f, 1.5f);
+  const PeakFit fit = FitGaussian(rm, rc, rp);
+  good[x] = ok ? 255 : 0;
+  d[x] = ok ? du[x] + fit.offset * f : du[x];
+  ik[x] = ok ? std::clamp(fit.inv_k / (f * f), 0.02f, 4.0f) : 1.0f;
+  r0[x] = ok ? fit.rho0 : 0.0f;
+}
+
+FQA_HOT_LOOP void FitRow(const float* __restrict rm, const float* __restrict rc,
+                         const float* __restrict rp, const uchar* __restrict lr,
+                         const float* __restrict sd, const float* __restrict du, int w,
+                         float sigma_t, float rho_t, float* __restrict d, uchar* __restrict good,
+                         float* __restrict ik, float* __restrict r0) {
+  if (w == 1) {
+    FitPixel(0, 0.0f, rm[0], rc[0], rp[0], lr, sd, du, w, sigma_t, rho_t, d, good, ik, r0);
+    return;
+  }
+  FitPixel(0, 0.5f * (du[1] - du[0]), rm[0], rc[0], rp[0], lr, sd, du, w, sigma_t, rho_t, d,
+           good, ik, r0);
+  for (int x = 1; x + 1 < w; ++x) {
+    FitPixel(x, 0.5f * (du[x + 1] - du[x - 1]), rm[x], rc[x], rp[x], lr, sd, du, w, sigma_t,
+             rho_t, d, good, ik, r0);
+  }
+  FitPixel(w - 1, 0.5f * (du[w - 1] - du[w - 2]), rm[w - 1], rc[w - 1], rp[w - 1], lr, sd, du, w,
+           sigma_t, rho_t, d, good, ik, r0);
+}
+
 }  // namespace
 
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
@@ -185,26 +224,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       float* r0 = out.model.rho0.ptr<float>(y);
       NccTriple(s_m, s_c, s_p, ml.data(), il.data(), mw.data(), iw.data(), w, norm, rm_row.data(),
                 rho_c, rp_row.data());
-      for (int x = 0; x < w; ++x) {
-        const float rm = rm_row[x], rc = rho_c[x], rp = rp_row[x];
-        // Shift k of the resampled image is disparity d_up + k (1 - dD/dx): the resampling
-        // followed the estimate's slope.
-        const bool ok = lr[x] && sd[x] > sigma_t && rc > rho_t && rc >= rm && rc >= rp &&
-                        x - du[x] >= 0.0f && x - du[x] <= static_cast<float>(w - 1);
-        good[x] = ok ? 255 : 0;
-        if (!ok) {
-          d[x] = du[x];
-          ik[x] = 1.0f;
-          r0[x] = 0.0f;
-          continue;
-        }
-        const float slope = 0.5f * (du[std::min(x + 1, w - 1)] - du[std::max(x - 1, 0)]);
-        const float f = std::clamp(1.0f - slope, 0.5f, 1.5f);
-        const PeakFit fit = FitGaussian(rm, rc, rp);
-        d[x] = du[x] + fit.offset * f;
-        ik[x] = std::clamp(fit.inv_k / (f * f), 0.02f, 4.0f);
-        r0[x] = fit.rho0;
-      }
+      FitRow(rm_row.data(), rho_c, rp_row.data(), lr, sd, du, w, sigma_t, rho_t, d, good, ik, r0);
     }
   });
   return out;

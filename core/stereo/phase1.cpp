@@ -9,27 +9,6 @@
 
 namespace fabricqa::stereo {
 
-PeakFit FitGaussian(float rm, float r0, float rp, float max_offset) {
-  constexpr float kFloor = 1e-3f;  // logs of non-positive correlations: a very sharp peak
-  const float a = std::log(std::max(rm, kFloor));
-  const float b = std::log(std::max(r0, kFloor));
-  const float c = std::log(std::max(rp, kFloor));
-  const float curv = a - 2.0f * b + c;
-  PeakFit fit;
-  if (!(curv < -1e-6f)) {  // flat top: no curvature to fit
-    fit.offset = 0.0f;
-    fit.rho0 = std::max(r0, kFloor);
-    fit.inv_k = 1e-3f;
-    return fit;
-  }
-  const float t = std::clamp(0.5f * (a - c) / curv, -max_offset, max_offset);
-  fit.offset = t;
-  fit.inv_k = -0.5f * curv;
-  // Height of the log-parabola at the (clamped) peak; an NCC model never exceeds 1 by much.
-  fit.rho0 = std::min(std::exp(b + 0.5f * (c - a) * t + 0.5f * curv * t * t), 1.5f);
-  return fit;
-}
-
 float SubpixelOffset(SubpixelMethod method, float rm, float r0, float rp) {
   switch (method) {
     case SubpixelMethod::kInteger: return 0.0f;

@@ -1,8 +1,11 @@
 #pragma once
 // Phase 1 of the matcher (METHOD.md §3): discrete NCC block matching with the good-match checks,
 // the sub-pixel peak fits, scanline interpolation of the unmatched pixels and the coarse median.
+#include <algorithm>
+
 #include <opencv2/core/mat.hpp>
 
+#include "core/stereo/fast_math.h"
 #include "core/stereo/match_options.h"
 #include "core/stereo/ncc.h"
 #include "core/stereo/plane_prior.h"
@@ -17,8 +20,25 @@ struct PeakFit {
   float inv_k = 1.0f;   // Gaussian model 1/k
 };
 // Gaussian rho0 exp(-(t - offset)^2 inv_k) through the three NCC values (the thesis' model).
-// The offset is clamped to +/- max_offset samples.
-PeakFit FitGaussian(float rho_minus, float rho_centre, float rho_plus, float max_offset = 0.5f);
+// The offset is clamped to +/- max_offset samples. Inline and branch-free, with the polynomial
+// log / exp: called for nearly every pixel of every level, and loops around it vectorize.
+inline PeakFit FitGaussian(float rho_minus, float rho_centre, float rho_plus,
+                           float max_offset = 0.5f) {
+  constexpr float kFloor = 1e-3f;  // logs of non-positive correlations: a very sharp peak
+  const float a = FastLog(std::max(rho_minus, kFloor));
+  const float b = FastLog(std::max(rho_centre, kFloor));
+  const float c = FastLog(std::max(rho_plus, kFloor));
+  const float curv = a - 2.0f * b + c;
+  const bool peaked = curv < -1e-6f;  // else a flat top: no curvature to fit
+  const float t = std::clamp(0.5f * (a - c) / (peaked ? curv : -1.0f), -max_offset, max_offset);
+  PeakFit fit;
+  fit.offset = peaked ? t : 0.0f;
+  fit.inv_k = peaked ? -0.5f * curv : 1e-3f;
+  // Height of the log-parabola at the (clamped) peak; an NCC model never exceeds 1 by much.
+  fit.rho0 = peaked ? std::min(FastExp(b + 0.5f * (c - a) * t + 0.5f * curv * t * t), 1.5f)
+                    : std::max(rho_centre, kFloor);
+  return fit;
+}
 // Sub-pixel offset of the selected baseline: 0 (integer), parabola through the costs
 // (1 - rho)^2, or the Gaussian's centre.
 float SubpixelOffset(SubpixelMethod method, float rho_minus, float rho_centre, float rho_plus);
