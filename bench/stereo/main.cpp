@@ -114,6 +114,13 @@ void PrintMiddlebury(const std::string& data_dir) {
       MatchResult r = Match(pair.left, pair.right, 0, pair.num_disparities - 1, o);
       const double ms = watch.ElapsedMs();
       add(std::string("ours ") + method, DensifyForEvaluation(r.disparity), ms);
+      if (std::string(method) != "proposed") continue;
+      // The option for scenes with depth edges (off by default; core/stereo/cost_filter.h).
+      o.cost_filter_radius_px = 9;
+      watch.Restart();
+      r = Match(pair.left, pair.right, 0, pair.num_disparities - 1, o);
+      add("ours proposed + option cost_filter_radius_px 9", DensifyForEvaluation(r.disparity),
+          watch.ElapsedMs());
     }
     double sgbm_ms = 0;
     cv::Mat sgbm = SgbmDense(pair.left, pair.right, 0, pair.num_disparities, &sgbm_ms);
