@@ -294,6 +294,12 @@ void WriteSpecimenReport(const std::string& path, const std::vector<ResultRow>& 
   }
   L.Table({"Specimen", "Standard", "Measured", "Score", "Observers", "Reported", "Override"}, grade_rows,
           {0.12, 0.19, 0.09, 0.07, 0.13, 0.09, 0.31});
+  // Right under the grades they qualify (e.g. graded at a resolution too coarse for the fabric).
+  for (const ResultRow& row : specimens) {
+    for (const std::string& warning : ResultWarnings(ParseStoredResult(row))) {
+      L.Text("WARNING, specimen " + row.specimen.code + ": " + warning, 9);
+    }
+  }
   if (specimens.size() > 1) {
     std::vector<std::vector<std::string>> test_rows;
     for (const auto& [standard, values] : per_standard) {

@@ -33,6 +33,16 @@ std::string ResultText(const Json& result, const std::string& dotted_path) {
   return node && node->is_string() ? node->AsString() : std::string();
 }
 
+std::vector<std::string> ResultWarnings(const Json& result) {
+  std::vector<std::string> out;
+  const Json* warnings = result.is_object() ? result.Find("warnings") : nullptr;
+  if (!warnings || !warnings->is_array()) return out;
+  for (const Json& w : warnings->AsArray()) {
+    if (w.is_string() && !w.AsString().empty()) out.push_back(w.AsString());
+  }
+  return out;
+}
+
 Json ParseStoredResult(const ResultRow& row) {
   if (row.measurement.result_json.empty()) return Json::MakeObject();
   return Json::Parse(row.measurement.result_json);

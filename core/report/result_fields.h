@@ -16,6 +16,9 @@ namespace fabricqa {
 std::optional<double> ResultNumber(const Json& result, const std::string& dotted_path);
 std::string ResultText(const Json& result, const std::string& dotted_path);
 Json ParseStoredResult(const ResultRow& row);  // {} when the stored JSON is empty
+// result.json's "warnings" (e.g. a height map too coarse for the grades); empty when none, also
+// for results stored before the array existed.
+std::vector<std::string> ResultWarnings(const Json& result);
 
 // The grade of `standard` (measured and effective after overrides), empty when not graded.
 struct GradeView {

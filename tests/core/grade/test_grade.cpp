@@ -11,6 +11,7 @@
 #include "core/grade/feature_table.h"
 #include "core/grade/grade_model.h"
 #include "core/grade/grade_scale.h"
+#include "core/grade/grading_resolution.h"
 #include "core/grade/projection.h"
 
 namespace fabricqa {
@@ -70,6 +71,20 @@ TEST(GradeScale, TriplicateAverageRoundsToTheNearestHalfGrade) {
   EXPECT_DOUBLE_EQ(AverageTriplicate(GradeScale::kCottonFuzzing, {3, 3, 4}).reported, 3.0);
   EXPECT_DOUBLE_EQ(RoundToHalfGrade(3.25), 3.5);
   EXPECT_THROW(AverageTriplicate(GradeScale::kAstmPilling, {}), Error);
+}
+
+TEST(GradingResolution, WarnsAboveTheLimitOnly) {
+  // Full (0.10 mm) and half (0.20 mm) resolution grade without a warning; quarter (0.40 mm) warns.
+  EXPECT_TRUE(GradingResolutionWarnings(0.10).empty());
+  EXPECT_TRUE(GradingResolutionWarnings(0.20).empty());
+  EXPECT_TRUE(GradingResolutionWarnings(kMaxGradingSpacingMm).empty());
+  const auto warnings = GradingResolutionWarnings(0.40);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("0.40 mm"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("0.25 mm"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("not reliable"), std::string::npos) << warnings[0];
+  EXPECT_EQ(GradingResolutionWarnings(0.26).size(), 1u);
+  EXPECT_TRUE(GradingResolutionWarnings(std::nan("")).empty());  // no spacing known: nothing to say
 }
 
 TEST(FeatureTable, RoundTripsAndRejectsBadCells) {

@@ -92,6 +92,35 @@ std::vector<ResultRow> MakeRows(ResultsStore& store, int count) {
 
 }  // namespace
 
+TEST(Reports, SpecimenPdfPrintsTheResultWarningsUnderTheGrades) {
+  const std::string db = (Dir() / "warnings.sqlite").string();
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(db + s);
+  auto store = ResultsStore::Open(db);
+  MeasurementRecord m = MakeRows(*store, 1)[0].measurement;
+  Json result = Json::Parse(m.result_json);
+  EXPECT_TRUE(ResultWarnings(result).empty());  // stored before results carried warnings
+  const std::string coarse =
+      "height map spacing 0.40 mm per sample is coarser than the 0.25 mm the grades need: the grades are not reliable";
+  result["warnings"] = std::vector<std::string>{coarse};
+  m.result_json = result.Dump();
+  for (auto& g : m.grades) g.id = 0;
+  store->AddRegrade(m);
+  const auto rows = store->Query({});
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_EQ(ResultWarnings(ParseStoredResult(rows[0])), std::vector<std::string>{coarse});
+  if (RunCommand("command -v pdftotext").empty()) GTEST_SKIP() << "poppler-utils missing";
+  const std::string pdf = (Dir() / "warnings.pdf").string();
+  WriteSpecimenReport(pdf, rows, ReportCalibration{"calib-7", "2026-11-30T10:00:00Z", 0.21}, ReportOptions{});
+  const std::string text = RunCommand("pdftotext -layout '" + pdf + "' -");
+  const std::size_t warning = text.find("WARNING, specimen SP-1");
+  ASSERT_NE(warning, std::string::npos) << text;
+  EXPECT_NE(text.find("0.40 mm per sample", warning), std::string::npos) << text;
+  EXPECT_NE(text.find("not reliable", warning), std::string::npos) << text;
+  // Under the grade table, before the measurements.
+  EXPECT_LT(text.find("Reported"), warning);
+  EXPECT_GT(text.find("Measurements - specimen SP-1"), warning);
+}
+
 TEST(Reports, SpecimenPdfHasTheRequiredFieldsAndNonBlankPages) {
   if (RunCommand("command -v pdftotext").empty()) GTEST_SKIP() << "poppler-utils missing";
   const std::string db = (Dir() / "report.sqlite").string();
