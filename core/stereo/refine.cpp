@@ -75,6 +75,51 @@ FQA_HOT_LOOP void RowTermsKernel(const float* __restrict a, const float* __restr
   }
 }
 
+// Lambda-weighted derivatives of one image row (px, py) and its data gradient (g), from its
+// terms t and the rho of the rows above and below (rows of -1 outside the image). Edge columns
+// take kUnmatchedRho for the missing neighbour; the interior runs branch-free (vectorizes).
+inline void WeightPixel(int x, float rl, float rr, const float* rho, const float* up,
+                        const float* dn, const float* dx, const float* dy, float lambda0,
+                        float* px, float* py) {
+  const float r = rho[x];
+  const bool in_m = r >= 0.0f;
+  const float lx = in_m ? lambda0 * r * (Neighbour(rl) + Neighbour(rr)) : lambda0;
+  const float ly = in_m ? lambda0 * r * (Neighbour(up[x]) + Neighbour(dn[x])) : lambda0;
+  px[x] = lx * dx[x];
+  py[x] = ly * dy[x];
+}
+
+FQA_HOT_LOOP void WeightKernel(const float* __restrict rho, const float* __restrict up,
+                               const float* __restrict dn, const float* __restrict dx,
+                               const float* __restrict dy, int w, float lambda0,
+                               float* __restrict px, float* __restrict py) {
+  if (w == 1) {
+    WeightPixel(0, -1.0f, -1.0f, rho, up, dn, dx, dy, lambda0, px, py);
+    return;
+  }
+  WeightPixel(0, -1.0f, rho[1], rho, up, dn, dx, dy, lambda0, px, py);
+  for (int x = 1; x + 1 < w; ++x) {
+    WeightPixel(x, rho[x - 1], rho[x + 1], rho, up, dn, dx, dy, lambda0, px, py);
+  }
+  WeightPixel(w - 1, rho[w - 2], -1.0f, rho, up, dn, dx, dy, lambda0, px, py);
+}
+
+// The vertical halves of the adjoint stencils over the three weighted rows a, b, c (w + 2
+// long each) into gs, xs, yd.
+FQA_HOT_LOOP void ColumnTermsKernel(const float* __restrict ga, const float* __restrict gb,
+                                    const float* __restrict gc, const float* __restrict xa,
+                                    const float* __restrict xb, const float* __restrict xc,
+                                    const float* __restrict ya, const float* __restrict yc, int w,
+                                    float* __restrict gs, float* __restrict xs,
+                                    float* __restrict yd) {
+  for (int i = 0; i < w + 2; ++i) {
+    gs[i] = (ga[i] + 4.0f * gb[i] + gc[i]) * (1.0f / 6.0f);
+    xs[i] = (xa[i] + 4.0f * xb[i] + xc[i]) * (1.0f / 6.0f);
+    // Correlation with By = (1/12)[1 4 1; 0 0 0; -1 -4 -1]: row above minus row below.
+    yd[i] = (ya[i] - yc[i]) * 0.5f;
+  }
+}
+
 // New vertex row from the smoothed/differenced neighbour rows gs, xs, yd: w + 4 long, entry
 // i + 1 for ringed column i, zeros outside the image.
 FQA_HOT_LOOP void VertexUpdateKernel(const float* __restrict gs, const float* __restrict xs,
@@ -120,6 +165,7 @@ void RefineControlVertices(cv::Mat& control, const PeakModel& model, const Refin
       for (auto& r : ring) r.Resize(w);
       int ring_row[5] = {-100, -100, -100, -100, -100};
       std::vector<float> vs(w + 2), vd(w + 2);
+      const std::vector<float> outside(w, -1.0f);  // rho of a row beyond the image
       // Image row y's terms (y in [0, h)), computed once per stripe and kept in the ring.
       auto terms = [&](int y) -> const RowTerms* {
         if (y < 0 || y >= h) return nullptr;
@@ -156,21 +202,10 @@ void RefineControlVertices(cv::Mat& control, const PeakModel& model, const Refin
         }
         const RowTerms* up = terms(y - 1);
         const RowTerms* dn = terms(y + 1);
-        for (int x = 0; x < w; ++x) {
-          float lx = lambda0, ly = lambda0;
-          const float r = t->rho[x];
-          if (r >= 0.0f) {
-            const float rl = x > 0 ? Neighbour(t->rho[x - 1]) : kUnmatchedRho;
-            const float rr = x + 1 < w ? Neighbour(t->rho[x + 1]) : kUnmatchedRho;
-            const float ru = up ? Neighbour(up->rho[x]) : kUnmatchedRho;
-            const float rd = dn ? Neighbour(dn->rho[x]) : kUnmatchedRho;
-            lx = lambda0 * r * (rl + rr);
-            ly = lambda0 * r * (ru + rd);
-          }
-          px[x] = lx * t->dx[x];
-          py[x] = ly * t->dy[x];
-          g[x] = t->g[x];
-        }
+        WeightKernel(t->rho.data(), up ? up->rho.data() : outside.data(),
+                     dn ? dn->rho.data() : outside.data(), t->dx.data(), t->dy.data(), w, lambda0,
+                     px, py);
+        std::copy(t->g.begin(), t->g.end(), g);
         return slot;
       };
       std::vector<float> gs(w + 4, 0.0f), xs(w + 4, 0.0f), yd(w + 4, 0.0f);
@@ -187,12 +222,8 @@ void RefineControlVertices(cv::Mat& control, const PeakModel& model, const Refin
         const float* ya = pyr[sa].data();
         const float* yc = pyr[sc].data();
         // Columns of the ringed rows: index i is image column i - 1 (zeros at 0 and w + 1).
-        for (int i = 0; i < w + 2; ++i) {
-          gs[i + 1] = (ga[i] + 4.0f * gb[i] + gc[i]) * (1.0f / 6.0f);
-          xs[i + 1] = (xa[i] + 4.0f * xb[i] + xc[i]) * (1.0f / 6.0f);
-          // Correlation with By = (1/12)[1 4 1; 0 0 0; -1 -4 -1]: row above minus row below.
-          yd[i + 1] = (ya[i] - yc[i]) * 0.5f;
-        }
+        ColumnTermsKernel(ga, gb, gc, xa, xb, xc, ya, yc, w, gs.data() + 1, xs.data() + 1,
+                          yd.data() + 1);
         const float* wo = w_old.ptr<float>(v);
         float* wn = w_new.ptr<float>(v);
         float* mo = momentum.ptr<float>(v);
