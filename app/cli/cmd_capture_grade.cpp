@@ -32,6 +32,9 @@ int RunCaptureGrade(CliArgs& args) {
   const std::string stamp = Stamp();
   const std::string session = args.Optional("out", (fs::path(SessionsDir()) / ("session_" + stamp)).string());
   const std::string calib_path_arg = args.Optional("calib", "");
+  // The cameras' left/right pairing is the rig's, not the session's: the same file as `capture`
+  // and the GUI (empty: DefaultRigAssignmentPath()), so a swap made in one holds in the others.
+  const std::string rig_file = args.Optional("rig-file", "");
   CaptureAndGradeRequest request;
   request.session_dir = session;
   request.grade.db_path = args.Optional("db", ResultsStore::DefaultPath());
@@ -76,7 +79,7 @@ int RunCaptureGrade(CliArgs& args) {
   } else {
     std::tie(a, b) = CreateRigDevices(device);
   }
-  StereoRig rig(a, b, (fs::path(session) / "rig.json").string());
+  StereoRig rig(a, b, rig_file);
   // The same rule as the GUI's Capture & Grade: the active stored calibration of these cameras
   // (checked for age, serials and image size), the simulated rig's exact one when none is stored;
   // --calib names the file instead.
@@ -105,6 +108,7 @@ int RunCaptureGrade(CliArgs& args) {
   summary["specimen_id"] = request.grade.specimen.code;
   summary["calibration_id"] = request.calibration.meta.id;
   summary["calibration"] = request.calibration_path;
+  summary["rig_file"] = rig.assignment_path();
   if (!chosen.check.warnings.empty()) summary["calibration_warnings"] = chosen.check.warnings;
   if (simulated) summary["simulated"] = true;
   PrintSummary(summary);
@@ -116,14 +120,16 @@ int RunCaptureGrade(CliArgs& args) {
 FABRICQA_CLI_COMMAND(
     "capture-grade", "Capture & Grade: capture a pair, grade it, store it, report",
     std::string("[--device simulated|gphoto2|folder:PATH] [--calib calib.yaml] [--out SESSION_DIR] [--db DB]\n"
-                "       [--pdf P.pdf] [--csv C.csv] [specimen fields] [simulated specimen options] [options]\n\n"
+                "       [--pdf P.pdf] [--csv C.csv] [--rig-file PATH] [specimen fields] [simulated specimen options]\n"
+                "       [options]\n\n"
                 "The simulated rig (default) places a simulated specimen (--texture, --wrinkle-severity,\n"
                 "--pilling-grade, --seed) and captures it at --scale (default 0.5).\n"
                 "The calibration is the active one saved by Tools > Calibrate the Rig / calibrate for these\n"
                 "cameras (warned when older than --max-calibration-age-days or made with other serials; a real\n"
                 "rig without one is refused); the simulated rig without one uses its exact calibration.\n"
                 "--calib calib.yaml uses that file instead.\n"
-                "The pair's files and sidecar are written to the session folder before anything is computed.\n") +
+                "The pair's files and sidecar are written to the session folder before anything is computed.\n"
+                "--rig-file: which serial is left/right (default: <config dir>/rig.json, as for capture and the GUI).\n") +
         kSpecimenFlagsHelp,
     RunCaptureGrade);
 

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/common/atomic_file.h"
 #include "core/common/json.h"
 #include "core/common/pfm.h"
 #include "core/store/results_store.h"
@@ -223,6 +224,42 @@ TEST_F(CliContract, ReportForAnEmptyDateRangeIsBadInputAndWritesNoFiles) {
   ExpectFailure(run, 3, "2001-01-01");
   EXPECT_FALSE(fs::exists(Path("empty.pdf")));
   EXPECT_FALSE(fs::exists(Path("empty.csv")));
+}
+
+TEST_F(CliContract, CaptureGradePairsTheCamerasInTheSharedRigFile) {
+  // The simulated pair replayed from a folder is a real rig to capture-grade. Without a stored
+  // calibration for it the capture is refused, but the rig was paired first: in the rig file that
+  // `capture` and the GUI use (<config dir>/rig.json), not in the session folder.
+  const fs::path folder = Path("rig_replay");
+  fs::create_directories(folder);
+  fs::copy_file(Sim("left.png"), folder / "left_0001.png", fs::copy_options::overwrite_existing);
+  fs::copy_file(Sim("right.png"), folder / "right_0001.png", fs::copy_options::overwrite_existing);
+  const fs::path scratch = Path("rig_scratch");
+  fs::remove_all(scratch);
+  const fs::path session = Path("rig_session");
+  const CliRun refused = test::RunCli({"capture-grade", "--device", "folder:" + folder.string(), "--out",
+                                       session.string(), "--db", Path("rig.sqlite"), "--specimen-id", "RIG-1"},
+                                      scratch.string());
+  ExpectFailure(refused, 3, "No calibration");
+  const fs::path shared = scratch / "config" / "fabricqa" / "rig.json";
+  ASSERT_TRUE(fs::is_regular_file(shared)) << refused.err;
+  const Json rigs = Json::Parse(ReadFileBytes(shared.string()));
+  EXPECT_NE(rigs.Dump().find("folder-left"), std::string::npos) << rigs.Dump();
+  EXPECT_FALSE(fs::exists(session / "rig.json"));
+  // `capture` finds the same file.
+  const CliRun capture = test::RunCli({"capture", "--device", "folder:" + folder.string(), "--out",
+                                       Path("rig_capture")},
+                                      scratch.string());
+  ASSERT_EQ(capture.exit_code, 0) << capture.err;
+  EXPECT_EQ(fs::path(Summary(capture).At("rig_file").AsString()), shared);
+  // --rig-file names another one, as for capture.
+  const fs::path other = Path("other_rig.json");
+  fs::remove(other);
+  ExpectFailure(test::RunCli({"capture-grade", "--device", "folder:" + folder.string(), "--rig-file", other.string(),
+                              "--out", session.string(), "--db", Path("rig.sqlite"), "--specimen-id", "RIG-2"},
+                             scratch.string()),
+                3, "No calibration");
+  EXPECT_TRUE(fs::is_regular_file(other));
 }
 
 TEST_F(CliContract, MissingCameraIsADeviceError) {
