@@ -13,6 +13,7 @@
 #include "core/common/paths.h"
 #include "core/common/stopwatch.h"
 #include "core/common/version.h"
+#include "core/grade/grading_resolution.h"
 #include "core/grade/model_registry.h"
 #include "core/pilling/measure_pilling.h"
 #include "core/pipeline/report_images.h"
@@ -220,6 +221,10 @@ void GradeAndAssemble(const HeightMap& height, const StereoCalibration& calibrat
   r["pills"] = pill_list;
   r["specimen_area_cm2"] = m.wrinkles.specimen_area_cm2;
   r["height_valid_fraction"] = height.valid_fraction();
+  // Not in CONTRACTS.md's minimum: why the grades may not be trusted (an empty array when none).
+  const std::vector<std::string> warnings = GradingResolutionWarnings(height.spacing_mm);
+  for (const std::string& w : warnings) FQA_LOG_WARNING << "grade: " << w;
+  r["warnings"] = warnings;
   Json& histograms = r["histograms"];
   histograms["wrinkle_amplitude_mm"] = FromWrinkleHistogram(m.wrinkles.amplitude_histogram);
   histograms["wrinkle_sharpness"] = FromWrinkleHistogram(m.wrinkles.sharpness_histogram);

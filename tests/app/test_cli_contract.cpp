@@ -215,6 +215,12 @@ TEST_F(CliContract, GradeWritesResultJsonWithTheContractFields) {
   EXPECT_GT(result.At("specimen_area_cm2").AsDouble(), 50.0);
   EXPECT_TRUE(result.At("timings_ms").is_object());
   EXPECT_TRUE(fs::is_regular_file(out / "xyz_left.pfm"));  // and what reconstruct writes
+  // A quarter-scale pair gives a 0.40 mm height map, too coarse for the grades: result.json says so.
+  const Json& warnings = result.At("warnings");
+  ASSERT_TRUE(warnings.is_array());
+  ASSERT_EQ(warnings.size(), 1u) << warnings.Dump();
+  EXPECT_NE(warnings[0].AsString().find("not reliable"), std::string::npos) << warnings.Dump();
+  EXPECT_NE(run.err.find("warning"), std::string::npos) << run.err;  // and the log
 }
 
 TEST_F(CliContract, ReportForAnEmptyDateRangeIsBadInputAndWritesNoFiles) {
