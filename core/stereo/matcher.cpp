@@ -17,6 +17,7 @@
 #include "core/stereo/cost_filter.h"
 #include "core/stereo/grey.h"
 #include "core/stereo/narrow_fit.h"
+#include "core/stereo/peak_rows.h"
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
 #include "core/stereo/plane_prior.h"
@@ -181,41 +182,12 @@ BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& 
   const float sigma_t = static_cast<float>(opt.sigma_t), rho_t = static_cast<float>(opt.rho_t);
   ParallelRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const int* bs = track.best_shift.ptr<int>(y);
-      const float* br = track.best_rho.ptr<float>(y);
-      const float* rb = track.rho_before.ptr<float>(y);
-      const float* ra = track.rho_after.ptr<float>(y);
-      const float* sd = ls.std.ptr<float>(y);
-      const uchar* lr = lr_ok.ptr<uchar>(y);
-      const float* du = d_up.ptr<float>(y);
-      uchar* good = out.good.ptr<uchar>(y);
-      float* init = out.init.ptr<float>(y);
-      float* mu = out.model.mu.ptr<float>(y);
-      float* ik = out.model.inv_k.ptr<float>(y);
-      float* r0 = out.model.rho0.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        const int s = bs[x];
-        const bool ok = lr[x] && sd[x] > sigma_t && br[x] > rho_t && s > -band && s < band &&
-                        rb[x] > -2.0f && ra[x] > -2.0f && x - du[x] >= 0.0f &&
-                        x - du[x] <= static_cast<float>(w - 1);
-        good[x] = ok ? 255 : 0;
-        if (!ok) {
-          init[x] = du[x];
-          mu[x] = 0.0f;
-          ik[x] = 1.0f;
-          r0[x] = 0.0f;
-          continue;
-        }
-        // Shift s of the resampled image is disparity d_up + s (1 - dD/dx): the resampling
-        // followed the slope of the estimate.
-        const float slope = 0.5f * (du[Mirror(x + 1, w)] - du[Mirror(x - 1, w)]);
-        const float f = std::clamp(1.0f - slope, 0.5f, 1.5f);
-        const PeakFit fit = FitGaussian(rb[x], br[x], ra[x]);
-        mu[x] = du[x] + (static_cast<float>(s) + fit.offset) * f;
-        ik[x] = ClampInvK(fit.inv_k / (f * f));
-        r0[x] = fit.rho0;
-        init[x] = mu[x];
-      }
+      BandFitRow(track.best_shift.ptr<int>(y), track.best_rho.ptr<float>(y),
+                 track.rho_before.ptr<float>(y), track.rho_after.ptr<float>(y),
+                 ls.std.ptr<float>(y), lr_ok.ptr<uchar>(y), d_up.ptr<float>(y), w, band, sigma_t,
+                 rho_t, out.good.ptr<uchar>(y), out.init.ptr<float>(y),
+                 out.model.mu.ptr<float>(y), out.model.inv_k.ptr<float>(y),
+                 out.model.rho0.ptr<float>(y));
     }
   });
   return out;
@@ -247,28 +219,11 @@ void RefitModel(const cv::Mat& left, const cv::Mat& right,
   const float rho_t = static_cast<float>(opt.rho_t);
   ParallelRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float* rm = rho[0].ptr<float>(y);
-      const float* rc = rho[1].ptr<float>(y);
-      const float* rp = rho[2].ptr<float>(y);
-      const float* d = disparity.ptr<float>(y);
-      const uchar* g = good.ptr<uchar>(y);
-      float* mu = model.mu.ptr<float>(y);
-      float* ik = model.inv_k.ptr<float>(y);
-      float* r0 = model.rho0.ptr<float>(y);
-      float* out = init.ptr<float>(y);
-      const int* sel = only.empty() ? nullptr : only.ptr<int>(y);
-      for (int x = 0; x < w; ++x) {
-        if (sel && sel[x] != 0) continue;  // keeps the band's model and estimate
-        if (!g[x] || std::max(rc[x], std::max(rm[x], rp[x])) <= rho_t) {
-          r0[x] = 0.0f;
-          continue;
-        }
-        const PeakFit fit = FitGaussian(rm[x], rc[x], rp[x], 1.0f);
-        mu[x] = d[x] + fit.offset * step;
-        ik[x] = ClampInvK(fit.inv_k / (step * step));
-        r0[x] = fit.rho0;
-        out[x] = mu[x];
-      }
+      RefitRow(rho[0].ptr<float>(y), rho[1].ptr<float>(y), rho[2].ptr<float>(y),
+               disparity.ptr<float>(y), good.ptr<uchar>(y),
+               only.empty() ? nullptr : only.ptr<int>(y), w, step, rho_t,
+               model.mu.ptr<float>(y), model.inv_k.ptr<float>(y), model.rho0.ptr<float>(y),
+               init.ptr<float>(y));
     }
   });
 }
@@ -286,22 +241,8 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
   cv::Mat num(left.size(), CV_32F), den(left.size(), CV_32F);
   ParallelRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float* u = up.ptr<float>(y);
-      const float* d = down.ptr<float>(y);
-      const float* c = band.rho_centre.ptr<float>(y);
-      const uchar* g = band.good.ptr<uchar>(y);
-      float* n = num.ptr<float>(y);
-      float* e = den.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        if (g[x] && c[x] >= u[x] && c[x] >= d[x]) {
-          const float off = FitGaussian(u[x], c[x], d[x]).offset;
-          n[x] = off * c[x];
-          e[x] = c[x];
-        } else {
-          n[x] = 0.0f;
-          e[x] = 0.0f;
-        }
-      }
+      VerticalFitRow(up.ptr<float>(y), band.rho_centre.ptr<float>(y), down.ptr<float>(y),
+                     band.good.ptr<uchar>(y), w, num.ptr<float>(y), den.ptr<float>(y));
     }
   });
   up.release();
