@@ -89,9 +89,47 @@ FQA_AVX2 __m256 RowTaps8(const float* base, __m256i row_offset, const __m256i* c
   return s;
 }
 
-// The same with AVX2 gathers, 8 pixels at a time (GCC does not emit gathers for generic tuning,
-// so the kernel above stays scalar; this is a third of the resampling's time). Same arithmetic
-// order as WarpRowKernel; returns the number of pixels done (a multiple of 8).
+// The 4 taps of one source row for 8 pixels without gathers (AVX2 gathers cost ~2.5x this on
+// the reference machine's CPU, and were a fifth of a full-size match). The resampling follows a
+// smooth estimate, so 8 neighbouring pixels read columns within 16 of the first one's: two
+// loads, and each tap is picked from them by permutes (lanes with idx < 8 from lo, the rest
+// from hi; vpermps reads only the low 3 bits). Same values, same arithmetic as RowTaps8.
+FQA_AVX2 __m256 RowTapsPermuted8(const float* p, const __m256i* idx, const __m256* from_hi,
+                                 const __m256* wx) {
+  const __m256 lo = _mm256_loadu_ps(p), hi = _mm256_loadu_ps(p + 8);
+  __m256 t[4];
+  for (int k = 0; k < 4; ++k) {
+    t[k] = _mm256_blendv_ps(_mm256_permutevar8x32_ps(lo, idx[k]),
+                            _mm256_permutevar8x32_ps(hi, idx[k]), from_hi[k]);
+  }
+  __m256 s = _mm256_mul_ps(wx[0], t[0]);
+  for (int k = 1; k < 4; ++k) s = _mm256_add_ps(s, _mm256_mul_ps(wx[k], t[k]));
+  return s;
+}
+
+// ... and where the 8 pixels read 8 consecutive columns (most of a slanted plane), plain loads.
+FQA_AVX2 __m256 RowTapsConsecutive8(const float* p, const __m256* wx) {
+  __m256 s = _mm256_mul_ps(wx[0], _mm256_loadu_ps(p));
+  for (int k = 1; k < 4; ++k) s = _mm256_add_ps(s, _mm256_mul_ps(wx[k], _mm256_loadu_ps(p + k)));
+  return s;
+}
+
+enum class TapMode { kGather, kPermuted, kConsecutive };
+
+// One source row's taps by the cheapest way the group allows (p: the row's float at column b).
+FQA_AVX2 __m256 RowTapsAny8(TapMode mode, const float* base, int row_offset, const float* p,
+                            const __m256i* cols, const __m256i* idx, const __m256* from_hi,
+                            const __m256* wx) {
+  if (mode == TapMode::kConsecutive) return RowTapsConsecutive8(p, wx);
+  if (mode == TapMode::kPermuted) return RowTapsPermuted8(p, idx, from_hi, wx);
+  return RowTaps8(base, _mm256_set1_epi32(row_offset), cols, wx);
+}
+
+// The same in AVX2, 8 pixels at a time (GCC does not emit gathers for generic tuning, so the
+// kernel above stays scalar). Same arithmetic order as WarpRowKernel; returns the number of
+// pixels done (a multiple of 8). Groups of 8 whose source columns lie within 16 of each other
+// and inside the row, and (with `v`) whose source rows are one, take loads and permutes;
+// the others (borders, steps of the estimate) gathers.
 __attribute__((target("avx2,fma"))) int WarpRowAvx2(const float* base, size_t stride, int w,
                                                     int h, const float* d, const float* v, int y,
                                                     float* o) {
@@ -101,6 +139,8 @@ __attribute__((target("avx2,fma"))) int WarpRowAvx2(const float* base, size_t st
   const __m256i zero = _mm256_setzero_si256(), col_max = _mm256_set1_epi32(w - 1);
   const __m256i row_max = _mm256_set1_epi32(h - 1), one = _mm256_set1_epi32(1);
   const __m256i stride_v = _mm256_set1_epi32(static_cast<int>(stride));
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i span_max = _mm256_set1_epi32(12), seven = _mm256_set1_epi32(7);
   const __m256 yv = _mm256_set1_ps(static_cast<float>(y));
   __m256 xf = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 eight = _mm256_set1_ps(8.0f);
@@ -110,14 +150,35 @@ __attribute__((target("avx2,fma"))) int WarpRowAvx2(const float* base, size_t st
     const __m256 fx = _mm256_floor_ps(xs);
     __m256 wx[4];
     CubicWeights8(_mm256_sub_ps(xs, fx), wx);
-    __m256i col = _mm256_sub_epi32(_mm256_cvttps_epi32(fx), one);
-    __m256i cols[4];
-    for (int k = 0; k < 4; ++k) {
-      cols[k] = _mm256_min_epi32(_mm256_max_epi32(col, zero), col_max);
-      col = _mm256_add_epi32(col, one);
+    const __m256i first = _mm256_sub_epi32(_mm256_cvttps_epi32(fx), one);
+    // Offsets of each pixel's first tap from lane 0's, which must lie in [0, 12] (its 4 taps
+    // within the 16 loaded), with all 16 columns inside the row (no clamping).
+    const int b = _mm256_cvtsi256_si32(first);
+    const __m256i off = _mm256_sub_epi32(first, _mm256_set1_epi32(b));
+    const bool packed = b >= 0 && b + 16 <= w &&
+                        _mm256_movemask_epi8(_mm256_or_si256(_mm256_cmpgt_epi32(zero, off),
+                                                             _mm256_cmpgt_epi32(off, span_max))) == 0;
+    const bool consecutive = packed && _mm256_movemask_epi8(_mm256_cmpeq_epi32(off, lanes)) == -1;
+    __m256i cols[4], idx[4];
+    __m256 from_hi[4];
+    if (!packed) {
+      __m256i col = first;
+      for (int k = 0; k < 4; ++k) {
+        cols[k] = _mm256_min_epi32(_mm256_max_epi32(col, zero), col_max);
+        col = _mm256_add_epi32(col, one);
+      }
+    } else if (!consecutive) {
+      for (int k = 0; k < 4; ++k) {
+        idx[k] = _mm256_add_epi32(off, _mm256_set1_epi32(k));
+        from_hi[k] = _mm256_castsi256_ps(_mm256_cmpgt_epi32(idx[k], seven));
+      }
     }
+    const TapMode mode = consecutive ? TapMode::kConsecutive
+                                     : (packed ? TapMode::kPermuted : TapMode::kGather);
     if (!v) {
-      _mm256_storeu_ps(o + x, RowTaps8(base, _mm256_set1_epi32(static_cast<int>(stride) * y), cols, wx));
+      _mm256_storeu_ps(o + x, RowTapsAny8(mode, base, static_cast<int>(stride) * y,
+                                          base + stride * static_cast<size_t>(y) + b, cols, idx,
+                                          from_hi, wx));
       continue;
     }
     const __m256 ys = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(yv, _mm256_loadu_ps(v + x)), y_lo), y_hi);
@@ -126,10 +187,28 @@ __attribute__((target("avx2,fma"))) int WarpRowAvx2(const float* base, size_t st
     CubicWeights8(_mm256_sub_ps(ys, fy), wy);
     __m256i row = _mm256_sub_epi32(_mm256_cvttps_epi32(fy), one);
     __m256 s = _mm256_setzero_ps();
-    for (int k = 0; k < 4; ++k) {
-      const __m256i r = _mm256_min_epi32(_mm256_max_epi32(row, zero), row_max);
-      s = _mm256_add_ps(s, _mm256_mul_ps(wy[k], RowTaps8(base, _mm256_mullo_epi32(r, stride_v), cols, wx)));
-      row = _mm256_add_epi32(row, one);
+    const int row0 = _mm256_cvtsi256_si32(row);
+    const bool one_row = packed && _mm256_movemask_epi8(_mm256_cmpeq_epi32(row, _mm256_set1_epi32(row0))) == -1;
+    if (one_row) {
+      for (int k = 0; k < 4; ++k) {
+        const int r = std::clamp(row0 + k, 0, h - 1);
+        s = _mm256_add_ps(s, _mm256_mul_ps(wy[k], RowTapsAny8(mode, base, 0,
+                                                              base + stride * static_cast<size_t>(r) + b,
+                                                              cols, idx, from_hi, wx)));
+      }
+    } else {
+      if (packed) {  // rows differ between the lanes: gathers after all
+        __m256i col = first;
+        for (int k = 0; k < 4; ++k) {
+          cols[k] = _mm256_min_epi32(_mm256_max_epi32(col, zero), col_max);
+          col = _mm256_add_epi32(col, one);
+        }
+      }
+      for (int k = 0; k < 4; ++k) {
+        const __m256i r = _mm256_min_epi32(_mm256_max_epi32(row, zero), row_max);
+        s = _mm256_add_ps(s, _mm256_mul_ps(wy[k], RowTaps8(base, _mm256_mullo_epi32(r, stride_v), cols, wx)));
+        row = _mm256_add_epi32(row, one);
+      }
     }
     _mm256_storeu_ps(o + x, s);
   }

@@ -78,6 +78,40 @@ TEST(Warp, MatchesCatmullRomAtFractionalPositionsAndEdges) {
   }
 }
 
+// Smooth estimates, as the matcher resamples along: groups of 8 pixels that read consecutive
+// columns (slope 0), columns up to 16 apart (compressed, slope 0.6) or repeated ones (stretched,
+// slope -0.5) take loads and permutes instead of gathers; vertical offsets that cross a row
+// inside a group, and the image ends, take the gathers.
+TEST(Warp, SmoothEstimatesMatchCatmullRom) {
+  cv::Mat right(29, 203, CV_32F);
+  cv::RNG rng(13);
+  rng.fill(right, cv::RNG::UNIFORM, 0.0, 255.0);
+  for (const float slope : {0.0f, 0.6f, -0.5f, 0.01f}) {
+    cv::Mat d(right.size(), CV_32F), v(right.size(), CV_32F);
+    for (int y = 0; y < d.rows; ++y) {
+      for (int x = 0; x < d.cols; ++x) {
+        d.at<float>(y, x) = 7.3f + slope * x + 0.02f * y;
+        v.at<float>(y, x) = 0.3f + 0.004f * x - 0.05f * y;
+      }
+    }
+    for (const bool with_vertical : {false, true}) {
+      cv::Mat out;
+      WarpRight(right, d, with_vertical ? v : cv::Mat(), out);
+      double worst = 0.0;
+      for (int y = 0; y < right.rows; ++y) {
+        for (int x = 0; x < right.cols; ++x) {
+          const float xs = std::clamp(x - d.at<float>(y, x), -2.0f, right.cols + 1.0f);
+          const float ys = with_vertical
+                               ? std::clamp(y + v.at<float>(y, x), 0.0f, right.rows - 1.0f)
+                               : static_cast<float>(y);
+          worst = std::max(worst, double(std::abs(out.at<float>(y, x) - CatmullRomAt(right, xs, ys))));
+        }
+      }
+      EXPECT_LT(worst, 1e-3) << "slope " << slope << ", vertical " << with_vertical;
+    }
+  }
+}
+
 TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
   const SyntheticPair p = Plane(21, 0.3);
   cv::Mat left, right;
