@@ -22,6 +22,7 @@
 #include "core/stereo/phase1.h"
 #include "core/stereo/plane_prior.h"
 #include "core/stereo/refine.h"
+#include "core/stereo/validity.h"
 #include "core/stereo/warp.h"
 
 namespace fabricqa::stereo {
@@ -500,66 +501,16 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   pl.clear();
   pr.clear();
 
-  // Validity and confidence at full resolution.
-  cv::Mat support;
-  {
-    cv::Mat g;
-    good.convertTo(g, CV_32F, 1.0 / 255.0);
-    const int k = 2 * opt.support_radius_px + 1;
-    cv::boxFilter(g, support, CV_32F, cv::Size(k, k), cv::Point(-1, -1), true,
-                  cv::BORDER_CONSTANT);
-  }
-  result.confidence.create(disparity.size(), CV_32F);
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  const float range_lo = static_cast<float>(min_d) - 1.0f, range_hi = static_cast<float>(max_d) + 1.0f;
-  std::vector<long long> row_valid(h, 0);
-  std::vector<float> row_min(h, kInf), row_max(h, -kInf);
-  ParallelRows(h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float* d = disparity.ptr<float>(y);
-      float* c = result.confidence.ptr<float>(y);
-      const uchar* g = good.ptr<uchar>(y);
-      const float* s = support.ptr<float>(y);
-      const float* mu = model.mu.ptr<float>(y);
-      const float* ik = model.inv_k.ptr<float>(y);
-      const float* r0 = model.rho0.ptr<float>(y);
-      const uchar* no = refuted.empty() ? nullptr : refuted.ptr<uchar>(y);
-      for (int x = 0; x < w; ++x) {
-        const float xr = static_cast<float>(x) - d[x];
-        // Outside the searched range (give or take the sub-pixel margin) the estimate is an
-        // extrapolation of the smoothing, not a measurement.
-        const bool valid = std::isfinite(d[x]) && s[x] > 0.0f && xr >= 0.0f &&
-                           xr <= static_cast<float>(w - 1) && d[x] >= range_lo && d[x] <= range_hi &&
-                           !(no && no[x]);
-        if (!valid) {
-          d[x] = kInf;
-          c[x] = 0.0f;
-          continue;
-        }
-        if (g[x]) {
-          const float e = d[x] - mu[x];
-          c[x] = std::clamp(r0[x] * std::exp(-e * e * ik[x]), 0.0f, 1.0f);
-        } else {
-          // Interpolated or smoothed: as trustworthy as the share of good matches around it.
-          c[x] = std::clamp(0.5f * s[x], 0.0f, 0.5f);
-        }
-        ++row_valid[y];
-        row_min[y] = std::min(row_min[y], d[x]);
-        row_max[y] = std::max(row_max[y], d[x]);
-      }
-    }
-  });
-  long long valid = 0, good_count = cv::countNonZero(good);
-  float lo = kInf, hi = -kInf;
-  for (int y = 0; y < h; ++y) {
-    valid += row_valid[y];
-    lo = std::min(lo, row_min[y]);
-    hi = std::max(hi, row_max[y]);
-  }
+  // Validity and confidence at full resolution (core/stereo/validity.h).
+  const ValiditySummary summary =
+      ValidateDisparity(disparity, good, model, refuted, opt.support_radius_px,
+                        static_cast<float>(min_d) - 1.0f, static_cast<float>(max_d) + 1.0f,
+                        result.confidence);
+  const long long valid = summary.valid, good_count = cv::countNonZero(good);
   result.valid_fraction = static_cast<double>(valid) / (static_cast<double>(w) * h);
   result.good_fraction = static_cast<double>(good_count) / (static_cast<double>(w) * h);
-  result.min_found = valid ? lo : 0.0f;
-  result.max_found = valid ? hi : 0.0f;
+  result.min_found = summary.min;
+  result.max_found = summary.max;
   result.disparity = disparity;
   result.good_match = good;
   result.vertical_disparity = vertical.empty() ? cv::Mat::zeros(disparity.size(), CV_32F) : vertical;
