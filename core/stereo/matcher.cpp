@@ -170,26 +170,25 @@ struct BandResult {
 BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
                      const WindowStats& ws, const cv::Mat& d_up, const cv::Mat& lr_ok,
                      const MatchOptions& opt) {
-  const int w = left.cols, h = left.rows, band = opt.band_px;
-  ShiftTracker track;
+  const int w = left.cols, band = opt.band_px;
   BandResult out;
-  SearchBand(left, ls, warped, ws, band, opt.window_px, track, out.rho_centre);
-  out.best_shift = track.best_shift;
+  out.best_shift.create(left.size(), CV_32S);
+  out.rho_centre.create(left.size(), CV_32F);
   out.good.create(left.size(), CV_8U);
   out.init.create(left.size(), CV_32F);
   out.model.mu.create(left.size(), CV_32F);
   out.model.inv_k.create(left.size(), CV_32F);
   out.model.rho0.create(left.size(), CV_32F);
   const float sigma_t = static_cast<float>(opt.sigma_t), rho_t = static_cast<float>(opt.rho_t);
-  ParallelRows(h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      BandFitRow(track.best_shift.ptr<int>(y), track.best_rho.ptr<float>(y),
-                 track.rho_before.ptr<float>(y), track.rho_after.ptr<float>(y),
-                 ls.std.ptr<float>(y), lr_ok.ptr<uchar>(y), d_up.ptr<float>(y), w, band, sigma_t,
-                 rho_t, out.good.ptr<uchar>(y), out.init.ptr<float>(y),
-                 out.model.mu.ptr<float>(y), out.model.inv_k.ptr<float>(y),
-                 out.model.rho0.ptr<float>(y));
-    }
+  // The fit row by row as the search finishes each (no image-sized tracker).
+  SearchBandRows(left, ls, warped, ws, band, opt.window_px, [&](const BandRow& row) {
+    const int y = row.y;
+    std::copy(row.best_shift, row.best_shift + w, out.best_shift.ptr<int>(y));
+    std::copy(row.rho_centre, row.rho_centre + w, out.rho_centre.ptr<float>(y));
+    BandFitRow(row.best_shift, row.best_rho, row.rho_before, row.rho_after, ls.std.ptr<float>(y),
+               lr_ok.ptr<uchar>(y), d_up.ptr<float>(y), w, band, sigma_t, rho_t,
+               out.good.ptr<uchar>(y), out.init.ptr<float>(y), out.model.mu.ptr<float>(y),
+               out.model.inv_k.ptr<float>(y), out.model.rho0.ptr<float>(y));
   });
   return out;
 }
@@ -396,6 +395,11 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     }
     clock.Lap("level" + std::to_string(l) + "_upsample");
     if (static_cast<double>(size.area()) > opt.phase2_max_pixels) {
+      // The coarser level's window stats, matches and model are replaced below: freed first,
+      // they leave room in the heap for this level's outputs (the peak of a full-size match).
+      ls = WindowStats{};
+      good.release();
+      model = PeakModel{};
       NarrowFitResult fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt);
       d_up.release();
       // Only the std is used from here on (verification); the NCC at the result is known.

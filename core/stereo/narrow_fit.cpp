@@ -341,20 +341,21 @@ FQA_HOT_LOOP void TrackShift(const float* __restrict v, int s, int w, int* __res
 
 }  // namespace
 
-void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
-                const WindowStats& ws, int band, int window_px, ShiftTracker& track,
-                cv::Mat& rho_centre) {
+void SearchBandRows(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
+                    const WindowStats& ws, int band, int window_px,
+                    const std::function<void(const BandRow&)>& row_done) {
   const int w = left.cols, h = left.rows, n = 2 * band + 1;
   const int r = window_px / 2, k = 2 * r + 1;
   const float norm = 1.0f / static_cast<float>(k * k);
-  track.Reset(left.size());
-  rho_centre.create(left.size(), CV_32F);
   ParallelRows(h, [&](int y0, int y1) {
     const int slots = k + 1;
     const size_t plane = static_cast<size_t>(w);
     std::vector<float> ring(static_cast<size_t>(slots) * n * plane);
     std::vector<int> ring_row(slots, -1);
     std::vector<float> raw(plane), pad(w + 2 * r), sums(plane), vals(plane);
+    // The tracker of one row (ShiftTracker::Reset's start values each row).
+    std::vector<int> bs(plane);
+    std::vector<float> br(plane), rb(plane), ra(plane), lr(plane), rc(plane);
     std::vector<const float*> rows(k);
     auto row_sums = [&](int j) -> const float* {
       const int slot = j % slots;
@@ -380,22 +381,38 @@ void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warpe
       const float* il = ls.inv_std.ptr<float>(y);
       const float* mr = ws.mean.ptr<float>(y);
       const float* ir = ws.inv_std.ptr<float>(y);
-      int* bs = track.best_shift.ptr<int>(y);
-      float* br = track.best_rho.ptr<float>(y);
-      float* rb = track.rho_before.ptr<float>(y);
-      float* ra = track.rho_after.ptr<float>(y);
-      float* lr = track.last_rho.ptr<float>(y);
-      float* rc = rho_centre.ptr<float>(y);
+      std::fill(bs.begin(), bs.end(), 0);
+      std::fill(br.begin(), br.end(), -2.0f);
+      std::fill(rb.begin(), rb.end(), -2.0f);
+      std::fill(ra.begin(), ra.end(), -2.0f);
+      std::fill(lr.begin(), lr.end(), -2.0f);
       for (int i = 0; i < n; ++i) {
         const int s = i - band;
         const size_t off = i * plane;
         SumRows(rows.data(), k, off, w, sums.data());
         const int x0 = std::clamp(s, 0, w), x1 = std::clamp(w + s, 0, w);
         ShiftNcc(sums.data(), ml, il, mr, ir, s, x0, x1, w, norm, vals.data());
-        TrackShift(vals.data(), s, w, bs, br, rb, ra, lr);
-        if (s == 0) std::copy(vals.begin(), vals.end(), rc);
+        TrackShift(vals.data(), s, w, bs.data(), br.data(), rb.data(), ra.data(), lr.data());
+        if (s == 0) std::copy(vals.begin(), vals.end(), rc.begin());
       }
+      row_done(BandRow{y, bs.data(), br.data(), rb.data(), ra.data(), rc.data()});
     }
+  });
+}
+
+void SearchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
+                const WindowStats& ws, int band, int window_px, ShiftTracker& track,
+                cv::Mat& rho_centre) {
+  const int w = left.cols;
+  track.Reset(left.size());
+  rho_centre.create(left.size(), CV_32F);
+  SearchBandRows(left, ls, warped, ws, band, window_px, [&](const BandRow& row) {
+    const int y = row.y;
+    std::copy(row.best_shift, row.best_shift + w, track.best_shift.ptr<int>(y));
+    std::copy(row.best_rho, row.best_rho + w, track.best_rho.ptr<float>(y));
+    std::copy(row.rho_before, row.rho_before + w, track.rho_before.ptr<float>(y));
+    std::copy(row.rho_after, row.rho_after + w, track.rho_after.ptr<float>(y));
+    std::copy(row.rho_centre, row.rho_centre + w, rho_centre.ptr<float>(y));
   });
 }
 

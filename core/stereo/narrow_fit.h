@@ -7,6 +7,7 @@
 // next to it; a 10 Mpx level then costs one resampling and three NCC passes instead of the band
 // search, the fractional re-fits and 2 x 15 descent iterations (measured: ~85 % of the time of a
 // full-resolution match). Textureless or ambiguous pixels keep the upsampled estimate.
+#include <functional>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -39,10 +40,26 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
                        const cv::Mat& vertical, const std::vector<float>& offsets, int window_px,
                        std::vector<cv::Mat>& rho);
 
+// One row of the band search's result, handed over once every shift of it is tracked (row
+// buffers, valid during the call): ShiftTracker's fields and the NCC at shift 0.
+struct BandRow {
+  int y = 0;
+  const int* best_shift = nullptr;
+  const float* best_rho = nullptr;
+  const float* rho_before = nullptr;
+  const float* rho_after = nullptr;
+  const float* rho_centre = nullptr;
+};
+
 // The band search of a finer level: NCC at the integer column shifts -band..band of the resampled
-// right image `warped` (window stats ws), winner-take-all into `track` (as NccAtShift +
-// ShiftTracker::Add over the shifts in order) and the NCC at shift 0 into rho_centre, in one
-// streaming pass.
+// right image `warped` (window stats ws), winner-take-all as NccAtShift + ShiftTracker::Add over
+// the shifts in order, in one streaming pass; row_done gets each row (from the worker threads,
+// each row once), so a caller that fits the peak row by row holds no image-sized tracker.
+void SearchBandRows(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& warped,
+                    const WindowStats& warped_stats, int band, int window_px,
+                    const std::function<void(const BandRow&)>& row_done);
+
+// The same into whole maps: `track` and the NCC at shift 0 into rho_centre.
 void SearchBand(const cv::Mat& left, const WindowStats& left_stats, const cv::Mat& warped,
                 const WindowStats& warped_stats, int band, int window_px, ShiftTracker& track,
                 cv::Mat& rho_centre);
