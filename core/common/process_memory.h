@@ -10,6 +10,15 @@ namespace fabricqa {
 // CPU, docs/benchmarks.md). The price is that the resident size stays at its peak, bounded by
 // the 1.5 GB budget of one full-resolution pair. Call once, first thing in main(); a no-op where
 // the C library is not glibc.
+//
+// Also makes OpenCV's default allocator ask for transparent huge pages (madvise) on buffers of
+// 4 MB and more: the heap still has to grow to its peak once, and on the target VM that first
+// touch costs 2.6x less in 2 MB pages (10 x 40 MB: 950 -> 360 ms CPU; the first full-size match
+// in a process 1250 -> 1050 ms CPU). Where the kernel has no THP the advice is ignored.
 void RetainFreedMemory();
+
+// True when `data` lies in memory advised for huge pages (Linux: the mapping's VmFlags in
+// /proc/self/smaps carry "hg"); false elsewhere. For tests.
+bool AdvisedForHugePages(const void* data);
 
 }  // namespace fabricqa
