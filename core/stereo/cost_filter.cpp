@@ -12,6 +12,7 @@
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
 #include "core/stereo/warp.h"
+#include "core/stereo/weighted_median.h"
 
 namespace fabricqa::stereo {
 namespace {
@@ -144,6 +145,15 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right, int 
     RefinePass(left, ls, right, *filter, opt.window_px, out.disparity, out.rho);
   }
   out.disparity.setTo(std::numeric_limits<float>::quiet_NaN(), occluded);
+  if (opt.cost_filter_median_radius_px > 0) {
+    // Pixels that failed the left-right check neither vote nor change. The spatial sigma is the
+    // radius, the grey sigma 0.1 of the grey range (OpenCV's default for its weighted median).
+    WeightedMedianParams median;
+    median.radius_px = opt.cost_filter_median_radius_px;
+    median.sigma_space_px = static_cast<float>(opt.cost_filter_median_radius_px);
+    median.sigma_grey = 25.5f;
+    WeightedMedianFilter(left, out.disparity, occluded == 0, median, out.disparity);
+  }
   return out;
 }
 

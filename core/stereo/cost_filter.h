@@ -14,7 +14,11 @@
 //   thesis' finer levels do: the window follows slanted surfaces) and fit again at shifts
 //   -1, 0, +1;
 // - left-right check on the filtered volume: a pixel whose right-view winner disagrees by more
-//   than lr_tolerance_px is occluded (or mismatched) and is returned as not finite.
+//   than lr_tolerance_px is occluded (or mismatched) and is returned as not finite;
+// - a joint weighted median of the checked estimates (`cost_filter_median_radius_px`, guided by
+//   the left image; core/stereo/weighted_median.h), the post-processing of Hosni et al.: it
+//   removes isolated false winners and the foreground that the windows carry over low-contrast
+//   edges.
 #include <opencv2/core/mat.hpp>
 
 #include "core/stereo/match_options.h"

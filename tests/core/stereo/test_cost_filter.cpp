@@ -120,12 +120,30 @@ TEST(CostFilter, KeepsDepthStepsAndThinObjectsTheCoarseToFineMethodBlurs) {
               "%.3f px; visible: bad>0.5 %.2f %%, RMS %.3f px\n",
               edge_a.bad_percent[0], edge_b.bad_percent[0], edge_a.bad_percent[1],
               edge_b.bad_percent[1], edge_a.rms, edge_b.rms, all_b.bad_percent[0], all_b.rms);
-  // Measured: bad>0.5 near the steps 67.0 % -> 1.8 %, RMS 3.11 -> 1.06 px; over everything
-  // visible 0.27 % bad, RMS 0.36 px.
+  // Measured: bad>0.5 near the steps 67.0 % -> 1.6 %, RMS 3.11 -> 1.16 px; over everything
+  // visible 0.18 % bad, RMS 0.39 px.
   EXPECT_GT(edge_a.bad_percent[0], 30.0);  // the default blurs the steps and loses the bar
   EXPECT_LT(edge_b.bad_percent[0], 5.0);
   EXPECT_LT(edge_b.rms, 0.5 * edge_a.rms);
   EXPECT_LT(all_b.bad_percent[0], 1.0);
+}
+
+TEST(CostFilter, TheWeightedMedianRemovesFalseWinners) {
+  const StepScene scene = MakeStepScene();
+  MatchOptions with, without;
+  with.cost_filter_radius_px = without.cost_filter_radius_px = 9;
+  without.cost_filter_median_radius_px = 0;
+  ASSERT_GT(with.cost_filter_median_radius_px, 0);  // on by default with the option
+  const MatchResult a = Match(scene.left, scene.right, 0, 23, without);
+  const MatchResult b = Match(scene.left, scene.right, 0, 23, with);
+  const DisparityErrors ea =
+      EvaluateDisparity(DensifyForEvaluation(a.disparity), scene.disparity, scene.visible, {0.5});
+  const DisparityErrors eb =
+      EvaluateDisparity(DensifyForEvaluation(b.disparity), scene.disparity, scene.visible, {0.5});
+  std::printf("visible: bad>0.5 %.3f %% -> %.3f %% with the median\n", ea.bad_percent[0],
+              eb.bad_percent[0]);
+  // Measured: 0.27 % -> 0.18 % (a third of the false winners gone).
+  EXPECT_LT(eb.bad_percent[0], 0.8 * ea.bad_percent[0]);
 }
 
 TEST(CostFilter, MarksTheOccludedStripInvalid) {
