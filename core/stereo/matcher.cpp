@@ -249,8 +249,13 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
   down.release();
   const int k = OddAtLeast(std::min(w, h) / 4, 15);
   cv::Mat sn, se;
-  cv::boxFilter(num, sn, CV_32F, cv::Size(k, k), cv::Point(-1, -1), false, cv::BORDER_REFLECT_101);
-  cv::boxFilter(den, se, CV_32F, cv::Size(k, k), cv::Point(-1, -1), false, cv::BORDER_REFLECT_101);
+  // OpenCV's box filter runs on one thread (~8 ms each at 2.5 Mpx): the two side by side.
+  cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) {
+      cv::boxFilter(i == 0 ? num : den, i == 0 ? sn : se, CV_32F, cv::Size(k, k), cv::Point(-1, -1),
+                    false, cv::BORDER_REFLECT_101);
+    }
+  });
   if (vertical.empty()) vertical = cv::Mat::zeros(left.size(), CV_32F);
   const float lim = static_cast<float>(limit);
   ParallelRows(h, [&](int y0, int y1) {
