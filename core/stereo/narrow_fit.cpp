@@ -40,6 +40,12 @@ FQA_HOT_LOOP void RowBoxSum(const float* raw, int w, int r, float* pad, float* o
   } else {
     for (int i = -r; i < w + r; ++i) pad[i + r] = raw[Reflect101(i, w)];
   }
+  if (r == 2) {
+    // The default 5 x 5 window in one pass (one store per value instead of five), adding in
+    // the same order as the loop below.
+    for (int x = 0; x < w; ++x) out[x] = (((pad[x] + pad[x + 1]) + pad[x + 2]) + pad[x + 3]) + pad[x + 4];
+    return;
+  }
   for (int x = 0; x < w; ++x) out[x] = pad[x];
   for (int t = 1; t <= 2 * r; ++t) {
     const float* p = pad + t;
@@ -48,6 +54,15 @@ FQA_HOT_LOOP void RowBoxSum(const float* raw, int w, int r, float* pad, float* o
 }
 
 FQA_HOT_LOOP void SumRows(const float* const* rows, int k, size_t offset, int w, float* out) {
+  if (k == 5) {  // as RowBoxSum: one pass, the same order of additions
+    const float* __restrict a = rows[0] + offset;
+    const float* __restrict b = rows[1] + offset;
+    const float* __restrict c = rows[2] + offset;
+    const float* __restrict d = rows[3] + offset;
+    const float* __restrict e = rows[4] + offset;
+    for (int x = 0; x < w; ++x) out[x] = (((a[x] + b[x]) + c[x]) + d[x]) + e[x];
+    return;
+  }
   const float* first = rows[0] + offset;
   for (int x = 0; x < w; ++x) out[x] = first[x];
   for (int t = 1; t < k; ++t) {
