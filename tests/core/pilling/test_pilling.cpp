@@ -252,6 +252,45 @@ TEST(MeasurePilling, SmallPillsUnderContinuingReliefKeepTheirHeight) {
   EXPECT_EQ(hidden, 0);
 }
 
+// Small pills (0.5-0.8 mm across, 2.5-4 samples in radius) whose tops fall between the samples:
+// the height is the top of the quadratic fitted around the highest sample, not the fit's value at
+// that sample, which lies down the flank (up to 0.06 mm low for these pills at 0.1 mm sampling;
+// fabricqa-bench-pilling: mean error -0.0034 -> -0.0009 mm, median |error| 0.0043 -> 0.0031 mm).
+TEST(MeasurePilling, SmallPillHeightsAreTheirTopsNotTheNearestSample) {
+  SyntheticSurface s;
+  s.relief_mm = 0.03;
+  s.relief_period_mm = 1.1;
+  s.noise_mm = 0.001;
+  s.seed = 5;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> radius(0.25, 0.4), offset(0.0, 1.0);
+  const int nx = 10, ny = 7;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      SyntheticPill p;
+      p.radius_mm = radius(rng);
+      p.height_mm = (0.25 + 0.6 * p.radius_mm);
+      // Cell centres at whole samples, then anywhere within one sample: most tops between samples.
+      p.center_mm = {std::round(60.0 * (i + 1) / (nx + 1)) + 0.1 * offset(rng) + 8,
+                     std::round(40.0 * (j + 1) / (ny + 1)) + 0.1 * offset(rng) + 8};
+      s.pills.push_back(p);
+    }
+  }
+  const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+  double sum = 0, max_err = 0;
+  for (const auto& p : s.pills) {
+    const FibreCluster* c = Nearest(r, p.center_mm, p.radius_mm);
+    ASSERT_NE(c, nullptr) << "pill at " << p.center_mm;
+    sum += c->height_mm - p.height_mm;
+    max_err = std::max(max_err, std::abs(c->height_mm - p.height_mm));
+  }
+  const double mean_err = sum / static_cast<double>(s.pills.size());
+  std::cout << "small pills: mean height error " << mean_err << " mm, max |error| " << max_err << " mm\n";
+  // The value at the sample: mean -0.020 mm, max 0.058 mm here; the dome's top: -0.008 / 0.031 mm.
+  EXPECT_LT(std::abs(mean_err), 0.012);
+  EXPECT_LT(max_err, 0.045);
+}
+
 // Near the analysed region's edge the notch filter averaged the relief with the zero fill outside,
 // so the estimate faded towards the edge (fabricqa-bench-pilling: small pills within ~9 mm of the
 // edge off by up to 0.061 mm). A lattice whose period is not a whole number of DFT bins, NaN
