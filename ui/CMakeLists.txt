@@ -9,6 +9,7 @@ set(FABRICQA_UI_SOURCES
   capture/live_preview.cpp
   capture/preview_canvas.cpp
   capture/preview_overlays.cpp
+  capture/rig_box.cpp
   capture/rig_choice.cpp
   i18n/language_manager.cpp
   jobs/job_cancel_delegate.cpp

@@ -151,29 +151,7 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   calibration_banner_->setWordWrap(true);
   calibration_banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
-  rig_box_ = new QGroupBox(this);
-  rig_box_->setObjectName(QStringLiteral("rigBox"));
-  rig_combo_ = new QComboBox(rig_box_);
-  rig_combo_->setObjectName(QStringLiteral("rigCombo"));
-  rig_combo_->addItems({QString(), QString(), QString()});  // RigKind order, texts in retranslateUi
-  rescan_button_ = new QPushButton(rig_box_);
-  rescan_button_->setObjectName(QStringLiteral("rescanButton"));
-  folder_button_ = new QPushButton(rig_box_);
-  folder_button_->setObjectName(QStringLiteral("rigFolderButton"));
-  swap_button_ = new QPushButton(rig_box_);
-  swap_button_->setObjectName(QStringLiteral("swapSidesButton"));
-  rig_status_ = new QLabel(rig_box_);
-  rig_status_->setObjectName(QStringLiteral("rigStatus"));
-  rig_status_->setWordWrap(true);
-  rig_status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  auto* rig_row = new QHBoxLayout;
-  rig_row->addWidget(rig_combo_, 1);
-  rig_row->addWidget(rescan_button_);
-  rig_row->addWidget(folder_button_);
-  rig_row->addWidget(swap_button_);
-  auto* rig_layout = new QVBoxLayout(rig_box_);
-  rig_layout->addLayout(rig_row);
-  rig_layout->addWidget(rig_status_);
+  rig_box_ = new RigBox(this);
 
   auto* left = new QVBoxLayout;
   left->addWidget(rig_box_);
@@ -202,10 +180,10 @@ CapturePanel::CapturePanel(CaptureSession& session, QSettings& settings, QWidget
   connect(test_button_, &QPushButton::clicked, this, [this] { startTest(test_edit_->text().trimmed()); });
   connect(test_edit_, &QLineEdit::returnPressed, this, [this] { startTest(test_edit_->text().trimmed()); });
   connect(regrade_button_, &QPushButton::clicked, this, [this] { regradeRefusedSpecimen(); });
-  connect(rig_combo_, &QComboBox::activated, this, &CapturePanel::onRigComboActivated);
-  connect(rescan_button_, &QPushButton::clicked, this, [this] { chooseRig(session_.rigChoice()); });
-  connect(folder_button_, &QPushButton::clicked, this, &CapturePanel::chooseFolder);
-  connect(swap_button_, &QPushButton::clicked, this, [this] {
+  connect(rig_box_, &RigBox::kindChosen, this, &CapturePanel::onRigKindChosen);
+  connect(rig_box_, &RigBox::rescanRequested, this, [this] { chooseRig(session_.rigChoice()); });
+  connect(rig_box_, &RigBox::folderRequested, this, &CapturePanel::chooseFolder);
+  connect(rig_box_, &RigBox::swapRequested, this, [this] {
     const QString refused = session_.swapSides();
     if (!refused.isEmpty()) showRigStatus(refused, true);
   });
@@ -261,8 +239,7 @@ bool CapturePanel::chooseRig(const RigChoice& choice) {
   return true;
 }
 
-void CapturePanel::onRigComboActivated(int index) {
-  const auto kind = static_cast<RigKind>(index);
+void CapturePanel::onRigKindChosen(RigKind kind) {
   if (kind == RigKind::kFolder) {
     const QString folder = settings_.value(Key("replay_folder")).toString();
     if (folder.isEmpty()) {
@@ -292,13 +269,7 @@ void CapturePanel::onRigChanged() {
   preview_->setEnabled(true);
   rig_box_->setEnabled(true);
   sim_box_->setVisible(session_.simulated());
-  {
-    const QSignalBlocker block(rig_combo_);
-    rig_combo_->setCurrentIndex(static_cast<int>(session_.rigChoice().kind));
-  }
-  rescan_button_->setVisible(session_.rigChoice().kind == RigKind::kTethered);
-  folder_button_->setVisible(session_.rigChoice().kind == RigKind::kFolder);
-  swap_button_->setEnabled(!session_.simulated());
+  rig_box_->showActiveRig(session_.rigChoice().kind, session_.simulated());
   const QString problem = session_.rigProblem();
   showRigStatus(problem.isEmpty() ? session_.rigDescription() : problem + QLatin1Char('\n') + session_.rigDescription(),
                 !problem.isEmpty());
@@ -307,11 +278,7 @@ void CapturePanel::onRigChanged() {
 }
 
 void CapturePanel::showRigStatus(const QString& text, bool problem) {
-  rig_status_->setText(text);
-  rig_status_->setProperty("problem", problem);
-  rig_status_->setStyleSheet(problem ? QStringLiteral("background: #fff4ce; color: #5c4400; padding: 6px;")
-                             : session_.simulated() ? QStringLiteral("color: #c77700; font-weight: bold;")
-                                                    : QString());
+  rig_box_->showStatus(text, problem, session_.simulated());
 }
 
 void CapturePanel::setMode(Mode mode) { mode_combo_->setCurrentIndex(static_cast<int>(mode)); }
@@ -578,17 +545,6 @@ void CapturePanel::retranslateUi() {
                              .arg(rig.scale));
     }
   }
-  rig_box_->setTitle(tr("Rig"));
-  rig_combo_->setItemText(static_cast<int>(RigKind::kSimulated), tr("Simulated rig"));
-  rig_combo_->setItemText(static_cast<int>(RigKind::kTethered), tr("Tethered cameras (libgphoto2)"));
-  rig_combo_->setItemText(static_cast<int>(RigKind::kFolder), tr("Folder replay"));
-  rig_combo_->setToolTip(tr("The device Capture & Grade uses (setting capture/device; the CLI's --device)"));
-  rescan_button_->setText(tr("Rescan"));
-  rescan_button_->setToolTip(tr("Detect the tethered cameras again (after plugging one in or freeing it)"));
-  folder_button_->setText(tr("Folder..."));
-  folder_button_->setToolTip(tr("Choose another folder of image pairs to replay"));
-  swap_button_->setText(tr("Swap left/right"));
-  swap_button_->setToolTip(tr("Exchanges the two cameras' sides and remembers it for these serials"));
   capture_button_->setText(tr("Capture && Grade"));
   mode_box_->setTitle(tr("Mode"));
   mode_labels_[0]->setText(tr("Capture:"));

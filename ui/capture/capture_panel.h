@@ -11,6 +11,7 @@
 
 #include "core/sim/specimen.h"
 #include "core/store/records.h"
+#include "ui/capture/rig_box.h"
 #include "ui/capture/rig_choice.h"
 
 class QComboBox;
@@ -49,10 +50,11 @@ class CapturePanel : public QWidget {
   // thread (rigStatus() says "setting up" until the session's rigChanged()). False (and why in
   // the rig status) when the session refuses to switch now.
   bool chooseRig(const RigChoice& choice);
-  QComboBox* rigCombo() const { return rig_combo_; }
-  QLabel* rigStatus() const { return rig_status_; }
-  QPushButton* rescanButton() const { return rescan_button_; }
-  QPushButton* swapButton() const { return swap_button_; }
+  RigBox* rigBox() const { return rig_box_; }
+  QComboBox* rigCombo() const { return rig_box_->rigCombo(); }
+  QLabel* rigStatus() const { return rig_box_->rigStatus(); }
+  QPushButton* rescanButton() const { return rig_box_->rescanButton(); }
+  QPushButton* swapButton() const { return rig_box_->swapButton(); }
   QGroupBox* simulatedSpecimenBox() const { return sim_box_; }
 
   // What the button does. Returns false (and says why in the panel) when nothing was started.
@@ -89,7 +91,7 @@ class CapturePanel : public QWidget {
   void retranslateUi();
   void updateModeWidgets();
   void onRigChanged();
-  void onRigComboActivated(int index);
+  void onRigKindChosen(RigKind kind);
   void chooseFolder();
   void showRigStatus(const QString& text, bool problem);
 
@@ -129,12 +131,7 @@ class CapturePanel : public QWidget {
   QLabel* status_;
   QLabel* calibration_banner_;
   LivePreview* preview_;
-  QGroupBox* rig_box_;
-  QComboBox* rig_combo_;
-  QPushButton* rescan_button_;
-  QPushButton* folder_button_;
-  QPushButton* swap_button_;
-  QLabel* rig_status_;
+  RigBox* rig_box_;
 };
 
 }  // namespace fabricqa::ui
