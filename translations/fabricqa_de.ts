@@ -1021,50 +1021,6 @@ Eine neue wird angelegt unter
         <source>Folder of image pairs to replay</source>
         <translation>Ordner mit abzuspielenden Bildpaaren</translation>
     </message>
-    <message>
-        <source>Rig</source>
-        <translation>Messaufbau</translation>
-    </message>
-    <message>
-        <source>Simulated rig</source>
-        <translation>Simulierter Messaufbau</translation>
-    </message>
-    <message>
-        <source>Tethered cameras (libgphoto2)</source>
-        <translation>Angeschlossene Kameras (libgphoto2)</translation>
-    </message>
-    <message>
-        <source>Folder replay</source>
-        <translation>Ordner abspielen</translation>
-    </message>
-    <message>
-        <source>The device Capture &amp; Grade uses (setting capture/device; the CLI&apos;s --device)</source>
-        <translation>Das Gerät, das „Aufnehmen &amp; Bewerten“ verwendet (Einstellung capture/device; --device der Kommandozeile)</translation>
-    </message>
-    <message>
-        <source>Rescan</source>
-        <translation>Erneut suchen</translation>
-    </message>
-    <message>
-        <source>Detect the tethered cameras again (after plugging one in or freeing it)</source>
-        <translation>Angeschlossene Kameras erneut erkennen (nach dem Einstecken oder Freigeben einer Kamera)</translation>
-    </message>
-    <message>
-        <source>Folder...</source>
-        <translation>Ordner …</translation>
-    </message>
-    <message>
-        <source>Choose another folder of image pairs to replay</source>
-        <translation>Einen anderen Ordner mit abzuspielenden Bildpaaren wählen</translation>
-    </message>
-    <message>
-        <source>Swap left/right</source>
-        <translation>Links/rechts tauschen</translation>
-    </message>
-    <message>
-        <source>Exchanges the two cameras&apos; sides and remembers it for these serials</source>
-        <translation>Vertauscht die Seiten der beiden Kameras und merkt sich das für diese Seriennummern</translation>
-    </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
@@ -1370,6 +1326,26 @@ Eine neue wird angelegt unter
     <message>
         <source>Test / study</source>
         <translation>Prüfung / Studie</translation>
+    </message>
+    <message>
+        <source>Grade:</source>
+        <translation>Note:</translation>
+    </message>
+    <message>
+        <source>Smoothness (AATCC TM124)</source>
+        <translation>Glätte (AATCC TM124)</translation>
+    </message>
+    <message>
+        <source>Fuzzing (Cotton Inc.)</source>
+        <translation>Fusseln (Cotton Inc.)</translation>
+    </message>
+    <message>
+        <source>Only results with a grade of this scale in the range on the right</source>
+        <translation>Nur Ergebnisse mit einer Note dieser Skala im Bereich rechts</translation>
+    </message>
+    <message>
+        <source>Fuzzing</source>
+        <translation>Fusseln</translation>
     </message>
 </context>
 <context>
@@ -2251,6 +2227,57 @@ Eine neue wird angelegt unter
     <message>
         <source>%1 is no grade of %2 (%3).</source>
         <translation>%1 ist keine Note von %2 (%3).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Warning:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Warnung:&lt;/b&gt; %1</translation>
+    </message>
+</context>
+<context>
+    <name>fabricqa::ui::RigBox</name>
+    <message>
+        <source>Rig</source>
+        <translation>Messaufbau</translation>
+    </message>
+    <message>
+        <source>Simulated rig</source>
+        <translation>Simulierter Messaufbau</translation>
+    </message>
+    <message>
+        <source>Tethered cameras (libgphoto2)</source>
+        <translation>Angeschlossene Kameras (libgphoto2)</translation>
+    </message>
+    <message>
+        <source>Folder replay</source>
+        <translation>Ordner abspielen</translation>
+    </message>
+    <message>
+        <source>The device Capture &amp; Grade uses (setting capture/device; the CLI&apos;s --device)</source>
+        <translation>Das Gerät, das „Aufnehmen &amp; Bewerten“ verwendet (Einstellung capture/device; --device der Kommandozeile)</translation>
+    </message>
+    <message>
+        <source>Rescan</source>
+        <translation>Erneut suchen</translation>
+    </message>
+    <message>
+        <source>Detect the tethered cameras again (after plugging one in or freeing it)</source>
+        <translation>Angeschlossene Kameras erneut erkennen (nach dem Einstecken oder Freigeben einer Kamera)</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>Ordner …</translation>
+    </message>
+    <message>
+        <source>Choose another folder of image pairs to replay</source>
+        <translation>Einen anderen Ordner mit abzuspielenden Bildpaaren wählen</translation>
+    </message>
+    <message>
+        <source>Swap left/right</source>
+        <translation>Links/rechts tauschen</translation>
+    </message>
+    <message>
+        <source>Exchanges the two cameras&apos; sides and remembers it for these serials</source>
+        <translation>Vertauscht die Seiten der beiden Kameras und merkt sich das für diese Seriennummern</translation>
     </message>
 </context>
 <context>

@@ -1015,50 +1015,6 @@ A new one is created at
         <source>Folder of image pairs to replay</source>
         <translation>要回放的图像对文件夹</translation>
     </message>
-    <message>
-        <source>Rig</source>
-        <translation>测量装置</translation>
-    </message>
-    <message>
-        <source>Simulated rig</source>
-        <translation>模拟测量装置</translation>
-    </message>
-    <message>
-        <source>Tethered cameras (libgphoto2)</source>
-        <translation>联机相机（libgphoto2）</translation>
-    </message>
-    <message>
-        <source>Folder replay</source>
-        <translation>文件夹回放</translation>
-    </message>
-    <message>
-        <source>The device Capture &amp; Grade uses (setting capture/device; the CLI&apos;s --device)</source>
-        <translation>“拍摄并评级”使用的设备（设置 capture/device；命令行的 --device）</translation>
-    </message>
-    <message>
-        <source>Rescan</source>
-        <translation>重新扫描</translation>
-    </message>
-    <message>
-        <source>Detect the tethered cameras again (after plugging one in or freeing it)</source>
-        <translation>重新检测联机相机（在插入或释放相机之后）</translation>
-    </message>
-    <message>
-        <source>Folder...</source>
-        <translation>文件夹…</translation>
-    </message>
-    <message>
-        <source>Choose another folder of image pairs to replay</source>
-        <translation>选择另一个要回放的图像对文件夹</translation>
-    </message>
-    <message>
-        <source>Swap left/right</source>
-        <translation>交换左右</translation>
-    </message>
-    <message>
-        <source>Exchanges the two cameras&apos; sides and remembers it for these serials</source>
-        <translation>交换两台相机的左右位置，并按这些序列号记住</translation>
-    </message>
 </context>
 <context>
     <name>fabricqa::ui::CaptureSession</name>
@@ -1361,6 +1317,26 @@ A new one is created at
     <message>
         <source>Test / study</source>
         <translation>测试 / 研究</translation>
+    </message>
+    <message>
+        <source>Grade:</source>
+        <translation>等级：</translation>
+    </message>
+    <message>
+        <source>Smoothness (AATCC TM124)</source>
+        <translation>平整度（AATCC TM124）</translation>
+    </message>
+    <message>
+        <source>Fuzzing (Cotton Inc.)</source>
+        <translation>起毛（Cotton Inc.）</translation>
+    </message>
+    <message>
+        <source>Only results with a grade of this scale in the range on the right</source>
+        <translation>仅显示该等级标尺的等级在右侧范围内的结果</translation>
+    </message>
+    <message>
+        <source>Fuzzing</source>
+        <translation>起毛</translation>
     </message>
 </context>
 <context>
@@ -2234,6 +2210,57 @@ A new one is created at
     <message>
         <source>%1 is no grade of %2 (%3).</source>
         <translation>%1 不是 %2 的等级（%3）。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Warning:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;警告：&lt;/b&gt;%1</translation>
+    </message>
+</context>
+<context>
+    <name>fabricqa::ui::RigBox</name>
+    <message>
+        <source>Rig</source>
+        <translation>测量装置</translation>
+    </message>
+    <message>
+        <source>Simulated rig</source>
+        <translation>模拟测量装置</translation>
+    </message>
+    <message>
+        <source>Tethered cameras (libgphoto2)</source>
+        <translation>联机相机（libgphoto2）</translation>
+    </message>
+    <message>
+        <source>Folder replay</source>
+        <translation>文件夹回放</translation>
+    </message>
+    <message>
+        <source>The device Capture &amp; Grade uses (setting capture/device; the CLI&apos;s --device)</source>
+        <translation>“拍摄并评级”使用的设备（设置 capture/device；命令行的 --device）</translation>
+    </message>
+    <message>
+        <source>Rescan</source>
+        <translation>重新扫描</translation>
+    </message>
+    <message>
+        <source>Detect the tethered cameras again (after plugging one in or freeing it)</source>
+        <translation>重新检测联机相机（在插入或释放相机之后）</translation>
+    </message>
+    <message>
+        <source>Folder...</source>
+        <translation>文件夹…</translation>
+    </message>
+    <message>
+        <source>Choose another folder of image pairs to replay</source>
+        <translation>选择另一个要回放的图像对文件夹</translation>
+    </message>
+    <message>
+        <source>Swap left/right</source>
+        <translation>交换左右</translation>
+    </message>
+    <message>
+        <source>Exchanges the two cameras&apos; sides and remembers it for these serials</source>
+        <translation>交换两台相机的左右位置，并按这些序列号记住</translation>
     </message>
 </context>
 <context>

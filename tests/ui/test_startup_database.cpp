@@ -2,12 +2,14 @@
 // MainWindow is built on a read-only file and on a damaged one, the message boxes it raises are
 // answered as an operator would (by clicking their buttons), and the outcome is checked on disk
 // and in the window. Also File > Export Reports..., which opens the manager's export dialog, and
-// the results panel's fuzzing grade card, and the fuzzing grade's column and filter in the history.
+// the results panel's fuzzing grade card and result warnings, and the fuzzing grade's column and
+// filter in the history.
 #include <QAbstractButton>
 #include <QAction>
 #include <QComboBox>
 #include <QDir>
 #include <QLabel>
+#include <QLayout>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
@@ -291,6 +293,35 @@ class TestStartupDatabase : public QObject {
     QVERIFY(panel.showSpecimen(QString::fromStdString(db_), QStringLiteral("FZ-2")));
     QCOMPARE(grade_texts(panel), (QStringList{QStringLiteral("F2"), QStringLiteral("SA-3.5")}));
     QCOMPARE(panel.findChildren<QPushButton*>(QStringLiteral("overrideButton")).size(), 1);  // not overridable
+  }
+
+  void resultPanelShowsTheResultWarningsAboveTheGrades() {
+    AddGraded(db_, "WARN-1");
+    AddGraded(db_, "QUIET-1");
+    const std::string coarse =
+        "height map spacing 0.40 mm per sample is coarser than the 0.25 mm the grades need: the grades are not reliable";
+    {
+      auto store = ResultsStore::Open(db_);
+      ResultQuery q;
+      q.specimen_code = "WARN-1";
+      MeasurementRecord m = store->Query(q).at(0).measurement;
+      for (auto& g : m.grades) g.id = 0;
+      m.result_json = "{\"warnings\": [\"" + coarse + "\"]}";
+      store->AddRegrade(m);
+    }
+    ResultPanel panel;
+    QVERIFY(panel.showSpecimen(QString::fromStdString(db_), QStringLiteral("WARN-1")));
+    const auto labels = panel.findChildren<QLabel*>(QStringLiteral("gradeWarning"));
+    QCOMPARE(labels.size(), 1);
+    QVERIFY2(labels[0]->text().contains(QStringLiteral("0.40 mm per sample")), qPrintable(labels[0]->text()));
+    QVERIFY2(labels[0]->text().contains(QStringLiteral("Warning")), qPrintable(labels[0]->text()));
+    // Above the grade cards: the first thing in the grades area.
+    QWidget* grades = labels[0]->parentWidget();
+    QCOMPARE(grades->layout()->itemAt(0)->widget(), static_cast<QWidget*>(labels[0]));
+    QCOMPARE(panel.gradeText(QStringLiteral("AATCC TM124")), QStringLiteral("SA-3.5"));  // still shown
+    // A result without warnings has none, and the label goes with the row.
+    QVERIFY(panel.showSpecimen(QString::fromStdString(db_), QStringLiteral("QUIET-1")));
+    QVERIFY(panel.findChildren<QLabel*>(QStringLiteral("gradeWarning")).isEmpty());
   }
 
   void historyShowsAndFiltersTheFuzzingGrade() {

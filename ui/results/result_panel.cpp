@@ -286,6 +286,19 @@ void ResultPanel::rebuild() {
   if (!r.capture.complete) line2 << tr("<b>incomplete pair</b>");
   details_->setText(line1.join(QStringLiteral(" · ")) + QStringLiteral("<br>") + line2.join(QStringLiteral(" · ")));
 
+  // What result.json warns about the grades (a height map too coarse for the fabric, ...) above
+  // the grade cards, where it cannot be missed.
+  if (const std::vector<std::string> warnings = ResultWarnings(result_); !warnings.empty()) {
+    QStringList lines;
+    for (const std::string& w : warnings) lines << QString::fromStdString(w).toHtmlEscaped();
+    auto* warning = new QLabel(tr("<b>Warning:</b> %1").arg(lines.join(QStringLiteral("<br>"))), grades_);
+    warning->setObjectName(QStringLiteral("gradeWarning"));
+    warning->setWordWrap(true);
+    warning->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    warning->setStyleSheet(QStringLiteral("background: #fff4ce; color: #5c4400; border: 2px solid #c77700; padding: 6px;"));
+    grades_layout_->addWidget(warning);
+  }
+
   // One card per grade; `model_id` empty: a grade read from result.json, which cannot be overridden.
   auto add_card = [&](const std::string& standard_name, const GradeView& view, const std::string& model_id) {
     const QString standard = QString::fromStdString(standard_name);

@@ -3,7 +3,8 @@
 // (AATCC TM124 SA grade and its continuous score, the pilling grade under its standard), the
 // images (photo, wrinkle map, pill map, range map), the histograms, the features table, the
 // operator's override of a grade (with a required reason, kept in the audit log) and the PDF and
-// CSV exports made from the stored row. A failed capture or grading shows its error here too.
+// CSV exports made from the stored row. What result.json warns about the grades (a height map
+// too coarse for the fabric) is shown above them. A failed capture or grading shows its error here too.
 #include <QWidget>
 
 #include <optional>
