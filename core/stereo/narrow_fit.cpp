@@ -249,6 +249,66 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
 
 namespace fabricqa::stereo {
 
+namespace {
+
+// NccAlongDisparity's per-row passes as kernels (in its row lambdas they ran on SSE2, one
+// function call per pass). Multiply-adds are not contracted into FMAs: the values stay those of
+// the plain loops they replaced, bit for bit.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define FQA_EXACT_HOT_LOOP FQA_HOT_LOOP __attribute__((optimize("-ffp-contract=off")))
+#else
+#define FQA_EXACT_HOT_LOOP FQA_HOT_LOOP
+#endif
+
+FQA_EXACT_HOT_LOOP void LeftChannels(const float* __restrict l, int w, float* __restrict c_l,
+                                     float* __restrict c_l2) {
+  for (int x = 0; x < w; ++x) {
+    c_l[x] = l[x];
+    c_l2[x] = l[x] * l[x];
+  }
+}
+
+FQA_EXACT_HOT_LOOP void Offset(const float* __restrict d, int w, float offset,
+                               float* __restrict out) {
+  for (int x = 0; x < w; ++x) out[x] = d[x] + offset;
+}
+
+FQA_EXACT_HOT_LOOP void ResampledChannels(const float* __restrict l, const float* __restrict q,
+                                          int w, float* __restrict c_w, float* __restrict c_w2,
+                                          float* __restrict c_p) {
+  for (int x = 0; x < w; ++x) {
+    c_w[x] = q[x];
+    c_w2[x] = q[x] * q[x];
+    c_p[x] = l[x] * q[x];
+  }
+}
+
+// Mean and inverse std of the left windows from their sums.
+FQA_EXACT_HOT_LOOP void LeftMoments(const float* __restrict s, const float* __restrict s2, int w,
+                                    float norm, float min_std, float* __restrict ml,
+                                    float* __restrict il) {
+  for (int x = 0; x < w; ++x) {
+    const float m = s[x] * norm;
+    const float sd = std::sqrt(std::max(s2[x] * norm - m * m, 0.0f));
+    ml[x] = m;
+    il[x] = sd > min_std ? 1.0f / sd : 0.0f;
+  }
+}
+
+FQA_EXACT_HOT_LOOP void AlongNcc(const float* __restrict s_w, const float* __restrict s_w2,
+                                 const float* __restrict s_p, const float* __restrict ml,
+                                 const float* __restrict il, int w, float norm, float min_std,
+                                 float* __restrict out) {
+  for (int x = 0; x < w; ++x) {
+    const float m = s_w[x] * norm;
+    const float sd = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
+    const float iw = sd > min_std ? 1.0f / sd : 0.0f;
+    out[x] = std::clamp((s_p[x] * norm - ml[x] * m) * il[x] * iw, -1.0f, 1.0f);
+  }
+}
+
+}  // namespace
+
 void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
                        const cv::Mat& vertical, const std::vector<float>& offsets, int window_px,
                        std::vector<cv::Mat>& rho) {
@@ -273,22 +333,12 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
       if (ring_row[slot] == j) return dst;
       const float* l = left.ptr<float>(j);
       const float* d = disparity.ptr<float>(j);
-      for (int x = 0; x < w; ++x) {
-        raw[x] = l[x];
-        raw[plane + x] = l[x] * l[x];
-      }
+      LeftChannels(l, w, raw.data(), raw.data() + plane);
       for (int o = 0; o < n; ++o) {
-        for (int x = 0; x < w; ++x) shifted[x] = d[x] + offsets[o];
+        Offset(d, w, offsets[o], shifted.data());
         WarpRightRow(right, shifted.data(), vertical, j, warped.data());
         float* c_w = raw.data() + (2 + 3 * o) * plane;
-        float* c_w2 = c_w + plane;
-        float* c_p = c_w2 + plane;
-        for (int x = 0; x < w; ++x) {
-          const float q = warped[x];
-          c_w[x] = q;
-          c_w2[x] = q * q;
-          c_p[x] = l[x] * q;
-        }
+        ResampledChannels(l, warped.data(), w, c_w, c_w + plane, c_w + 2 * plane);
       }
       for (int c = 0; c < channels; ++c) RowBoxSum(raw.data() + c * plane, w, r, pad.data(), dst + c * plane);
       ring_row[slot] = j;
@@ -297,23 +347,11 @@ void NccAlongDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Mat&
     for (int y = y0; y < y1; ++y) {
       for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
       SumRows(rows.data(), k, 0, static_cast<int>(channels * plane), sums.data());
-      for (int x = 0; x < w; ++x) {
-        const float m = sums[x] * norm;
-        const float sd = std::sqrt(std::max(sums[plane + x] * norm - m * m, 0.0f));
-        ml[x] = m;
-        il[x] = sd > kMinStd ? 1.0f / sd : 0.0f;
-      }
+      LeftMoments(sums.data(), sums.data() + plane, w, norm, kMinStd, ml.data(), il.data());
       for (int o = 0; o < n; ++o) {
         const float* s_w = sums.data() + (2 + 3 * o) * plane;
-        const float* s_w2 = s_w + plane;
-        const float* s_p = s_w2 + plane;
-        float* out = rho[o].ptr<float>(y);
-        for (int x = 0; x < w; ++x) {
-          const float m = s_w[x] * norm;
-          const float sd = std::sqrt(std::max(s_w2[x] * norm - m * m, 0.0f));
-          const float iw = sd > kMinStd ? 1.0f / sd : 0.0f;
-          out[x] = std::clamp((s_p[x] * norm - ml[x] * m) * il[x] * iw, -1.0f, 1.0f);
-        }
+        AlongNcc(s_w, s_w + plane, s_w + 2 * plane, ml.data(), il.data(), w, norm, kMinStd,
+                 rho[o].ptr<float>(y));
       }
     }
   });
