@@ -1,7 +1,11 @@
 #include "core/common/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/uio.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <climits>
 
 #include <cerrno>
 #include <cstring>
@@ -18,6 +22,10 @@
 namespace fabricqa {
 
 void WriteFileAtomically(const std::string& path, std::string_view bytes) {
+  WriteFileAtomically(path, std::vector<std::string_view>{bytes});
+}
+
+void WriteFileAtomically(const std::string& path, const std::vector<std::string_view>& pieces) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -28,9 +36,15 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes) {
     ThrowBadInput("cannot write '" + path + "': " + std::strerror(errno) +
                   " (check that the folder exists, is writable and the disk is not full)");
   }
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+  std::vector<iovec> io;
+  io.reserve(pieces.size());
+  for (const std::string_view piece : pieces) {
+    if (!piece.empty()) io.push_back({const_cast<char*>(piece.data()), piece.size()});
+  }
+  std::size_t next = 0;  // first piece not completely written
+  while (next < io.size()) {
+    const int count = static_cast<int>(std::min<std::size_t>(io.size() - next, IOV_MAX));
+    const ssize_t n = ::writev(fd, io.data() + next, count);
     if (n < 0) {
       if (errno == EINTR) continue;
       const std::string reason = std::strerror(errno);
@@ -38,7 +52,13 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes) {
       ::unlink(temp.c_str());
       ThrowBadInput("cannot write '" + path + "': " + reason + " (nothing was saved)");
     }
-    written += static_cast<std::size_t>(n);
+    // A short write ends inside a piece: skip what was written and go on from there.
+    std::size_t done = static_cast<std::size_t>(n);
+    while (next < io.size() && done >= io[next].iov_len) done -= io[next++].iov_len;
+    if (next < io.size()) {
+      io[next].iov_base = static_cast<char*>(io[next].iov_base) + done;
+      io[next].iov_len -= done;
+    }
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const std::string reason = std::strerror(errno);

@@ -1,6 +1,7 @@
 #include "core/common/image_io.h"
 
 #include <filesystem>
+#include <future>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -23,6 +24,18 @@ cv::Mat ReadImage(const std::string& path, int flags) {
     ThrowBadInput("cannot decode image '" + path + "': corrupt or not a supported image format");
   }
   return image;
+}
+
+std::pair<cv::Mat, cv::Mat> ReadImagePair(const std::string& left_path, const std::string& right_path, int flags) {
+  std::future<cv::Mat> right = std::async(std::launch::async, [&] { return ReadImage(right_path, flags); });
+  cv::Mat left;
+  try {
+    left = ReadImage(left_path, flags);
+  } catch (...) {
+    right.wait();
+    throw;
+  }
+  return {std::move(left), right.get()};
 }
 
 }  // namespace fabricqa

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -16,15 +17,13 @@ void WritePfm(const std::string& path, const cv::Mat& image) {
   std::string header = std::string(channels == 1 ? "Pf" : "PF") + "\n" +
                        std::to_string(image.cols) + " " + std::to_string(image.rows) + "\n-1.0\n";
   const std::size_t row_bytes = static_cast<std::size_t>(image.cols) * channels * sizeof(float);
-  std::string bytes = header;
-  bytes.resize(header.size() + row_bytes * image.rows);
-  char* out = bytes.data() + header.size();
-  // x86 and ARM Linux are little-endian, matching the negative scale we write.
-  for (int r = image.rows - 1; r >= 0; --r) {
-    std::memcpy(out, image.ptr(r), row_bytes);
-    out += row_bytes;
-  }
-  WriteFileAtomically(path, bytes);
+  // The rows go out from the image itself, bottom to top (x86 and ARM Linux are little-endian,
+  // matching the negative scale): no copy of the whole map.
+  std::vector<std::string_view> pieces;
+  pieces.reserve(static_cast<std::size_t>(image.rows) + 1);
+  pieces.emplace_back(header);
+  for (int r = image.rows - 1; r >= 0; --r) pieces.emplace_back(reinterpret_cast<const char*>(image.ptr(r)), row_bytes);
+  WriteFileAtomically(path, pieces);
 }
 
 cv::Mat ReadPfm(const std::string& path) {

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -58,6 +60,33 @@ TEST(AtomicFile, UnwritableLocationIsAClearError) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/proc/fqa_cannot_write_here"), std::string::npos);
   }
+}
+
+TEST(AtomicFile, PiecesAreWrittenInOrderAsOneFile) {
+  const fs::path dir = fs::temp_directory_path() / "fqa_atomic_pieces";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // More pieces than one writev call takes (IOV_MAX is 1024 on Linux), empty ones among them,
+  // and one large piece: the file is their concatenation, whatever the kernel writes per call.
+  std::vector<std::string> storage;
+  for (int i = 0; i < 3000; ++i) storage.push_back(i % 7 == 0 ? std::string() : std::to_string(i) + ",");
+  storage.push_back(std::string(5 << 20, 'x'));
+  storage.push_back("end");
+  std::vector<std::string_view> pieces(storage.begin(), storage.end());
+  std::string expected;
+  for (const auto& s : storage) expected += s;
+  const std::string path = (dir / "pieces.bin").string();
+  WriteFileAtomically(path, pieces);
+  EXPECT_EQ(ReadFileBytes(path), expected);
+  WriteFileAtomically(path, std::vector<std::string_view>{});
+  EXPECT_EQ(ReadFileBytes(path), "");
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++count;
+  }
+  EXPECT_EQ(count, 1);
+  fs::remove_all(dir);
 }
 
 }  // namespace fabricqa

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -47,6 +48,23 @@ TEST(Pfm, RowsAreStoredBottomToTop) {
   float first = 0;
   std::memcpy(&first, header.data() + header.size() - 8, 4);
   EXPECT_EQ(first, 2.0f);
+}
+
+TEST(Pfm, FileIsTheHeaderThenTheRowsBottomToTop) {
+  // A view into a larger map (rows not contiguous) with more rows than one writev call takes.
+  cv::Mat big(1500, 9, CV_32FC3);
+  cv::randu(big, -1000, 1000);
+  big.at<cv::Vec3f>(700, 3) = cv::Vec3f(NAN, INFINITY, -0.0f);
+  const cv::Mat view = big(cv::Rect(2, 1, 5, 1400));
+  ASSERT_FALSE(view.isContinuous());
+  const std::string path = TempPath("layout.pfm");
+  WritePfm(path, view);
+  std::string expected = "PF\n5 1400\n-1.0\n";
+  for (int r = view.rows - 1; r >= 0; --r) expected.append(reinterpret_cast<const char*>(view.ptr(r)), 5 * 3 * 4);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(bytes.size(), expected.size());
+  EXPECT_TRUE(bytes == expected);
 }
 
 TEST(Pfm, CorruptFilesAreBadInput) {
