@@ -25,11 +25,10 @@ int RunReconstruct(CliArgs& args) {
   options.Check();
 
   const StereoCalibration calibration = ReadCalibration(calib_path);
-  const cv::Mat left = ReadImage(left_path, cv::IMREAD_COLOR);
-  const cv::Mat right = ReadImage(right_path, cv::IMREAD_COLOR);
+  const auto [left, right] = ReadImagePair(left_path, right_path, cv::IMREAD_COLOR);
   Reconstruction rec;
   try {
-    rec = Reconstruct(left, right, calibration, options, [](double f, const std::string& stage) {
+    rec = ReconstructIntoFolder(left, right, calibration, options, out, [](double f, const std::string& stage) {
       FQA_LOG_DEBUG << "reconstruct " << static_cast<int>(100 * f) << " % " << stage;
     });
   } catch (const stereo::MatchFailure& e) {
@@ -41,7 +40,6 @@ int RunReconstruct(CliArgs& args) {
     PrintSummary(summary);
     throw;
   }
-  WriteReconstruction(out, rec, options.mesh_step);
   Json summary = ReconstructionSummary(rec);
   summary["out"] = out;
   PrintSummary(summary);

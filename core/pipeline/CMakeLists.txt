@@ -1,4 +1,4 @@
 fabricqa_add_library(pipeline
-  SOURCES capture_and_grade.cpp grade_job.cpp grade_specimen.cpp pair_orientation.cpp reconstruct.cpp report_images.cpp simulated_rig.cpp
+  SOURCES background_writes.cpp capture_and_grade.cpp grade_job.cpp grade_specimen.cpp pair_orientation.cpp reconstruct.cpp report_images.cpp simulated_rig.cpp
   DEPS fabricqa::common fabricqa::jobs fabricqa::calib fabricqa::camera fabricqa::sim fabricqa::stereo
        fabricqa::surface fabricqa::wrinkle fabricqa::pilling fabricqa::grade fabricqa::store fabricqa::report)

@@ -1,6 +1,7 @@
 #include "core/pipeline/capture_and_grade.h"
 
 #include <filesystem>
+#include <future>
 
 #include "core/common/atomic_file.h"
 #include "core/common/clock.h"
@@ -58,10 +59,16 @@ CaptureAndGradeResult CaptureAndGrade(StereoRig& rig, CaptureAndGradeRequest req
                                       const CancellationToken* cancel) {
   CaptureAndGradeResult result;
   if (progress) progress(0.0, "capture");
+  // The rectification maps depend on the calibration only: made while the cameras deliver and
+  // the files are written (~0.2 s CPU at full resolution, cached for the grade job's rectify).
+  std::future<void> prepared = std::async(std::launch::async, [&calibration = request.calibration, &options] {
+    PrepareRectification(calibration, options.reconstruct);
+  });
   PairCaptureRequest capture;
   capture.session_dir = request.session_dir;
   capture.calibration_id = request.calibration.meta.id;
   result.capture = rig.CapturePair(capture);
+  prepared.get();
   if (!result.capture.complete) ThrowDevice(result.capture.message);
 
   GradeJobInput input = std::move(request.grade);

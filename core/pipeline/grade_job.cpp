@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <future>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -76,11 +77,8 @@ void GradeJob::RunAll(const StageProgress& progress, const CancellationToken* ca
 
 void GradeJob::Rectify() {
   Stopwatch watch;
-  // A full-resolution PNG takes ~0.3 s to decode: the two images on two cores.
-  std::future<cv::Mat> right_future =
-      std::async(std::launch::async, [this] { return ReadImage(input_.right_path, cv::IMREAD_COLOR); });
-  left_ = ReadImage(input_.left_path, cv::IMREAD_COLOR);
-  const cv::Mat right = right_future.get();
+  cv::Mat right;
+  std::tie(left_, right) = ReadImagePair(input_.left_path, input_.right_path, cv::IMREAD_COLOR);
   output_.reconstruction.timings_ms.emplace_back("read_images", watch.ElapsedMs());
   ReconstructRectify(left_, right, input_.calibration, options_.reconstruct, output_.reconstruction, right_rectified_);
 }
@@ -88,11 +86,12 @@ void GradeJob::Rectify() {
 void GradeJob::Match(const StageProgress& progress, const CancellationToken* cancel) {
   ReconstructMatch(right_rectified_, options_.reconstruct, output_.reconstruction, progress, cancel);
   right_rectified_.release();
+  StartWritingDisparity(writes_, input_.out_dir, output_.reconstruction);
 }
 
 void GradeJob::Surface() {
   ReconstructSurface(input_.calibration, options_.reconstruct, output_.reconstruction);
-  WriteReconstruction(input_.out_dir, output_.reconstruction, options_.reconstruct.mesh_step);
+  StartWritingSurface(writes_, input_.out_dir, output_.reconstruction, options_.reconstruct.mesh_step);
 }
 
 void GradeJob::Wrinkles(const StageProgress& progress, const CancellationToken* cancel) {
@@ -109,12 +108,21 @@ void GradeJob::Pills(const StageProgress& progress, const CancellationToken* can
 
 void GradeJob::Grade() {
   Stopwatch watch;
+  if (!input_.db_path.empty() && input_.regrade_capture_id == 0 && !input_hashes_.valid()) {
+    input_hashes_ = std::async(std::launch::async, [left = input_.left_path, right = input_.right_path] {
+      return std::pair{Sha256OfFile(left), Sha256OfFile(right)};
+    });
+  }
   SpecimenMeasurement& m = output_.measurement;
   GradeAndAssemble(output_.reconstruction.height, input_.calibration, left_.size(), *models_, options_, m);
-  WriteReportImages(input_.out_dir, left_, output_.reconstruction.height, m, &input_.calibration);
+  StartWritingReportImages(writes_, input_.out_dir, left_, output_.reconstruction.height, m, &input_.calibration);
   m.result["valid_fraction"] = output_.reconstruction.valid_fraction;
   for (const auto& [stage, ms] : output_.reconstruction.timings_ms) m.result["timings_ms"][stage] = ms;
   m.result["timings_ms"]["grade"] = watch.ElapsedMs();
+  // result.json names every file of the result: it is written once they all are.
+  Stopwatch files_watch;
+  writes_.Wait();
+  m.result["timings_ms"]["files_wait"] = files_watch.ElapsedMs();
   m.result["inputs"]["left"] = input_.left_path;
   m.result["inputs"]["right"] = input_.right_path;
   m.result["inputs"]["calibration"] = input_.calibration_path;
@@ -187,8 +195,12 @@ void GradeJob::Store() {
     capture.captured_utc = input_.captured_utc;
     capture.left_path = fs::absolute(input_.left_path).string();
     capture.right_path = fs::absolute(input_.right_path).string();
-    capture.left_sha256 = Sha256OfFile(input_.left_path);
-    capture.right_sha256 = Sha256OfFile(input_.right_path);
+    if (input_hashes_.valid()) {
+      std::tie(capture.left_sha256, capture.right_sha256) = input_hashes_.get();
+    } else {
+      capture.left_sha256 = Sha256OfFile(input_.left_path);
+      capture.right_sha256 = Sha256OfFile(input_.right_path);
+    }
     capture.calibration_id = c.meta.id;
     capture.sidecar_json = input_.sidecar_json;
     capture.complete = input_.pair_complete;

@@ -2,12 +2,14 @@
 // Grading one captured pair as a job: rectify, match, surface, wrinkles, pills, grade, store
 // (and report). The pair's files are on disk before the job starts; every stage is a plain
 // function on the job's state, so the GUI's queue and fabricqa-cli run the same code.
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/calib/stereo_calibration.h"
 #include "core/jobs/job.h"
+#include "core/pipeline/background_writes.h"
 #include "core/pipeline/grade_specimen.h"
 #include "core/pipeline/reconstruct.h"
 #include "core/report/pdf_report.h"
@@ -77,6 +79,11 @@ class GradeJob {
   std::shared_ptr<const GradeModels> models_;
   cv::Mat left_, right_rectified_;
   GradeJobOutput output_;
+  // The input images' SHA-256 for the store, hashed while the grade stage waits for its files.
+  std::future<std::pair<std::string, std::string>> input_hashes_;
+  // The output files, written while the later stages run; the grade stage waits for all of them
+  // before result.json. Last member: destroyed (waited for) first.
+  BackgroundWrites writes_;
 };
 
 }  // namespace fabricqa

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -263,27 +264,44 @@ void GradeAndAssemble(const HeightMap& height, const StereoCalibration& calibrat
 
 void WriteReportImages(const std::string& dir, const cv::Mat& left_image, const HeightMap& height,
                        SpecimenMeasurement& m, const StereoCalibration* calibration) {
+  BackgroundWrites writes;
+  StartWritingReportImages(writes, dir, left_image, height, m, calibration);
+  writes.Wait();
+}
+
+void StartWritingReportImages(BackgroundWrites& writes, const std::string& dir, const cv::Mat& left_image,
+                              const HeightMap& height_in, SpecimenMeasurement& m,
+                              const StereoCalibration* calibration) {
   const fs::path images = fs::path(dir) / "images";
   std::error_code ec;
   fs::create_directories(images, ec);
   if (ec) ThrowBadInput("cannot create '" + images.string() + "': " + ec.message());
-  cv::Mat photo = left_image;
-  if (photo.cols > 1600) cv::resize(photo, photo, {}, 1600.0 / photo.cols, 1600.0 / photo.cols, cv::INTER_AREA);
-  const std::pair<std::string, cv::Mat> outputs[] = {
-      {"photo.jpg", photo},
-      {"range_map.png", RangeMapImage(height)},
-      {"wrinkle_map.png", WrinkleMapImage(height, m.wrinkles)},
-      {"pill_map.png", PillMapImage(height, m.pilling)},
-  };
-  for (const auto& [name, image] : outputs) {
+  const auto artifact = [&](const std::string& name) {
     const std::string path = (images / name).string();
-    WriteImageAtomically(path, image);
     m.result["artifacts"][fs::path(name).stem().string()] = fs::absolute(path).string();
-  }
+    return path;
+  };
+  // Drawing and encoding is most of the work (range_map.png alone is ~6 MB at full resolution):
+  // each picture on its own thread, from data that stays as it is while they run.
+  const auto height = std::make_shared<const HeightMap>(height_in);
+  const auto wrinkles = std::make_shared<const WrinkleResult>(m.wrinkles);
+  const auto pilling = std::make_shared<const PillingResult>(m.pilling);
+  writes.Start([path = artifact("photo.jpg"), left_image] {
+    cv::Mat photo = left_image;
+    if (photo.cols > 1600) cv::resize(photo, photo, {}, 1600.0 / photo.cols, 1600.0 / photo.cols, cv::INTER_AREA);
+    WriteImageAtomically(path, photo);
+  });
+  writes.Start([path = artifact("range_map.png"), height] { WriteImageAtomically(path, RangeMapImage(*height)); });
+  writes.Start([path = artifact("wrinkle_map.png"), height, wrinkles] {
+    WriteImageAtomically(path, WrinkleMapImage(*height, *wrinkles));
+  });
+  writes.Start([path = artifact("pill_map.png"), height, pilling] {
+    WriteImageAtomically(path, PillMapImage(*height, *pilling));
+  });
   if (calibration) {
-    const std::string path = (images / "surface_photo.jpg").string();
-    WriteImageAtomically(path, SurfacePhotoImage(left_image, height, *calibration));
-    m.result["artifacts"]["surface_photo"] = fs::absolute(path).string();
+    writes.Start([path = artifact("surface_photo.jpg"), left_image, height, calibration = *calibration] {
+      WriteImageAtomically(path, SurfacePhotoImage(left_image, *height, calibration));
+    });
   }
 }
 

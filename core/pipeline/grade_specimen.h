@@ -15,6 +15,7 @@
 #include "core/common/option_set.h"
 #include "core/grade/grade_model.h"
 #include "core/jobs/job.h"
+#include "core/pipeline/background_writes.h"
 #include "core/pilling/pilling_options.h"
 #include "core/pilling/pilling_result.h"
 #include "core/pipeline/reconstruct.h"
@@ -86,6 +87,12 @@ SpecimenMeasurement MeasureSpecimen(const HeightMap& height, const StereoCalibra
 // the height map's grid, which the 3D viewer drapes over the surface.
 void WriteReportImages(const std::string& dir, const cv::Mat& left_image, const HeightMap& height,
                        SpecimenMeasurement& measurement, const StereoCalibration* calibration = nullptr);
+// The same pictures drawn, encoded and written on `writes` (each on its own thread; not waited
+// for); the artifacts are entered in measurement.result at once. The wrinkles and pills are
+// copied; left_image and the height map are shared: do not change them afterwards.
+void StartWritingReportImages(BackgroundWrites& writes, const std::string& dir, const cv::Mat& left_image,
+                              const HeightMap& height, SpecimenMeasurement& measurement,
+                              const StereoCalibration* calibration = nullptr);
 
 // result.json and overlays.json into dir (atomic).
 void WriteMeasurement(const std::string& dir, const SpecimenMeasurement& measurement);

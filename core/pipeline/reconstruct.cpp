@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 
 #include <opencv2/imgproc.hpp>
 
@@ -120,6 +121,17 @@ void KeepInsideBothImages(Reconstruction& rec) {
 
 }  // namespace
 
+void PrepareRectification(const StereoCalibration& calibration, const ReconstructOptions& options) noexcept {
+  try {
+    if (calibration.image_size.empty()) return;
+    const Rectification r =
+        ComputeRectification(calibration, calibration.image_size, options.rectify_alpha, options.rectify_cover);
+    r.OriginalLeftToRectifiedMap();
+  } catch (const std::exception& e) {
+    FQA_LOG_DEBUG << "rectification not prepared: " << e.what();
+  }
+}
+
 void ReconstructRectify(const cv::Mat& left_in, const cv::Mat& right_in, const StereoCalibration& calibration_in,
                         const ReconstructOptions& options, Reconstruction& rec, cv::Mat& right_rectified) {
   options.Check();
@@ -189,9 +201,12 @@ void ReconstructSurface(const StereoCalibration& calibration_in, const Reconstru
   rec.timings_ms.emplace_back("surface", watch.ElapsedMs());
 }
 
-Reconstruction Reconstruct(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
-                           const ReconstructOptions& options, const StageProgress& progress,
-                           const CancellationToken* cancel) {
+namespace {
+
+// Reconstruct's stages; with `writes`, each file is started as soon as its map is final.
+Reconstruction RunReconstruction(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                                 const ReconstructOptions& options, const StageProgress& progress,
+                                 const CancellationToken* cancel, BackgroundWrites* writes, const std::string& out_dir) {
   const auto report = [&](double f, const std::string& stage) {
     if (cancel && cancel->cancelled()) throw JobCancelled();
     if (progress) progress(f, stage);
@@ -203,21 +218,69 @@ Reconstruction Reconstruct(const cv::Mat& left, const cv::Mat& right, const Ster
   report(0.05, "match");
   ReconstructMatch(right_rectified, options, rec,
                    [&](double f, const std::string& stage) { report(0.05 + 0.75 * f, "match: " + stage); }, cancel);
+  right_rectified.release();
+  if (writes) StartWritingDisparity(*writes, out_dir, rec);
   report(0.8, "surface");
   ReconstructSurface(calibration, options, rec);
+  if (writes) StartWritingSurface(*writes, out_dir, rec, options.mesh_step);
   report(1.0, "surface");
   return rec;
 }
 
-void WriteReconstruction(const std::string& dir, const Reconstruction& rec, int mesh_step) {
-  namespace fs = std::filesystem;
+}  // namespace
+
+Reconstruction Reconstruct(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                           const ReconstructOptions& options, const StageProgress& progress,
+                           const CancellationToken* cancel) {
+  return RunReconstruction(left, right, calibration, options, progress, cancel, nullptr, {});
+}
+
+Reconstruction ReconstructIntoFolder(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                                     const ReconstructOptions& options, const std::string& out_dir,
+                                     const StageProgress& progress, const CancellationToken* cancel) {
+  BackgroundWrites writes;
+  Reconstruction rec = RunReconstruction(left, right, calibration, options, progress, cancel, &writes, out_dir);
+  Stopwatch watch;
+  writes.Wait();
+  rec.timings_ms.emplace_back("files_wait", watch.ElapsedMs());
+  return rec;
+}
+
+namespace {
+
+void CreateOutputFolder(const std::string& dir) {
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  std::filesystem::create_directories(dir, ec);
   if (ec) ThrowBadInput("cannot create output folder '" + dir + "': " + ec.message());
-  WritePfm((fs::path(dir) / "xyz_left.pfm").string(), rec.xyz_left);
-  WritePfm((fs::path(dir) / "disparity.pfm").string(), rec.disparity);
-  WriteHeightMap((fs::path(dir) / "height.pfm").string(), (fs::path(dir) / "height.json").string(), rec.height);
-  WriteHeightMapPly((fs::path(dir) / "surface.ply").string(), rec.height, mesh_step);
+}
+
+}  // namespace
+
+void StartWritingDisparity(BackgroundWrites& writes, const std::string& dir, const Reconstruction& rec) {
+  CreateOutputFolder(dir);
+  writes.Start([path = (std::filesystem::path(dir) / "disparity.pfm").string(), disparity = rec.disparity] {
+    WritePfm(path, disparity);
+  });
+}
+
+void StartWritingSurface(BackgroundWrites& writes, const std::string& dir, const Reconstruction& rec,
+                         int mesh_step) {
+  namespace fs = std::filesystem;
+  CreateOutputFolder(dir);
+  writes.Start([path = (fs::path(dir) / "xyz_left.pfm").string(), xyz = rec.xyz_left] { WritePfm(path, xyz); });
+  const auto height = std::make_shared<const HeightMap>(rec.height);
+  writes.Start([pfm = (fs::path(dir) / "height.pfm").string(), json = (fs::path(dir) / "height.json").string(),
+                height] { WriteHeightMap(pfm, json, *height); });
+  writes.Start([path = (fs::path(dir) / "surface.ply").string(), height, mesh_step] {
+    WriteHeightMapPly(path, *height, mesh_step);
+  });
+}
+
+void WriteReconstruction(const std::string& dir, const Reconstruction& rec, int mesh_step) {
+  BackgroundWrites writes;
+  StartWritingDisparity(writes, dir, rec);
+  StartWritingSurface(writes, dir, rec, mesh_step);
+  writes.Wait();
 }
 
 Json ReconstructionSummary(const Reconstruction& rec) {

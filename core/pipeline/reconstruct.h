@@ -14,6 +14,7 @@
 #include "core/common/json.h"
 #include "core/common/option_set.h"
 #include "core/jobs/job.h"
+#include "core/pipeline/background_writes.h"
 #include "core/stereo/match_options.h"
 #include "core/surface/base_plane.h"
 #include "core/surface/height_map.h"
@@ -66,6 +67,12 @@ struct Reconstruction {
   std::vector<std::pair<std::string, double>> timings_ms;
 };
 
+// Computes (and caches, ComputeRectification) the rectification maps of `calibration` at its own
+// image size as ReconstructRectify and ReconstructSurface will ask for them, so that a pair can
+// be rectified at once when it arrives. Never throws: a calibration that cannot be rectified
+// fails later, in ReconstructRectify, with its message.
+void PrepareRectification(const StereoCalibration& calibration, const ReconstructOptions& options) noexcept;
+
 // The three stages of Reconstruct, for callers that run them as separate job stages.
 // Rectify: the pair onto the parallel-axis geometry (and the disparity range of the depth range).
 void ReconstructRectify(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
@@ -81,11 +88,26 @@ Reconstruction Reconstruct(const cv::Mat& left, const cv::Mat& right, const Ster
                            const ReconstructOptions& options, const StageProgress& progress = {},
                            const CancellationToken* cancel = nullptr);
 
+// Reconstruct, and its files written into out_dir as WriteReconstruction does, each as soon as
+// its map is ready (disparity.pfm while the surface is computed). Returns once all are written.
+Reconstruction ReconstructIntoFolder(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration,
+                                     const ReconstructOptions& options, const std::string& out_dir,
+                                     const StageProgress& progress = {}, const CancellationToken* cancel = nullptr);
+
 // The disparity range covering [min_depth_mm, max_depth_mm] in a rectified geometry.
 std::pair<int, int> DisparityRangeForDepths(const cv::Matx44d& Q, double min_depth_mm, double max_depth_mm);
 
-// xyz_left.pfm, disparity.pfm, height.pfm + height.json, surface.ply into dir (each atomic).
+// xyz_left.pfm, disparity.pfm, height.pfm + height.json, surface.ply into dir (each atomic, on
+// threads of their own: most of the time is the disk's). Returns when all are written; throws
+// the first failure (Error(kBadInput) naming the file).
 void WriteReconstruction(const std::string& dir, const Reconstruction& reconstruction, int mesh_step);
+// The same files started on `writes` and not waited for, for callers that go on meanwhile:
+// disparity.pfm as soon as the match is done, the others once the surface is. The files hold
+// the maps as they are now (the maps are shared, not copied: do not change them afterwards).
+// Error(kBadInput) at once when dir cannot be created.
+void StartWritingDisparity(BackgroundWrites& writes, const std::string& dir, const Reconstruction& reconstruction);
+void StartWritingSurface(BackgroundWrites& writes, const std::string& dir, const Reconstruction& reconstruction,
+                         int mesh_step);
 // The CONTRACTS.md summary: valid_fraction, plane {normal, offset}, timings_ms, image_size, ...
 Json ReconstructionSummary(const Reconstruction& reconstruction);
 
