@@ -8,6 +8,7 @@
 #include <cmath>
 #include <ctime>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -105,6 +106,50 @@ std::string HolesByRightBorderDistance(const cv::Mat& error_map, const cv::Mat& 
          std::to_string(counts[1]) + ", 32-64 " + std::to_string(counts[2]) + ", >= 64 " + std::to_string(counts[3]);
 }
 
+// Where the height error is: RMS and holes of the scored pixels by their distance from the left
+// image's nearest border and, apart, from the right image's (the right camera's view of the
+// truth), px at this scale. The coarse pyramid levels see only part of a window near either.
+std::string ErrorByBorderDistance(const cv::Mat& error_map, const cv::Mat& truth_xyz, const sim::VirtualRig& rig) {
+  const cv::Matx33d Rt = rig.world_to_left_R().t();
+  const cv::Vec3d t = rig.world_to_left_t();
+  const cv::Size size = rig.image_size();
+  const int edges[] = {16, 32, 64, 128, 1 << 30};
+  struct Band {
+    long n = 0, holes = 0;
+    double sq = 0;
+  } left[5], right[5];
+  const auto add = [&](Band* bands, double d, float e) {
+    int b = 0;
+    while (d >= edges[b]) ++b;
+    ++bands[b].n;
+    if (std::isinf(e)) ++bands[b].holes;
+    else bands[b].sq += double(e) * e;
+  };
+  for (int r = 0; r < error_map.rows; ++r) {
+    for (int c = 0; c < error_map.cols; ++c) {
+      const float e = error_map.at<float>(r, c);
+      if (std::isnan(e)) continue;
+      const cv::Point2d pr = rig.right().Project(Rt * (cv::Vec3d(truth_xyz.at<cv::Vec3f>(r, c)) - t));
+      add(left, std::min({c, r, size.width - 1 - c, size.height - 1 - r}), e);
+      add(right, std::min({pr.x, pr.y, size.width - 1 - pr.x, size.height - 1 - pr.y}), e);
+    }
+  }
+  const char* names[] = {"<16", "16-32", "32-64", "64-128", ">=128"};
+  std::string text;
+  for (const auto& [which, bands] : {std::pair{"left", left}, std::pair{"right", right}}) {
+    text += std::string("by distance from the ") + which + " image's border (px: pixels / holes / RMS mm):";
+    for (int b = 0; b < 5; ++b) {
+      const long n = bands[b].n - bands[b].holes;
+      char cell[96];
+      std::snprintf(cell, sizeof cell, " %s %ld / %ld / %.3f;", names[b], bands[b].n, bands[b].holes,
+                    n ? std::sqrt(bands[b].sq / n) : 0.0);
+      text += cell;
+    }
+    text += "\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 // Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1|cg [DUMP_DIR]]]; CASE_INDEX -1 = all,
@@ -181,6 +226,9 @@ int main(int argc, char** argv) {
                  "the right camera too (valid's denominator)\n", c.name.c_str(), rec.left_rectified.cols,
                  rec.left_rectified.rows, ours.right_visible);
     std::fprintf(stderr, "%s: %s\n", c.name.c_str(), HolesByRightBorderDistance(error_map, pair.left.xyz, rig).c_str());
+    std::fprintf(stderr, "%s", ErrorByBorderDistance(error_map, pair.left.xyz, rig).c_str());
+    // FABRICQA_BENCH_SKIP_SGBM=1: ours only (SGBM costs ~20 s of CPU per full-resolution case).
+    if (const char* skip = std::getenv("FABRICQA_BENCH_SKIP_SGBM"); skip && std::string(skip) == "1") continue;
     double sgbm_ms = 0, sgbm_cpu = 0;
     Reconstruction peer = rec;
     peer.disparity =
@@ -218,15 +266,36 @@ int main(int argc, char** argv) {
   request.calibration.meta.id = "bench";
   request.grade.db_path = (dir / "results.sqlite").string();
   request.grade.specimen.code = "BENCH-1";
+  // Wall and process CPU per job stage, from the progress reports: a stage whose CPU is well
+  // below twice its wall time leaves a core idle (what overlapping can win back).
+  struct StageTime {
+    std::string stage;
+    double wall_start, cpu_start;
+  };
+  std::vector<StageTime> stage_times;
   Stopwatch w;
   const double cpu0 = CpuMs();
-  const auto result = CaptureAndGrade(rig, request, grade_options, models);
+  const auto on_progress = [&](double, const std::string& label) {
+    const std::string stage = label.substr(0, label.find(':'));
+    if (stage_times.empty() || stage_times.back().stage != stage) {
+      stage_times.push_back({stage, w.ElapsedMs(), CpuMs() - cpu0});
+    }
+  };
+  const auto result = CaptureAndGrade(rig, request, grade_options, models, on_progress);
   const double total = w.ElapsedMs(), total_cpu = CpuMs() - cpu0;
   std::printf("\n| Capture & Grade (scale %.3g) | ms |\n|---|---|\n| trigger to stored grade | %.0f |\n", scale, total);
   std::printf("| (process CPU over it, both threads) | %.0f |\n", total_cpu);
   const Json& timings = result.job->output().summary.At("timings_ms");
   for (const auto& [k, v] : timings.AsObject()) {
     if (k.find('.') == std::string::npos) std::printf("| %s | %.0f |\n", k.c_str(), v.AsDouble());
+  }
+  std::printf("\n| job stage | wall ms | process CPU ms |\n|---|---|---|\n");
+  for (std::size_t i = 0; i < stage_times.size(); ++i) {
+    const bool last = i + 1 == stage_times.size();
+    const double wall_end = last ? total : stage_times[i + 1].wall_start;
+    const double cpu_end = last ? total_cpu : stage_times[i + 1].cpu_start;
+    std::printf("| %s | %.0f | %.0f |\n", stage_times[i].stage.c_str(), wall_end - stage_times[i].wall_start,
+                cpu_end - stage_times[i].cpu_start);
   }
   return 0;
 }
