@@ -11,6 +11,7 @@
 
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
+#include "core/stereo/pixel_cost.h"
 #include "core/stereo/warp.h"
 #include "core/stereo/weighted_median.h"
 
@@ -71,15 +72,24 @@ void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
 
 }  // namespace
 
-CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right, int min_d, int max_d,
-                                 const MatchOptions& opt) {
+CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
+                                 const cv::Mat& left_input, const cv::Mat& right_input, int min_d,
+                                 int max_d, const MatchOptions& opt) {
   CV_Assert(left.type() == CV_32F && right.type() == CV_32F && left.size() == right.size());
+  CV_Assert(left_input.size() == left.size() && right_input.size() == right.size() &&
+            left_input.channels() == right_input.channels());
   const int w = left.cols, h = left.rows;
-  // The grey image as the guide: a colour guide separated the Middlebury objects a little
-  // better (Tsukuba RMS 1.34 -> 1.25 px, Teddy 2.31 -> 2.48 px the other way) for 6x the filter
-  // time (Aloe: ~50 s instead of ~8 s).
+  const bool ncc = opt.cost_filter_cost == "ncc";
+  const PixelCostView lv = PreparePixelCostView(left_input, left);
+  const PixelCostView rv = PreparePixelCostView(right_input, right);
+  // The colour image as the guide where there is one: the grey projection can nearly cancel
+  // the difference between objects (Tsukuba's orange lamp arm and the grey poster behind it:
+  // 98 against 105-120 grey levels). Middlebury, NCC cost: bad>0.5 / RMS tsukuba 19.70 / 1.216
+  // -> 19.34 / 1.198, teddy 15.79 / 2.163 -> 14.82 / 2.108, venus 1.93 / 0.483 -> 1.76 / 0.464;
+  // the filter takes ~6x as long.
+  const cv::Mat& guide = lv.colour.empty() ? left : lv.colour;
   cv::Ptr<cv::ximgproc::GuidedFilter> filter =
-      cv::ximgproc::createGuidedFilter(left, opt.cost_filter_radius_px, opt.cost_filter_eps);
+      cv::ximgproc::createGuidedFilter(guide, opt.cost_filter_radius_px, opt.cost_filter_eps);
   // Windows below the thesis' texture threshold sigma_t correlate at random (up to +/- 1, as
   // strongly as texture): their NCC is 0 here, so the filter takes their cost from the textured
   // pixels around them (Tsukuba's dark shelves: bad>0.5 24.3 -> 21.1 %, RMS 1.34 -> 1.24 px).
@@ -88,24 +98,39 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right, int 
 
   ShiftTracker track;
   track.Reset(left.size());
-  // The right view's winner over the same filtered volume, for the left-right check.
+  // The right view's winner, for the left-right check, from the same similarities filtered in
+  // the right view's coordinates with the right image as the guide: read from the left-guided
+  // volume, a right pixel on a thin object takes the filtered similarity of the background
+  // pixel it would pair with (a whole window of good background matches) and the check fails
+  // on the object (tests/core/stereo: the thin bar; Tsukuba RMS 0.877 -> 0.841 px).
+  const cv::Mat& right_guide = rv.colour.empty() ? right : rv.colour;
+  cv::Ptr<cv::ximgproc::GuidedFilter> right_filter =
+      cv::ximgproc::createGuidedFilter(right_guide, opt.cost_filter_radius_px, opt.cost_filter_eps);
   cv::Mat right_best(left.size(), CV_32F, cv::Scalar(-2.0f));
   cv::Mat right_d(left.size(), CV_32S, cv::Scalar(min_d));
-  cv::Mat rho, product, box, filtered;
+  cv::Mat rho, product, box, filtered, shifted(left.size(), CV_32F), right_filtered;
   for (int d = min_d; d <= max_d; ++d) {
-    NccAtShift(left, ls, right, rs, d, 0, opt.window_px, rho, product, box);
+    if (ncc) {
+      NccAtShift(left, ls, right, rs, d, 0, opt.window_px, rho, product, box);
+    } else {
+      PixelSimilarityAtShift(lv, rv, d, rho);
+    }
     filter->filter(rho, filtered);
     track.Add(d, filtered);
-    const int x0 = std::clamp(d, 0, w), x1 = std::clamp(w + d, 0, w);
+    // Right pixel xr pairs with left pixel xr + d; beyond the left image: no similarity (0).
+    const int n = std::clamp(w - d, 0, w), first = std::clamp(-d, 0, w);
+    shifted.setTo(0.0f);
+    if (n > first) rho.colRange(first + d, n + d).copyTo(shifted.colRange(first, n));
+    right_filter->filter(shifted, right_filtered);
     ParallelRows(h, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
-        const float* r = filtered.ptr<float>(y);
+        const float* r = right_filtered.ptr<float>(y);
         float* rb = right_best.ptr<float>(y);
         int* rd = right_d.ptr<int>(y);
-        for (int x = x0; x < x1; ++x) {
-          if (r[x] > rb[x - d]) {
-            rb[x - d] = r[x];
-            rd[x - d] = d;
+        for (int xr = first; xr < n; ++xr) {
+          if (r[xr] > rb[xr]) {
+            rb[xr] = r[xr];
+            rd[xr] = d;
           }
         }
       }
@@ -115,6 +140,8 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right, int 
   product.release();
   box.release();
   filtered.release();
+  shifted.release();
+  right_filtered.release();
   right_best.release();
 
   CostFilterResult out;
@@ -152,7 +179,7 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right, int 
     median.radius_px = opt.cost_filter_median_radius_px;
     median.sigma_space_px = static_cast<float>(opt.cost_filter_median_radius_px);
     median.sigma_grey = 25.5f;
-    WeightedMedianFilter(left, out.disparity, occluded == 0, median, out.disparity);
+    WeightedMedianFilter(guide, out.disparity, occluded == 0, median, out.disparity);
   }
   return out;
 }

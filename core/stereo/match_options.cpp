@@ -56,6 +56,8 @@ void MatchOptions::Check() const {
   CheckOption(cost_filter_eps > 0.0, "cost_filter_eps", "> 0 (grey levels squared)");
   CheckOption(cost_filter_refine_passes >= 0 && cost_filter_refine_passes <= 10,
               "cost_filter_refine_passes", "in [0, 10]");
+  CheckOption(cost_filter_cost == "ad_gradient" || cost_filter_cost == "ncc", "cost_filter_cost",
+              "\"ad_gradient\" or \"ncc\"");
   CheckOption(cost_filter_median_radius_px >= 0 && cost_filter_median_radius_px <= 32,
               "cost_filter_median_radius_px", "in [0, 32] (0 = off)");
   CheckOption(verify_rho_t >= -1.0 && verify_rho_t < 1.0, "verify_rho_t", "in [-1, 1) (-1 = off)");
@@ -99,6 +101,9 @@ void MatchOptions::Describe(OptionSet& set) {
           "guided filter regularization of the cost filter (grey levels squared)", 1e-6, 1e9);
   set.Add("cost_filter_refine_passes", &cost_filter_refine_passes,
           "sub-pixel passes of the cost filter along its estimate", 0, 10);
+  set.Add("cost_filter_cost", &cost_filter_cost,
+          "similarity the cost filter filters: per-pixel colour + gradient difference, or window NCC",
+          {"ad_gradient", "ncc"});
   set.Add("cost_filter_median_radius_px", &cost_filter_median_radius_px,
           "radius of the cost filter's weighted median of its estimate (px, 0 = off)", 0, 32);
 }

@@ -66,6 +66,9 @@ struct MatchOptions {
   int cost_filter_radius_px = 0;
   double cost_filter_eps = 100.0;     // the guided filter's regularization (grey levels^2)
   int cost_filter_refine_passes = 2;  // sub-pixel passes along the estimate (resampled right view)
+  // The similarity that is filtered: "ad_gradient" (Hosni et al.'s per-pixel cost,
+  // core/stereo/pixel_cost.h) or "ncc" (the thesis' window NCC, which loses thin objects).
+  std::string cost_filter_cost = "ad_gradient";
   // Then a joint weighted median of the estimate, guided by the left image, over this radius
   // (core/stereo/weighted_median.h; 0 = none).
   int cost_filter_median_radius_px = 9;

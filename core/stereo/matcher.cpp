@@ -485,7 +485,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   const bool cost_filter = proposed && opt.cost_filter_radius_px > 0;
   if (cost_filter) {
     // (core/stereo/cost_filter.h) Its left-right failures are NaN: invalid below.
-    disparity = CostFilterMatch(pl[0], pr[0], min_d, max_d, opt).disparity;
+    disparity = CostFilterMatch(pl[0], pr[0], left_in, right_in, min_d, max_d, opt).disparity;
     clock.Lap("cost_filter");
   }
   // Verification (beyond the thesis): a textured left window outside M that does not correlate

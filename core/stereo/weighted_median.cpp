@@ -39,7 +39,9 @@ float WeightedMedianOf(std::vector<std::pair<float, float>>& votes, float half) 
 
 void WeightedMedianFilter(const cv::Mat& guide, const cv::Mat& disparity, const cv::Mat& where,
                           const WeightedMedianParams& params, cv::Mat& out) {
-  CV_Assert(guide.type() == CV_32F && disparity.type() == CV_32F && guide.size() == disparity.size());
+  CV_Assert((guide.type() == CV_32F || guide.type() == CV_32FC3) && disparity.type() == CV_32F &&
+            guide.size() == disparity.size());
+  const int cn = guide.channels();
   CV_Assert(where.empty() || (where.type() == CV_8U && where.size() == disparity.size()));
   CV_Assert(params.radius_px >= 0 && params.sigma_grey > 0.0f && params.sigma_space_px > 0.0f);
   const int w = disparity.cols, h = disparity.rows, r = params.radius_px;
@@ -62,7 +64,7 @@ void WeightedMedianFilter(const cv::Mat& guide, const cv::Mat& disparity, const 
     std::vector<std::pair<float, float>> votes;  // (disparity, weight)
     votes.reserve(space_w.size());
     for (int y = y0; y < y1; ++y) {
-      const float* g = guide.ptr<float>(y);
+      const float* g = guide.ptr<float>(y);  // cn floats a pixel
       const uchar* m = where.empty() ? nullptr : where.ptr<uchar>(y);
       float* o = result.ptr<float>(y);
       for (int x = 0; x < w; ++x) {
@@ -75,7 +77,13 @@ void WeightedMedianFilter(const cv::Mat& guide, const cv::Mat& disparity, const 
           const float* sw = space_w.data() + (yy - y + r) * side + r - x;
           for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) {
             if (!std::isfinite(dr[xx])) continue;
-            const int diff = std::min(511, static_cast<int>(std::abs(gr[xx] - g[x]) + 0.5f));
+            // Grey difference, or the mean of the channels' differences.
+            float dg = std::abs(gr[cn * xx] - g[cn * x]);
+            if (cn == 3) {
+              dg = (dg + std::abs(gr[3 * xx + 1] - g[3 * x + 1]) +
+                    std::abs(gr[3 * xx + 2] - g[3 * x + 2])) / 3.0f;
+            }
+            const int diff = std::min(511, static_cast<int>(dg + 0.5f));
             const float wt = grey_w[diff] * sw[xx];
             votes.emplace_back(dr[xx], wt);
             total += wt;

@@ -17,7 +17,8 @@ struct WeightedMedianParams {
   float sigma_space_px = 9.0f;
 };
 
-// guide: CV_32F grey; disparity: CV_32F, non-finite = no vote; only pixels where `where` is
+// guide: CV_32F grey or CV_32FC3 colour (dI = the mean of the channels' differences), 0..255
+// scale; disparity: CV_32F, non-finite = no vote; only pixels where `where` is
 // non-zero change (empty = all; a non-finite pixel there takes its window's median). A pixel
 // with no finite vote in its window keeps its value. out may be disparity.
 void WeightedMedianFilter(const cv::Mat& guide, const cv::Mat& disparity, const cv::Mat& where,

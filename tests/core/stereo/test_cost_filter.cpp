@@ -108,6 +108,7 @@ TEST(CostFilter, KeepsDepthStepsAndThinObjectsTheCoarseToFineMethodBlurs) {
   MatchOptions coarse_to_fine;
   MatchOptions filtered;
   filtered.cost_filter_radius_px = 9;
+  filtered.cost_filter_cost = "ncc";  // measured with it; the per-pixel cost: see below
   const MatchResult a = Match(scene.left, scene.right, 0, 23, coarse_to_fine);
   const MatchResult b = Match(scene.left, scene.right, 0, 23, filtered);
   const cv::Mat da = DensifyForEvaluation(a.disparity), db = DensifyForEvaluation(b.disparity);
@@ -120,8 +121,8 @@ TEST(CostFilter, KeepsDepthStepsAndThinObjectsTheCoarseToFineMethodBlurs) {
               "%.3f px; visible: bad>0.5 %.2f %%, RMS %.3f px\n",
               edge_a.bad_percent[0], edge_b.bad_percent[0], edge_a.bad_percent[1],
               edge_b.bad_percent[1], edge_a.rms, edge_b.rms, all_b.bad_percent[0], all_b.rms);
-  // Measured: bad>0.5 near the steps 67.0 % -> 1.6 %, RMS 3.11 -> 1.16 px; over everything
-  // visible 0.18 % bad, RMS 0.39 px.
+  // Measured: bad>0.5 near the steps 67.0 % -> 1.1 %, RMS 3.11 -> 0.97 px; over everything
+  // visible 0.12 % bad, RMS 0.33 px.
   EXPECT_GT(edge_a.bad_percent[0], 30.0);  // the default blurs the steps and loses the bar
   EXPECT_LT(edge_b.bad_percent[0], 5.0);
   EXPECT_LT(edge_b.rms, 0.5 * edge_a.rms);
@@ -132,6 +133,7 @@ TEST(CostFilter, TheWeightedMedianRemovesFalseWinners) {
   const StepScene scene = MakeStepScene();
   MatchOptions with, without;
   with.cost_filter_radius_px = without.cost_filter_radius_px = 9;
+  with.cost_filter_cost = without.cost_filter_cost = "ncc";
   without.cost_filter_median_radius_px = 0;
   ASSERT_GT(with.cost_filter_median_radius_px, 0);  // on by default with the option
   const MatchResult a = Match(scene.left, scene.right, 0, 23, without);
@@ -142,8 +144,50 @@ TEST(CostFilter, TheWeightedMedianRemovesFalseWinners) {
       EvaluateDisparity(DensifyForEvaluation(b.disparity), scene.disparity, scene.visible, {0.5});
   std::printf("visible: bad>0.5 %.3f %% -> %.3f %% with the median\n", ea.bad_percent[0],
               eb.bad_percent[0]);
-  // Measured: 0.27 % -> 0.18 % (a third of the false winners gone).
+  // Measured: 0.21 % -> 0.12 % (the NCC cost; about half the false winners gone).
   EXPECT_LT(eb.bad_percent[0], 0.8 * ea.bad_percent[0]);
+}
+
+// A bar 5 px wide of one grey (no texture but the noise) in front of a textured background, the
+// situation of Tsukuba's lamp arm: every 5 x 5 window on the bar is dominated by the background's
+// texture, so the window NCC matches the background there; the per-pixel cost (Hosni et al.)
+// leaves the support to the edge-aware filter, which keeps to the bar.
+TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
+  const cv::Size size(200, 120);
+  const cv::Rect bar(90, 10, 5, 100);
+  const int d_back = 4, d_bar = 12;
+  const cv::Mat back = Texture(size, 21, 110.0, 25.0);
+  cv::Mat left(size, CV_32F), right(size, CV_32F), truth(size, CV_32F, cv::Scalar(d_back));
+  truth(bar).setTo(d_bar);
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      left.at<float>(y, x) = bar.contains(cv::Point(x, y)) ? 60.0f : back.at<float>(y, x);
+      const bool on_bar = bar.contains(cv::Point(x + d_bar, y));
+      right.at<float>(y, x) = on_bar ? 60.0f : back.at<float>(y, std::min(x + d_back, size.width - 1));
+    }
+  }
+  cv::RNG rng(22);
+  cv::Mat noise(size, CV_32F), l8, r8;
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat(left + noise).convertTo(l8, CV_8U);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat(right + noise).convertTo(r8, CV_8U);
+  cv::Mat on_bar(size, CV_8U, cv::Scalar(0));
+  on_bar(bar).setTo(255);
+  MatchOptions ncc, per_pixel;
+  ncc.cost_filter_radius_px = per_pixel.cost_filter_radius_px = 9;
+  ncc.cost_filter_cost = "ncc";
+  ASSERT_EQ(per_pixel.cost_filter_cost, "ad_gradient");  // the option's default
+  const MatchResult a = Match(l8, r8, 0, 19, ncc);
+  const MatchResult b = Match(l8, r8, 0, 19, per_pixel);
+  const DisparityErrors ea = EvaluateDisparity(DensifyForEvaluation(a.disparity), truth, on_bar, {1.0});
+  const DisparityErrors eb = EvaluateDisparity(DensifyForEvaluation(b.disparity), truth, on_bar, {1.0});
+  std::printf("on the bar: bad>1 %.1f %% (window NCC) -> %.1f %% (per-pixel cost)\n",
+              ea.bad_percent[0], eb.bad_percent[0]);
+  // Measured: 77.8 % -> 20.4 % (what remains is the bar's ends and edge columns).
+  EXPECT_GT(ea.bad_percent[0], 50.0);
+  EXPECT_LT(eb.bad_percent[0], 35.0);
+  EXPECT_LT(eb.bad_percent[0], 0.5 * ea.bad_percent[0]);
 }
 
 TEST(CostFilter, MarksTheOccludedStripInvalid) {
