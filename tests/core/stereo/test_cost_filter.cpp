@@ -190,6 +190,16 @@ TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
   EXPECT_LT(eb.bad_percent[0], 0.5 * ea.bad_percent[0]);
 }
 
+TEST(CostFilter, RejectsAnUnknownCostAndMedianRadius) {
+  MatchOptions o;
+  o.cost_filter_cost = "sad";
+  EXPECT_ANY_THROW(o.Check());
+  o = MatchOptions{};
+  o.cost_filter_median_radius_px = -1;
+  EXPECT_ANY_THROW(o.Check());
+  EXPECT_NO_THROW(MatchOptions{}.Check());
+}
+
 TEST(CostFilter, MarksTheOccludedStripInvalid) {
   const StepScene scene = MakeStepScene();
   MatchOptions o;
