@@ -376,7 +376,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   done += share[coarse];
   report(done / total_share, "level " + std::to_string(coarse) + " done");
 
-  cv::Mat final_rho;  // NCC at (or within half a pixel of) the final disparity, when known
+  cv::Mat final_weak;  // the narrow fit's verification test at the final level, when it ran
   for (int l = coarse - 1; l >= 0; --l) {
     check_cancel();
     const cv::Size size = pl[l].size();
@@ -407,9 +407,8 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       model = PeakModel{};
       NarrowFitResult fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt);
       d_up.release();
-      // Only the std is used from here on (verification); the NCC at the result is known.
+      // The verification needs only the narrow fit's weak mask from here on.
       ls = WindowStats{};
-      ls.std = fit.left_std;
       if (use_plane) {
         ClampToPlaneBand(level_plane, level_relief, fit.disparity, fit.good);
         fit.model.rho0.setTo(0.0f, fit.good == 0);
@@ -418,7 +417,7 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       model = fit.model;
       if (l == 0) {
         disparity = fit.disparity;
-        final_rho = fit.rho_centre;
+        final_weak = fit.weak;
         control.release();
       } else {
         control = fit.disparity.clone();
@@ -497,14 +496,15 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
   // carried in, 3-9 px off (most of the height RMS along that edge).
   cv::Mat refuted;
   if (proposed && !cost_filter && opt.verify_rho_t > -1.0 && static_cast<double>(w) * h >= opt.verify_min_pixels) {
-    cv::Mat rho = final_rho;
-    if (rho.empty()) {
-      cv::Mat warped, product, box;
+    if (!final_weak.empty()) {
+      refuted = final_weak & (good == 0);
+    } else {
+      cv::Mat rho, warped, product, box;
       WarpRight(pr[0], disparity, vertical, warped);
       const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
       NccAtShift(pl[0], ls, warped, ws, 0, 0, opt.window_px, rho, product, box);
+      refuted = (ls.std > opt.sigma_t) & (rho < opt.verify_rho_t) & (good == 0);
     }
-    refuted = (ls.std > opt.sigma_t) & (rho < opt.verify_rho_t) & (good == 0);
     clock.Lap("verify");
   }
   pl.clear();

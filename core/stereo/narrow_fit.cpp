@@ -130,7 +130,8 @@ FQA_HOT_LOOP void NccTriple(const float* __restrict s_m, const float* __restrict
 // the fit (log / exp included) runs 8 pixels at a time.
 inline void FitPixel(int x, float slope, float rm, float rc, float rp, const uchar* lr,
                      const float* sd, const float* du, int w, float sigma_t, float rho_t,
-                     float* d, uchar* good, float* ik, float* r0) {
+                     float verify_rho_t, float* d, uchar* good, float* ik, float* r0,
+                     uchar* weak) {
   // (& rather than &&: no branches in the loop.)
   const float xr = static_cast<float>(x) - du[x];
   const bool ok = (lr[x] != 0) & (sd[x] > sigma_t) & (rc > rho_t) & (rc >= rm) & (rc >= rp) &
@@ -143,45 +144,52 @@ inline void FitPixel(int x, float slope, float rm, float rc, float rp, const uch
   d[x] = ok ? du[x] + fit.offset * f : du[x];
   ik[x] = ok ? std::clamp(fit.inv_k / (f * f), 0.02f, 4.0f) : 1.0f;
   r0[x] = ok ? fit.rho0 : 0.0f;
+  weak[x] = (sd[x] > sigma_t) & (rc < verify_rho_t) ? 255 : 0;
 }
 
 FQA_HOT_LOOP void FitRow(const float* __restrict rm, const float* __restrict rc,
                          const float* __restrict rp, const uchar* __restrict lr,
                          const float* __restrict sd, const float* __restrict du, int w,
-                         float sigma_t, float rho_t, float* __restrict d, uchar* __restrict good,
-                         float* __restrict ik, float* __restrict r0) {
+                         float sigma_t, float rho_t, float verify_rho_t, float* __restrict d,
+                         uchar* __restrict good, float* __restrict ik, float* __restrict r0,
+                         uchar* __restrict weak) {
   if (w == 1) {
-    FitPixel(0, 0.0f, rm[0], rc[0], rp[0], lr, sd, du, w, sigma_t, rho_t, d, good, ik, r0);
+    FitPixel(0, 0.0f, rm[0], rc[0], rp[0], lr, sd, du, w, sigma_t, rho_t, verify_rho_t, d, good,
+             ik, r0, weak);
     return;
   }
-  FitPixel(0, 0.5f * (du[1] - du[0]), rm[0], rc[0], rp[0], lr, sd, du, w, sigma_t, rho_t, d,
-           good, ik, r0);
+  FitPixel(0, 0.5f * (du[1] - du[0]), rm[0], rc[0], rp[0], lr, sd, du, w, sigma_t, rho_t,
+           verify_rho_t, d, good, ik, r0, weak);
   for (int x = 1; x + 1 < w; ++x) {
     FitPixel(x, 0.5f * (du[x + 1] - du[x - 1]), rm[x], rc[x], rp[x], lr, sd, du, w, sigma_t,
-             rho_t, d, good, ik, r0);
+             rho_t, verify_rho_t, d, good, ik, r0, weak);
   }
   FitPixel(w - 1, 0.5f * (du[w - 1] - du[w - 2]), rm[w - 1], rc[w - 1], rp[w - 1], lr, sd, du, w,
-           sigma_t, rho_t, d, good, ik, r0);
+           sigma_t, rho_t, verify_rho_t, d, good, ik, r0, weak);
 }
 
 }  // namespace
 
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
-                          const MatchOptions& opt) {
+                          const MatchOptions& opt, bool keep_maps) {
   const int w = left.cols, h = left.rows;
   const int r = opt.window_px / 2, k = 2 * r + 1;
   const float norm = 1.0f / static_cast<float>(k * k);
   constexpr float kMinStd = 1e-3f;  // ComputeWindowStats' default: flatter windows give NCC 0
   NarrowFitResult out;
-  out.rho_centre.create(left.size(), CV_32F);
+  if (keep_maps) {
+    out.rho_centre.create(left.size(), CV_32F);
+    out.left_std.create(left.size(), CV_32F);
+  }
   out.disparity.create(left.size(), CV_32F);
+  out.weak.create(left.size(), CV_8U);
   out.good.create(left.size(), CV_8U);
   out.model.mu = out.disparity;  // the model's centre is the estimate itself
   out.model.inv_k.create(left.size(), CV_32F);
   out.model.rho0.create(left.size(), CV_32F);
-  out.left_std.create(left.size(), CV_32F);
   const float sigma_t = static_cast<float>(opt.sigma_t), rho_t = static_cast<float>(opt.rho_t);
+  const float verify_rho_t = static_cast<float>(opt.verify_rho_t);
   // One streaming pass per stripe: each source row is resampled once, its window sums along the
   // row go to a ring of k + 1 rows, and each output row sums k of them. Nothing image-sized is
   // held besides the outputs (the whole-image version made ten 40 MB temporaries at 10 Mpx,
@@ -192,7 +200,7 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
     std::vector<int> ring_row(slots, -1);
     std::vector<float> warped(w), raw(static_cast<size_t>(kChannels) * w), pad(w + 2 * r);
     std::vector<float> sums(static_cast<size_t>(kChannels) * w), mw(w), iw(w), ml(w), il(w);
-    std::vector<float> rm_row(w), rp_row(w);
+    std::vector<float> rm_row(w), rp_row(w), rc_row(w), sd_row(w);
     std::vector<const float*> rows(k);
     auto row_sums = [&](int j) -> const float* {
       const int slot = j % slots;
@@ -227,19 +235,20 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       const float* s_m = sums.data() + static_cast<size_t>(kProdMinus) * w;
       const float* s_c = sums.data() + static_cast<size_t>(kProdCentre) * w;
       const float* s_p = sums.data() + static_cast<size_t>(kProdPlus) * w;
-      float* sd = out.left_std.ptr<float>(y);
+      float* sd = keep_maps ? out.left_std.ptr<float>(y) : sd_row.data();
       WindowMoments(s_w, s_w2, w, norm, kMinStd, mw.data(), iw.data(), nullptr);
       WindowMoments(s_l, s_l2, w, norm, kMinStd, ml.data(), il.data(), sd);
       const uchar* lr = lr_ok.ptr<uchar>(y);
       const float* du = d_up.ptr<float>(y);
       float* d = out.disparity.ptr<float>(y);
-      float* rho_c = out.rho_centre.ptr<float>(y);
+      float* rho_c = keep_maps ? out.rho_centre.ptr<float>(y) : rc_row.data();
       uchar* good = out.good.ptr<uchar>(y);
       float* ik = out.model.inv_k.ptr<float>(y);
       float* r0 = out.model.rho0.ptr<float>(y);
       NccTriple(s_m, s_c, s_p, ml.data(), il.data(), mw.data(), iw.data(), w, norm, rm_row.data(),
                 rho_c, rp_row.data());
-      FitRow(rm_row.data(), rho_c, rp_row.data(), lr, sd, du, w, sigma_t, rho_t, d, good, ik, r0);
+      FitRow(rm_row.data(), rho_c, rp_row.data(), lr, sd, du, w, sigma_t, rho_t, verify_rho_t, d,
+             good, ik, r0, out.weak.ptr<uchar>(y));
     }
   });
   return out;

@@ -22,8 +22,13 @@ struct NarrowFitResult {
   cv::Mat disparity;  // CV_32F: the fitted peak at good matches, the upsampled estimate elsewhere
   cv::Mat good;       // CV_8U, 255 = the centre was the peak and passed sigma_t / rho_t
   PeakModel model;    // the Gaussian at good matches (rho0 = 0 elsewhere)
-  cv::Mat rho_centre; // NCC at d_up: within half a pixel of the result, for the verification
-  cv::Mat left_std;   // CV_32F, std of each left window (WindowStats::std, computed on the way)
+  // CV_8U, 255 where the left window is textured (std > sigma_t) and its NCC at d_up (within
+  // half a pixel of the result) is below verify_rho_t: the verification's test, which the
+  // matcher applies to the pixels outside the good matches. (A mask instead of the NCC and std
+  // maps it came from: 70 MB less at 10 Mpx, at the peak of a full-size match.)
+  cv::Mat weak;
+  // Only with keep_maps: the NCC at d_up and the std of each left window (CV_32F).
+  cv::Mat rho_centre, left_std;
 };
 
 // left: this level's left image (its window stats are computed in the same pass); right: this level's right image, resampled
@@ -31,7 +36,7 @@ struct NarrowFitResult {
 // check, upsampled (CV_8U).
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
-                          const MatchOptions& options);
+                          const MatchOptions& options, bool keep_maps = false);
 
 // NCC of each left window with the right image resampled at disparity + offsets[i] (and
 // `vertical`, may be empty), i.e. NccAtShift at shift 0 on WarpRight's output, for every offset in

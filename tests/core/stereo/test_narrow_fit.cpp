@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -129,7 +130,7 @@ TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
   MatchOptions opt;
   const WindowStats ls = ComputeWindowStats(left, opt.window_px);
   cv::Mat lr_ok(left.size(), CV_8U, cv::Scalar(255));
-  const NarrowFitResult fit = NarrowFit(left, right, d_up, vertical, lr_ok, opt);
+  const NarrowFitResult fit = NarrowFit(left, right, d_up, vertical, lr_ok, opt, true);
 
   cv::Mat warped, rho[3], product, box;
   WarpRight(right, d_up, vertical, warped);
@@ -139,6 +140,31 @@ TEST(NarrowFit, SamplesTheSameNccAsTheWholeImagePasses) {
   }
   EXPECT_LT(cv::norm(fit.rho_centre, rho[1], cv::NORM_INF), 1e-3);
   EXPECT_LT(cv::norm(fit.left_std, ls.std, cv::NORM_INF), 1e-3);
+  {
+    // The verification's mask (textured, NCC at the estimate below verify_rho_t), with a
+    // threshold that splits this plane's windows; without the maps the rest is the same.
+    MatchOptions v = opt;
+    std::vector<float> values(rho[1].begin<float>(), rho[1].end<float>());
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    v.verify_rho_t = values[values.size() / 2];
+    const NarrowFitResult lean = NarrowFit(left, right, d_up, vertical, lr_ok, v);
+    EXPECT_TRUE(lean.rho_centre.empty());
+    EXPECT_TRUE(lean.left_std.empty());
+    EXPECT_EQ(cv::norm(lean.disparity, fit.disparity, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::countNonZero(lean.good != fit.good), 0);
+    int weak = 0, wrong = 0;
+    for (int y = 0; y < left.rows; ++y) {
+      for (int x = 0; x < left.cols; ++x) {
+        const float c = rho[1].at<float>(y, x), sd = ls.std.at<float>(y, x);
+        if (std::abs(c - static_cast<float>(v.verify_rho_t)) < 1e-3f || std::abs(sd - 1.0f) < 1e-3f) continue;
+        const bool expect = sd > v.sigma_t && c < v.verify_rho_t;
+        weak += expect;
+        if (expect != (lean.weak.at<uchar>(y, x) != 0)) ++wrong;
+      }
+    }
+    EXPECT_GT(weak, static_cast<int>(left.total() / 4));
+    EXPECT_EQ(wrong, 0);
+  }
   // The peak test uses all three shifts: where the whole-image NCC has a clear peak at the
   // centre the streaming pass must call the pixel good, and the reverse.
   int disagree = 0, clear = 0;
