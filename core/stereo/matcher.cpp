@@ -238,7 +238,11 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
   cv::Mat up, down, product, box;
   NccAtShift(left, ls, warped, ws, 0, -1, window_px, up, product, box);
   NccAtShift(left, ls, warped, ws, 0, 1, window_px, down, product, box);
-  cv::Mat num(left.size(), CV_32F), den(left.size(), CV_32F);
+  // The NCC passes' scratch holds the weighted offsets (every pixel is written): 20 MB less at
+  // level 1 of a full-size match.
+  cv::Mat num = product, den = box;
+  product.release();
+  box.release();
   ParallelRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       VerticalFitRow(up.ptr<float>(y), band.rho_centre.ptr<float>(y), down.ptr<float>(y),
