@@ -113,7 +113,7 @@ CapturedImage SimulatedCameraDevice::Capture(TriggerGateParty* trigger) {
   }
   if (frame.empty()) ThrowDevice(identity_.Describe() + ": the simulator returned no image");
   std::vector<uchar> bytes;
-  if (!cv::imencode(options_.capture_extension, frame, bytes)) {
+  if (!cv::imencode(options_.capture_extension, frame, bytes, options_.capture_encode_params)) {
     ThrowDevice(identity_.Describe() + ": cannot encode the rendered image as " + options_.capture_extension);
   }
   image.bytes.assign(bytes.begin(), bytes.end());

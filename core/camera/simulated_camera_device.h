@@ -36,6 +36,7 @@ struct SimulatedCameraOptions {
   double live_fps = 15.0;
   int preview_max_width_px = 1000;
   std::string capture_extension = ".png";  // lossless: the simulated truth stays exact
+  std::vector<int> capture_encode_params;  // cv::imwrite flags for capture_extension
 };
 
 class SimulatedCameraDevice : public CameraDevice {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <thread>
 
 #include "core/camera/trigger_gate.h"
@@ -195,8 +196,10 @@ PairCaptureResult StereoRig::CapturePair(const PairCaptureRequest& request) {
                   request.session_dir + "': " + why + ". Nothing of this pair was kept; free " +
                   "space or choose another folder and capture again");
   };
-  for (int i = 0; i < 2; ++i) {
-    if (!outcome[i].ok) continue;
+  // Both images at once: each write ends in an fsync that waits for the disk.
+  std::string save_error[2];
+  const auto save = [&](int i) {
+    if (!outcome[i].ok) return;
     SideCapture& side = *sides[i];
     const CapturedImage& image = outcome[i].image;
     side.original_name = image.original_name;
@@ -207,11 +210,22 @@ PairCaptureResult StereoRig::CapturePair(const PairCaptureRequest& request) {
     side.path = (dir / (result.pair_name + "_" + side.side + Extension(image.original_name))).string();
     try {
       writer_(side.path, image.bytes);
+      side.saved = true;
     } catch (const std::exception& e) {
-      undo("the " + side.side + " image", e.what());
+      save_error[i] = e.what();
+      if (save_error[i].empty()) save_error[i] = "unknown error";
     }
-    written.push_back(side.path);
-    side.saved = true;
+  };
+  {
+    std::future<void> right_saved = std::async(std::launch::async, save, 1);
+    save(0);
+    right_saved.get();
+  }
+  for (const SideCapture* side : sides) {
+    if (side->saved) written.push_back(side->path);
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (!save_error[i].empty()) undo("the " + sides[i]->side + " image", save_error[i]);
   }
 
   Json sidecar = Json::MakeObject();

@@ -75,7 +75,8 @@ class StereoRig {
   // both cameras fail; Error(kUsage) if the pair name is taken.
   PairCaptureResult CapturePair(const PairCaptureRequest& request);
 
-  // Where files go; WriteFileAtomically unless replaced (tests inject a full disk).
+  // Where files go; WriteFileAtomically unless replaced (tests inject a full disk). The two
+  // images of a pair are written at the same time, from two threads.
   void SetFileWriter(FileWriter writer) { writer_ = std::move(writer); }
 
  private:

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "core/common/error.h"
 #include "core/common/log.h"
 
@@ -117,6 +119,10 @@ std::shared_ptr<CameraDevice> SimulatedRig::Device(int camera) {
     o.model = "FabricQA simulated rig (" + side + ")";
     o.serial = "sim-" + side;
     o.live_fps = options_.live_fps;
+    if (!options_.png_captures) {
+      o.capture_extension = ".tiff";
+      o.capture_encode_params = {cv::IMWRITE_TIFF_COMPRESSION, 1};  // 1 = none
+    }
     devices_[camera] = std::make_shared<SimulatedCameraDevice>(
         [this, camera](const SimulatedFrameRequest& r) { return Frame(camera, r); }, o);
   }

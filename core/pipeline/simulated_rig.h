@@ -28,6 +28,10 @@ struct SimulatedRigOptions {
   double preview_scale = 0.25;      // live view renders at this scale of the full sensor
   double live_fps = 15;             // live view frame rate of each camera
   double height_grid_mm = 0.05;     // the specimen's height field sampling for rendering
+  // Captures as PNG (half the disk: ~15 MB a full-resolution image) instead of uncompressed TIFF
+  // (~30 MB). Both are lossless; PNG costs ~0.3 s CPU to encode and ~0.2 s to decode per image,
+  // work a real camera does not ask of us (it hands over its file) but the grade's read does.
+  bool png_captures = false;
 
   void Check() const;
 };

@@ -225,6 +225,28 @@ TEST(StereoRig, DiskFullWhileSavingLeavesNothingOfThePair) {
   EXPECT_TRUE(FilesIn(session.path()).empty());  // the left image was removed again, no sidecar
 }
 
+TEST(StereoRig, DiskFullOnTheLeftImageRemovesTheRightWrittenMeanwhile) {
+  // The two images are written at the same time: the right one is complete when the left fails,
+  // and goes again.
+  TempDir config("rigcfg"), session("session");
+  StereoRig rig(Sim("s1", 1), Sim("s2", 2), (config.path() / "rig.json").string());
+  rig.SetFileWriter([](const std::string& path, std::string_view bytes) {
+    if (path.find("_left") != std::string::npos) {
+      ThrowBadInput("cannot write '" + path + "': No space left on device (nothing was saved)");
+    }
+    WriteFileAtomically(path, bytes);
+  });
+  try {
+    rig.CapturePair({session.str(), "", ""});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("the left image"), std::string::npos) << message;
+    EXPECT_NE(message.find("Nothing of this pair was kept"), std::string::npos) << message;
+  }
+  EXPECT_TRUE(FilesIn(session.path()).empty());
+}
+
 TEST(StereoRig, BothCamerasFailingIsAnErrorNamingBoth) {
   TempDir config("rigcfg"), session("session");
   auto api = std::make_shared<ScriptedGphotoApi>();

@@ -130,6 +130,28 @@ TEST_F(GradeJobTest, AFileThatCannotBeWrittenFailsTheJobNamingIt) {
   if (fs::exists(db)) EXPECT_TRUE(ResultsStore::Open(db)->Query(ResultQuery{}).empty());
 }
 
+TEST_F(GradeJobTest, SimulatedCapturesAreUncompressedTiffOrPngOnRequest) {
+  // Uncompressed: a real camera hands over its file, so the simulator should not spend the
+  // grade's time on encoding (nor the grade on decoding); both formats are lossless.
+  const PairCaptureResult tiff = rig_->CapturePair({(dir_ / "tiff").string(), "", ""});
+  const cv::Size size = sim_->Calibration().image_size;
+  for (const SideCapture* side : {&tiff.left, &tiff.right}) {
+    EXPECT_EQ(fs::path(side->path).extension(), ".tiff");
+    EXPECT_GE(fs::file_size(side->path), static_cast<std::uintmax_t>(size.area()) * 3);
+    const cv::Mat image = cv::imread(side->path, cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(image.type(), CV_8UC3);
+    EXPECT_EQ(image.size(), size);
+  }
+  SimulatedRigOptions options;
+  options.rig.scale = 0.25;
+  options.png_captures = true;
+  SimulatedRig png_sim(options);
+  StereoRig png_rig(png_sim.left_device(), png_sim.right_device(), (dir_ / "png_rig.json").string());
+  const PairCaptureResult png = png_rig.CapturePair({(dir_ / "png").string(), "", ""});
+  EXPECT_EQ(fs::path(png.left.path).extension(), ".png");
+  EXPECT_EQ(cv::imread(png.left.path, cv::IMREAD_UNCHANGED).size(), size);
+}
+
 TEST(BackgroundWrites, WaitThrowsTheFirstFailureAfterAllFinished) {
   BackgroundWrites writes;
   std::atomic<int> finished{0};
