@@ -54,6 +54,11 @@ void RetainFreedMemory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_MAX, 0);               // large blocks come from the heap and can be reused
   mallopt(M_TRIM_THRESHOLD, 1 << 30);   // and are not trimmed back after each stage
+  // One arena for every thread: a thread's own arena takes a large block from a fresh mmap
+  // whatever M_MMAP_MAX says, and returns it on free, so image buffers allocated on worker
+  // threads (decoding the right image, the file writers, OpenCV's parallel_for_) were faulted in
+  // anew on every grade.
+  mallopt(M_ARENA_MAX, 1);
 #endif
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   static HugePageAdvisingAllocator allocator;  // lives as long as the process's Mats

@@ -9,7 +9,9 @@ namespace fabricqa {
 // ~100 ms of CPU per 40 MB on the target VM (measured: a full-resolution match 4.3 s -> 2.5 s
 // CPU, docs/benchmarks.md). The price is that the resident size stays at its peak, bounded by
 // the 1.5 GB budget of one full-resolution pair. Call once, first thing in main(); a no-op where
-// the C library is not glibc.
+// the C library is not glibc. All threads share the one heap (M_ARENA_MAX 1): glibc's per-thread
+// arenas map and unmap large blocks outside that policy (a worker thread's 200 MB of buffers
+// cost 550 ms CPU of page faults each time, 80 ms with one arena, measured on the target VM).
 //
 // Also makes OpenCV's default allocator ask for transparent huge pages (madvise) on buffers of
 // 4 MB and more: the heap still has to grow to its peak once, and on the target VM that first
