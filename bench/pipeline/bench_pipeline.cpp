@@ -152,16 +152,18 @@ std::string ErrorByBorderDistance(const cv::Mat& error_map, const cv::Mat& truth
 
 }  // namespace
 
-// Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1|cg [DUMP_DIR]]]; CASE_INDEX -1 = all,
-// DUMP_DIR: error maps of every case there; capture-and-grade timing when all cases run, or
-// alone with "cg" (the surface cases with SGBM cost minutes of CPU at full resolution).
+// Usage: fabricqa-bench-pipeline [SCALE [CASE_INDEX|-1 [DUMP_DIR] | cg [SPECIMENS]]]; CASE_INDEX
+// -1 = all, DUMP_DIR: error maps of every case there; capture-and-grade timing (SPECIMENS graded
+// one after the other, 3 by default) when all cases run, or alone with "cg" (the surface cases
+// with SGBM cost minutes of CPU at full resolution).
 int main(int argc, char** argv) {
   // The same memory policy as fabricqa and fabricqa-cli, so Capture & Grade is timed as they run it.
   fabricqa::RetainFreedMemory();
   const double scale = argc > 1 ? std::atof(argv[1]) : 0.5;
   const bool grade_only = argc > 2 && std::string(argv[2]) == "cg";
   const int only_case = argc > 2 && !grade_only ? std::atoi(argv[2]) : -1;
-  const std::string dump_dir = argc > 3 ? argv[3] : "";
+  const std::string dump_dir = argc > 3 && !grade_only ? argv[3] : "";
+  const int reps = grade_only && argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
   std::printf("## End to end (simulated rig, scale %.3g)\n\n", scale);
   std::printf("| specimen | method | valid | height RMS mm | median abs mm | p95 abs mm | match ms (wall / CPU) |\n|---|---|---|---|---|---|---|\n");
   struct Case {
@@ -260,42 +262,75 @@ int main(int argc, char** argv) {
   StereoRig rig(simulated.left_device(), simulated.right_device(), (dir / "rig.json").string());
   GradeOptions grade_options;
   auto models = std::make_shared<const GradeModels>(GradeModels::Load(grade_options));
-  CaptureAndGradeRequest request;
-  request.session_dir = dir.string();
-  request.calibration = simulated.Calibration();
-  request.calibration.meta.id = "bench";
-  request.grade.db_path = (dir / "results.sqlite").string();
-  request.grade.specimen.code = "BENCH-1";
-  // Wall and process CPU per job stage, from the progress reports: a stage whose CPU is well
-  // below twice its wall time leaves a core idle (what overlapping can win back).
+  // Several specimens in one process, as an operator grades them one after the other: the first
+  // grows the heap to its peak (page faults, ~1.5 ms CPU per MB on the target VM), the others
+  // reuse it (RetainFreedMemory).
   struct StageTime {
     std::string stage;
     double wall_start, cpu_start;
   };
-  std::vector<StageTime> stage_times;
-  Stopwatch w;
-  const double cpu0 = CpuMs();
-  const auto on_progress = [&](double, const std::string& label) {
-    const std::string stage = label.substr(0, label.find(':'));
-    if (stage_times.empty() || stage_times.back().stage != stage) {
-      stage_times.push_back({stage, w.ElapsedMs(), CpuMs() - cpu0});
-    }
+  struct Run {
+    double wall, cpu;
+    std::vector<std::pair<std::string, std::pair<double, double>>> stages;  // wall, CPU
+    Json timings;
   };
-  const auto result = CaptureAndGrade(rig, request, grade_options, models, on_progress);
-  const double total = w.ElapsedMs(), total_cpu = CpuMs() - cpu0;
-  std::printf("\n| Capture & Grade (scale %.3g) | ms |\n|---|---|\n| trigger to stored grade | %.0f |\n", scale, total);
-  std::printf("| (process CPU over it, both threads) | %.0f |\n", total_cpu);
-  const Json& timings = result.job->output().summary.At("timings_ms");
-  for (const auto& [k, v] : timings.AsObject()) {
-    if (k.find('.') == std::string::npos) std::printf("| %s | %.0f |\n", k.c_str(), v.AsDouble());
+  std::vector<Run> runs;
+  for (int run = 0; run < reps; ++run) {
+    CaptureAndGradeRequest request;
+    request.session_dir = (dir / ("session" + std::to_string(run + 1))).string();
+    request.calibration = simulated.Calibration();
+    request.calibration.meta.id = "bench";
+    request.grade.db_path = (dir / "results.sqlite").string();
+    request.grade.specimen.code = "BENCH-" + std::to_string(run + 1);
+    // Wall and process CPU per job stage, from the progress reports: a stage whose CPU is well
+    // below twice its wall time leaves a core idle (what overlapping can win back).
+    std::vector<StageTime> stage_times;
+    Stopwatch w;
+    const double cpu0 = CpuMs();
+    const auto on_progress = [&](double, const std::string& label) {
+      const std::string stage = label.substr(0, label.find(':'));
+      if (stage != "done" && (stage_times.empty() || stage_times.back().stage != stage)) {
+        stage_times.push_back({stage, w.ElapsedMs(), CpuMs() - cpu0});
+      }
+    };
+    const auto result = CaptureAndGrade(rig, request, grade_options, models, on_progress);
+    Run r{w.ElapsedMs(), CpuMs() - cpu0, {}, result.job->output().summary.At("timings_ms")};
+    for (std::size_t i = 0; i < stage_times.size(); ++i) {
+      const bool last = i + 1 == stage_times.size();
+      const double wall_end = last ? r.wall : stage_times[i + 1].wall_start;
+      const double cpu_end = last ? r.cpu : stage_times[i + 1].cpu_start;
+      r.stages.push_back({stage_times[i].stage,
+                          {wall_end - stage_times[i].wall_start, cpu_end - stage_times[i].cpu_start}});
+    }
+    runs.push_back(std::move(r));
   }
-  std::printf("\n| job stage | wall ms | process CPU ms |\n|---|---|---|\n");
-  for (std::size_t i = 0; i < stage_times.size(); ++i) {
-    const bool last = i + 1 == stage_times.size();
-    const double wall_end = last ? total : stage_times[i + 1].wall_start;
-    const double cpu_end = last ? total_cpu : stage_times[i + 1].cpu_start;
-    std::printf("| %s | %.0f | %.0f |\n", stage_times[i].stage.c_str(), wall_end - stage_times[i].wall_start,
-                cpu_end - stage_times[i].cpu_start);
+  std::printf("\n| Capture & Grade (scale %.3g), wall / process CPU ms |", scale);
+  for (int run = 0; run < reps; ++run) std::printf(" specimen %d |", run + 1);
+  std::printf("\n|---|");
+  for (int run = 0; run < reps; ++run) std::printf("---|");
+  std::printf("\n| **trigger to stored grade** |");
+  for (const Run& r : runs) std::printf(" **%.0f** / %.0f |", r.wall, r.cpu);
+  std::printf("\n");
+  for (std::size_t i = 0; i < runs[0].stages.size(); ++i) {
+    std::printf("| stage %s |", runs[0].stages[i].first.c_str());
+    for (const Run& r : runs) {
+      if (i < r.stages.size()) std::printf(" %.0f / %.0f |", r.stages[i].second.first, r.stages[i].second.second);
+    }
+    std::printf("\n");
+  }
+  std::printf("\n| the job's own timings (wall ms) |");
+  for (int run = 0; run < reps; ++run) std::printf(" specimen %d |", run + 1);
+  std::printf("\n|---|");
+  for (int run = 0; run < reps; ++run) std::printf("---|");
+  std::printf("\n");
+  for (const auto& [k, v] : runs[0].timings.AsObject()) {
+    if (k.find('.') != std::string::npos) continue;
+    std::printf("| %s |", k.c_str());
+    for (const Run& r : runs) {
+      const Json* t = r.timings.Find(k);
+      std::printf(" %.0f |", t ? t->AsDouble() : 0.0);
+    }
+    std::printf("\n");
   }
   return 0;
 }
