@@ -8,7 +8,7 @@ PACKAGES=(
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-charts-dev libqt6opengl6-dev qt6-svg-dev qt6-qpa-plugins libqt6sql6-sqlite
   libopencv-dev libopencv-contrib-dev libeigen3-dev libvtk9-dev libgphoto2-dev libsvm-dev
-  libsqlite3-dev googletest libgtest-dev
+  libsqlite3-dev libssl-dev googletest libgtest-dev
   xvfb xauth libgl1-mesa-dri poppler-utils fonts-dejavu-core
 )
 

@@ -3,25 +3,28 @@
 // later: a lab must be able to show that the graded images are the captured ones.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace fabricqa {
 
+// OpenSSL's implementation (SHA-NI / AVX2 where the CPU has them): a full-resolution pair is
+// 60 MB, which the portable loop this replaced hashed at ~250 MB/s (0.22 s CPU per grade).
 class Sha256 {
  public:
   Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
   void Update(const void* data, std::size_t size);
   void Update(std::string_view bytes) { Update(bytes.data(), bytes.size()); }
   std::array<std::uint8_t, 32> Finish();
   std::string FinishHex();
 
  private:
-  void Block(const std::uint8_t* block);
-  std::array<std::uint32_t, 8> state_;
-  std::array<std::uint8_t, 64> buffer_{};
-  std::size_t buffered_ = 0;
-  std::uint64_t total_bytes_ = 0;
+  struct Context;
+  std::unique_ptr<Context> context_;
 };
 
 std::string Sha256Hex(std::string_view bytes);
