@@ -1,5 +1,7 @@
 // `fabricqa-cli reconstruct`: a raw pair + calib.yaml -> xyz_left.pfm, disparity.pfm, height map,
 // surface.ply (CONTRACTS.md).
+#include <future>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/cli/cli_command.h"
@@ -25,7 +27,10 @@ int RunReconstruct(CliArgs& args) {
   options.Check();
 
   const StereoCalibration calibration = ReadCalibration(calib_path);
+  // The rectification maps depend on the calibration only: made while the images are decoded.
+  std::future<void> prepared = std::async(std::launch::async, [&] { PrepareRectification(calibration, options); });
   const auto [left, right] = ReadImagePair(left_path, right_path, cv::IMREAD_COLOR);
+  prepared.get();
   Reconstruction rec;
   try {
     rec = ReconstructIntoFolder(left, right, calibration, options, out, [](double f, const std::string& stage) {

@@ -77,8 +77,14 @@ void GradeJob::RunAll(const StageProgress& progress, const CancellationToken* ca
 
 void GradeJob::Rectify() {
   Stopwatch watch;
+  // The maps while the pair is decoded, unless the capture made them already (then it is a
+  // lookup in the rectification cache).
+  std::future<void> prepared = std::async(std::launch::async, [this] {
+    PrepareRectification(input_.calibration, options_.reconstruct);
+  });
   cv::Mat right;
   std::tie(left_, right) = ReadImagePair(input_.left_path, input_.right_path, cv::IMREAD_COLOR);
+  prepared.get();
   output_.reconstruction.timings_ms.emplace_back("read_images", watch.ElapsedMs());
   ReconstructRectify(left_, right, input_.calibration, options_.reconstruct, output_.reconstruction, right_rectified_);
 }
