@@ -47,23 +47,22 @@ HeightMap ResampleHeightMap(const cv::Mat& points, const Plane& plane, double sp
   const cv::Matx33d Rt = R.t();
   const cv::Vec3d t = -plane.offset * plane.normal;  // the plane point closest to the camera centre
 
-  // Plane coordinates of every point; the extent comes from trimmed percentiles.
+  // Plane coordinates (u, v, height) of a point, computed where needed rather than stored: a
+  // full-resolution view has 11 M points, a copy of them in plane coordinates was 132 MB more at
+  // the reconstruction's peak.
+  const auto to_plane = [&](const cv::Vec3f& p) {
+    const cv::Vec3d local = Rt * (cv::Vec3d(p[0], p[1], p[2]) - t);
+    return cv::Vec3f(static_cast<float>(local[0]), static_cast<float>(local[1]), static_cast<float>(-local[2]));
+  };
+  // The extent comes from trimmed percentiles of a spread-out sample.
   std::vector<float> us, vs;
-  cv::Mat uvh(points.size(), CV_32FC3);
   for (int r = 0; r < points.rows; ++r) {
     const cv::Vec3f* p = points.ptr<cv::Vec3f>(r);
-    cv::Vec3f* q = uvh.ptr<cv::Vec3f>(r);
     for (int c = 0; c < points.cols; ++c) {
-      if (!std::isfinite(p[c][2])) {
-        q[c] = cv::Vec3f(NAN, NAN, NAN);
-        continue;
-      }
-      const cv::Vec3d local = Rt * (cv::Vec3d(p[c][0], p[c][1], p[c][2]) - t);
-      q[c] = cv::Vec3f(static_cast<float>(local[0]), static_cast<float>(local[1]), static_cast<float>(-local[2]));
-      if (((r * 131 + c) & 15) == 0) {  // a spread-out sample is enough for percentiles
-        us.push_back(q[c][0]);
-        vs.push_back(q[c][1]);
-      }
+      if (!std::isfinite(p[c][2]) || ((r * 131 + c) & 15) != 0) continue;
+      const cv::Vec3f q = to_plane(p[c]);
+      us.push_back(q[0]);
+      vs.push_back(q[1]);
     }
   }
   if (us.size() < 16) ThrowMeasurement("too few surface points to build a height map");
@@ -83,14 +82,16 @@ HeightMap ResampleHeightMap(const cv::Mat& points, const Plane& plane, double sp
 
   cv::Mat sum_w = cv::Mat::zeros(rows, cols, CV_32F), sum_wh = cv::Mat::zeros(rows, cols, CV_32F);
   const float inv = static_cast<float>(1.0 / spacing_mm);
-  for (int r = 0; r < uvh.rows; ++r) {
-    const cv::Vec3f* q = uvh.ptr<cv::Vec3f>(r);
-    for (int c = 0; c < uvh.cols; ++c) {
-      if (!std::isfinite(q[c][2])) continue;
-      const float gx = (q[c][0] - static_cast<float>(u0)) * inv, gy = (q[c][1] - static_cast<float>(v0)) * inv;
+  for (int r = 0; r < points.rows; ++r) {
+    const cv::Vec3f* p = points.ptr<cv::Vec3f>(r);
+    for (int c = 0; c < points.cols; ++c) {
+      if (!std::isfinite(p[c][2])) continue;
+      const cv::Vec3f q = to_plane(p[c]);
+      if (!std::isfinite(q[2])) continue;
+      const float gx = (q[0] - static_cast<float>(u0)) * inv, gy = (q[1] - static_cast<float>(v0)) * inv;
       const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
       if (x0 < 0 || y0 < 0 || x0 >= cols - 1 || y0 >= rows - 1) continue;
-      const float fx = gx - x0, fy = gy - y0, h = q[c][2];
+      const float fx = gx - x0, fy = gy - y0, h = q[2];
       const float w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
       float* sw0 = sum_w.ptr<float>(y0);
       float* sw1 = sum_w.ptr<float>(y0 + 1);
