@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <limits>
 #include <memory>
 
@@ -190,14 +191,19 @@ void ReconstructSurface(const StereoCalibration& calibration_in, const Reconstru
   Stopwatch watch;
   const StereoCalibration calibration = calibration_in.ForImageSize(rec.rectification.image_size);
   const RectifiedGeometry geometry = GeometryOf(rec.rectification, calibration);
+  // The points at the original left grid are for xyz_left.pfm only: made on a thread of their
+  // own while the base plane is fitted and the height map resampled (both one thread).
+  std::future<cv::Mat> xyz_left = std::async(std::launch::async, [&rec, &geometry] {
+    return XyzAtOriginalLeftGrid(rec.disparity, geometry, rec.rectification.OriginalLeftToRectifiedMap());
+  });
   const cv::Mat points_rectified = TriangulateRectified(rec.disparity, geometry);
-  rec.xyz_left = XyzAtOriginalLeftGrid(rec.disparity, geometry, rec.rectification.OriginalLeftToRectifiedMap());
   rec.plane = FitBasePlane(points_rectified, options.plane);
   // The plane's distance from the left camera sets the pixel footprint on the specimen.
   const double depth = std::abs(rec.plane.offset);
   const double spacing = options.height.spacing_mm > 0 ? options.height.spacing_mm
                                                        : DefaultSpacingMm(rec.rectification.focal_px(), depth);
   rec.height = ResampleHeightMap(points_rectified, rec.plane, spacing, options.height);
+  rec.xyz_left = xyz_left.get();
   rec.timings_ms.emplace_back("surface", watch.ElapsedMs());
 }
 
