@@ -27,6 +27,14 @@ struct YarnTextureOptions {
   double edge_correction_mm = 0.0;
   double edge_blend_mm = 5.0;
   int edge_iterations = 2;  // conjugate-gradient steps of that re-estimate
+  // The estimate's fall towards the edge corrected by a gain fitted to the data (yarn_texture.cpp):
+  // within edge_gain_zone_mm of the region's edge, over edge_gain_window_mm boxes, at most
+  // edge_gain_max. fabricqa-bench-pilling: the small pills within ~9 mm of the edge, which the
+  // faded relief moved by up to 0.062 mm, come within 0.05 mm; ~20 ms CPU on 2000 x 1400.
+  // edge_gain_window_mm 0 switches it off.
+  double edge_gain_window_mm = 3.0;
+  double edge_gain_zone_mm = 15.0;
+  double edge_gain_max = 4.0;
 };
 
 struct YarnTexture {

@@ -312,6 +312,7 @@ TEST(YarnTexture, ReliefKeepsItsAmplitudeUpToTheRegionEdge) {
   corrected.edge_correction_mm = 10;  // opt-in (its CPU cost, yarn_texture.h)
   corrected.edge_iterations = 2;
   uncorrected.edge_correction_mm = 0;
+  corrected.edge_gain_window_mm = uncorrected.edge_gain_window_mm = 0;  // the re-estimate alone
   const YarnTexture with = EstimateYarnTexture(leveled, s.spacing_mm, corrected);
   const YarnTexture without = EstimateYarnTexture(leveled, s.spacing_mm, uncorrected);
   ASSERT_GT(with.peaks, 0);
@@ -334,6 +335,57 @@ TEST(YarnTexture, ReliefKeepsItsAmplitudeUpToTheRegionEdge) {
   std::cout << "edge error with / without correction: " << edge_err_with << " / " << edge_err_without << " mm\n";
   EXPECT_LT(edge_err_with, 0.3 * s.relief_mm);
   EXPECT_GT(edge_err_without, 0.3 * s.relief_mm);  // the case is a real one for the old estimate
+  EXPECT_EQ(interior_change, 0.0);
+}
+
+// The default correction of the same fall: the estimate rescaled by the gain fitted to the data
+// near the edge (edge_gain_window_mm). Same lattice off the DFT bins, with pills on it that the
+// gain fit must leave out; deeper inside than edge_gain_zone_mm the estimate is untouched.
+TEST(YarnTexture, EdgeGainRestoresTheReliefNearTheEdge) {
+  SyntheticSurface s;
+  s.relief_mm = 0.08;
+  s.relief_period_mm = 1.23;
+  s.noise_mm = 0.002;
+  s.relief_over_pills = true;
+  s.seed = 12;
+  s.pills = GridPills(s, 6, 4, 41);
+  const HeightMap map = s.Build();
+  const int margin = 30;
+  cv::Mat leveled(map.height_mm.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  const cv::Rect region(margin, margin, s.cols - 2 * margin, s.rows - 2 * margin);
+  cv::Mat inner = map.height_mm(region) - cv::mean(map.height_mm(region))[0];
+  inner.copyTo(leveled(region));
+  YarnTextureOptions with_gain, without_gain;
+  without_gain.edge_gain_window_mm = 0;
+  const YarnTexture with = EstimateYarnTexture(leveled, s.spacing_mm, with_gain);
+  const YarnTexture without = EstimateYarnTexture(leveled, s.spacing_mm, without_gain);
+  ASSERT_GT(with.peaks, 0);
+  double edge_sq_with = 0, edge_sq_without = 0, interior_change = 0;
+  long long edge_n = 0;
+  const int zone_px = static_cast<int>(with_gain.edge_gain_zone_mm / s.spacing_mm);
+  for (int r = region.y; r < region.y + region.height; ++r) {
+    for (int c = region.x; c < region.x + region.width; ++c) {
+      const int d = std::min({r - region.y, c - region.x, region.y + region.height - 1 - r,
+                              region.x + region.width - 1 - c});
+      const double x = c * s.spacing_mm, y = r * s.spacing_mm;
+      if (std::isfinite(s.PillHeight(x, y)) && s.PillHeight(x, y) > 0) continue;  // on a pill
+      const double truth = s.Relief(x, y);
+      const float a = with.relief_mm.at<float>(r, c), b = without.relief_mm.at<float>(r, c);
+      if (d < 30) {  // 3 mm next to the edge
+        edge_sq_with += (a - truth) * (a - truth);
+        edge_sq_without += (b - truth) * (b - truth);
+        ++edge_n;
+      } else if (d > zone_px + 2) {
+        interior_change = std::max(interior_change, static_cast<double>(std::abs(a - b)));
+      }
+    }
+  }
+  ASSERT_GT(edge_n, 0);
+  const double rms_with = std::sqrt(edge_sq_with / edge_n), rms_without = std::sqrt(edge_sq_without / edge_n);
+  std::cout << "RMS error within 3 mm of the edge with / without the gain: " << rms_with << " / " << rms_without
+            << " mm (relief RMS " << s.relief_mm / 2 << " mm)\n";
+  EXPECT_LT(rms_with, 0.4 * rms_without);  // 0.0045 vs 0.0159 mm when written
+  EXPECT_GT(rms_without, 0.15 * s.relief_mm);  // the fall is real without it
   EXPECT_EQ(interior_change, 0.0);
 }
 
