@@ -38,6 +38,7 @@ struct Args {
   bool quick = false;
   bool timing = false;  // only the 2000 x 1400 timing
   int outliers = 0;     // print the N matched pills with the largest height errors (stderr)
+  std::string pills_csv;  // every matched pill, truth beside measurement (for diagnosis)
 };
 
 Args ParseArgs(int argc, char** argv) {
@@ -55,9 +56,10 @@ Args ParseArgs(int argc, char** argv) {
     else if (s == "--scale") a.scale = next();
     else if (s == "--timing") a.timing = true;
     else if (s == "--outliers") a.outliers = std::atoi(next().c_str());
+    else if (s == "--pills-csv") a.pills_csv = next();
     else if (s == "--help") {
       std::cout << "fabricqa-bench-pilling [--per-texture N (3)] [--spacing-mm S (0.1)] [--features-out CSV] [--quick]\n"
-                   "       [--scale astm|fuzz] [--timing] [--outliers N]\n"
+                   "       [--scale astm|fuzz] [--timing] [--outliers N] [--pills-csv CSV]\n"
                    "Simulated specimens of every ASTM grade (5..1, half grades) over plain_weave, twill and knit;\n"
                    "prints the acceptance tables of issue 7 as markdown. --scale fuzz: the fuzzing series\n"
                    "(Cotton Incorporated F1..F6, core/sim fuzz_level) and its model's cross-validation.\n";
@@ -76,12 +78,17 @@ struct MatchedPill {
   double fuzz_under = 0;         // truth fuzz term at the pill centre
   bool yarn_on_top = false;      // the measurement's yarn-visibility decision
   cv::Point2d center_px;
+  double truth_amplitude = 0;    // bump amplitude alone (TruthPill::height_mm)
+  double edge_distance_mm = 0;   // pill centre to the analysed region's edge
+  double reference_above_fabric = 0;  // the specimen's reference plane above its fabric level
+  double relief_amplitude = 0;        // the texture's relief crest (the truth areas' level)
 };
 
 struct DetectionStats {
   long long truth_pills = 0, detected_pills = 0, matched = 0;
   std::vector<double> height_errors, area_errors;  // absolute mm / relative
   std::vector<double> amplitude_errors;            // against the bump amplitude, fuzz left out
+  std::vector<double> amplitude_area_errors;       // against the area above the relief amplitude
   double worst_count_error = 0;                    // per specimen, relative
   std::vector<MatchedPill> pills;
 };
@@ -121,9 +128,16 @@ void CompareWithTruth(const std::string& id, const sim::Specimen& specimen, cons
     // fabric level; the bump amplitude alone (height_mm) leaves a fuzz patch under the pill out.
     stats.height_errors.push_back(c.height_mm - p.top_above_base_mm);
     stats.amplitude_errors.push_back(c.height_mm - p.height_mm);
-    stats.area_errors.push_back(p.area_mm2 > 0 ? (c.area_mm2 - p.area_mm2) / p.area_mm2 : 0.0);
-    stats.pills.push_back({id, p.top_above_base_mm, c.height_mm, p.area_mm2, c.area_mm2, p.radius_mm,
-                           specimen.FuzzHeight(p.center_mm.x, p.center_mm.y), c.yarn_relief_on_top, c.center_px});
+    // The truth area is the footprint above the yarn's highest crest (TruthPill::area_above_crest_mm2),
+    // where the reference plane is meant to stand; area_mm2 (above the relief amplitude, which
+    // lies above the crests of every texture) is kept as the previous truth.
+    stats.area_errors.push_back(p.area_above_crest_mm2 > 0 ? (c.area_mm2 - p.area_above_crest_mm2) / p.area_above_crest_mm2 : 0.0);
+    stats.amplitude_area_errors.push_back(p.area_mm2 > 0 ? (c.area_mm2 - p.area_mm2) / p.area_mm2 : 0.0);
+    stats.pills.push_back({id, p.top_above_base_mm, c.height_mm, p.area_above_crest_mm2, c.area_mm2, p.radius_mm,
+                           specimen.FuzzHeight(p.center_mm.x, p.center_mm.y), c.yarn_relief_on_top, c.center_px,
+                           p.height_mm,
+                           std::min(half_w - margin - std::abs(p.center_mm.x), half_h - margin - std::abs(p.center_mm.y)),
+                           r.overlay.reference_height_mm - r.overlay.fabric_level_mm, specimen.relief_crest_mm()});
   }
   for (const auto& c : r.clusters) detected += c.kind == ClusterKind::kPill && c.height_mm >= 0.3 ? 1 : 0;
   stats.truth_pills += truth;
@@ -151,6 +165,20 @@ double LevelingResidualRms(const sim::Specimen& specimen, const HeightMap& map, 
   }
   const double mean = sum / static_cast<double>(n);
   return std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - mean * mean));
+}
+
+// The truth yarn relief's crest_percentile over the analysed region (every 4th sample): where the
+// reference plane should stand to submerge the yarn.
+double TruthReliefCrest(const sim::Specimen& specimen, const HeightMap& map, double percentile) {
+  const int margin = static_cast<int>(std::lround(PillingOptions{}.edge_margin_mm / map.spacing_mm));
+  std::vector<double> v;
+  for (int row = margin; row < map.rows() - margin; row += 4) {
+    for (int col = margin; col < map.cols() - margin; col += 4) {
+      const cv::Point2d p = map.PlanePoint(col, row);
+      v.push_back(specimen.ReliefHeight(p.x, p.y));
+    }
+  }
+  return Percentile(v, percentile);
 }
 
 void PrintCv(const CrossValidationReport& r) {
@@ -326,13 +354,29 @@ int Run(int argc, char** argv) {
         table.grade_labels.push_back(FormatGrade(GradeScale::kAstmPilling, grades[g]));
         table.textures.push_back(textures[t]);
         table.values.push_back(PillingFeatureVector(r.features, table.feature_names));
-        std::fprintf(stderr, "%-22s pills %3d (truth %3zu) fuzz %3d Rq %.4f Np/cm2 %.3f Sa%% %.3f Ha %.3f  %.0f ms\n",
+        std::fprintf(stderr, "%-22s pills %3d (truth %3zu) fuzz %3d Rq %.4f Np/cm2 %.3f Sa%% %.3f Ha %.3f  %.0f ms"
+                     "  plane-fabric %.4f crest %.4f (truth %.4f) %s\n",
                      id.c_str(), r.features.pill_count, specimen.pills().size(), r.features.fuzz_count,
-                     r.features.Rq_mm, r.features.Np_per_cm2, r.features.Sa_percent, r.features.Ha_mm, times_ms.back());
+                     r.features.Rq_mm, r.features.Np_per_cm2, r.features.Sa_percent, r.features.Ha_mm, times_ms.back(),
+                     r.overlay.reference_height_mm - r.overlay.fabric_level_mm, r.texture_relief_mm,
+                     TruthReliefCrest(specimen, map, 99.9), r.reference_source.c_str());
       }
     }
   }
   if (!args.features_out.empty()) WriteFeatureTable(args.features_out, table);
+  if (!args.pills_csv.empty()) {
+    std::FILE* f = std::fopen(args.pills_csv.c_str(), "w");
+    if (!f) ThrowBadInput("--pills-csv: cannot write " + args.pills_csv);
+    std::fprintf(f, "specimen,truth_top_mm,truth_amplitude_mm,measured_height_mm,radius_mm,truth_area_mm2,measured_area_mm2,"
+                    "fuzz_under_mm,yarn_on_top,col_px,row_px,edge_distance_mm,reference_above_fabric_mm,relief_crest_mm\n");
+    for (const MatchedPill& m : detection.pills) {
+      std::fprintf(f, "%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%d,%.1f,%.1f,%.2f,%.5f,%.4f\n", m.specimen.c_str(), m.truth_height,
+                   m.truth_amplitude, m.measured_height, m.radius, m.truth_area, m.measured_area, m.fuzz_under,
+                   m.yarn_on_top ? 1 : 0, m.center_px.x, m.center_px.y, m.edge_distance_mm, m.reference_above_fabric,
+                   m.relief_amplitude);
+    }
+    std::fclose(f);
+  }
   if (args.outliers > 0) {
     std::vector<MatchedPill> worst = detection.pills;
     std::sort(worst.begin(), worst.end(), [](const MatchedPill& a, const MatchedPill& b) {
@@ -394,6 +438,12 @@ int Run(int argc, char** argv) {
   std::printf("| area error mean / median abs / P95 abs (relative) | %+.2f %% / %.2f %% / %.2f %% | within 10 %% |\n",
               100 * [&] { double s = 0; for (double e : detection.area_errors) s += e; return s / std::max<std::size_t>(1, detection.area_errors.size()); }(),
               100 * Percentile(abs_area, 50), 100 * Percentile(abs_area, 95));
+  std::vector<double> abs_amplitude_area;
+  for (double e : detection.amplitude_area_errors) abs_amplitude_area.push_back(std::abs(e));
+  std::printf("| area error vs the footprint above the relief amplitude (previous truth): mean / P95 abs / within 10 %% "
+              "| %+.2f %% / %.2f %% / %.2f %% | (previous truth) |\n",
+              100 * [&] { double s = 0; for (double e : detection.amplitude_area_errors) s += e; return s / std::max<std::size_t>(1, detection.amplitude_area_errors.size()); }(),
+              100 * Percentile(abs_amplitude_area, 95), share_within(abs_amplitude_area, 0.10));
   std::printf("\n");
 
   std::printf("### Pill-free specimen with 5 mm drape\n\n");

@@ -81,6 +81,7 @@ std::shared_ptr<SpecimenScene> BuildSpecimenScene(const SimulationSpec& spec, co
 Json PillsJson(const Specimen& specimen, const VirtualRig& rig) {
   Json j = Json::MakeObject();
   j["reference_level_mm"] = specimen.relief_amplitude_mm();
+  j["relief_crest_mm"] = specimen.relief_crest_mm();
   j["reference_level_note"] =
       "pill areas are footprints where the pill bump exceeds the yarn relief amplitude (the texture's reference level)";
   Json list = Json::MakeArray();
@@ -93,6 +94,7 @@ Json PillsJson(const Specimen& specimen, const VirtualRig& rig) {
     o["top_above_base_mm"] = p.top_above_base_mm;
     o["radius_mm"] = p.radius_mm;
     o["area_mm2"] = p.area_mm2;
+    o["area_above_crest_mm2"] = p.area_above_crest_mm2;  // footprint above the yarn's highest crest
     const cv::Vec3d top = SurfacePoint(specimen, p.center_mm);
     o["top_height_mm"] = -top[2];
     o["left_px"] = Point(rig.left().Project(top));

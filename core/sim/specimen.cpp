@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/core/utility.hpp>
 
@@ -298,6 +299,15 @@ Specimen GenerateSpecimen(const SpecimenSpec& spec) {
   s.texture_ = static_cast<int>(std::find(names.begin(), names.end(), spec.texture) - names.begin());
   s.relief_amplitude_mm_ = kTextures[s.texture_].amplitude_mm;
   s.relief_period_mm_ = kTextures[s.texture_].period_mm;
+  // The relief's crest: its maximum over four periods each way (every texture repeats within
+  // that), sampled at 1/100 of a period (the maximum is then off by < 0.1 % of the amplitude).
+  if (spec.yarn_relief) {
+    const double step = s.relief_period_mm_ / 100;
+    double crest = -std::numeric_limits<double>::infinity();
+    for (int j = 0; j < 400; ++j)
+      for (int i = 0; i < 400; ++i) crest = std::max(crest, s.Relief(i * step, j * step));
+    s.relief_crest_mm_ = crest;
+  }
 
   SimRng rng(spec.seed);
   // The weave is never exactly aligned with the specimen edges (nor the camera rows).
@@ -377,6 +387,9 @@ Specimen GenerateSpecimen(const SpecimenSpec& spec) {
         const double a = s.relief_amplitude_mm_;
         p.area_mm2 = kPi * p.radius_mm * p.radius_mm * (1.0 - std::sqrt(a / p.height_mm));
         p.height_above_reference_mm = p.height_mm - a;
+        p.area_above_crest_mm2 = s.relief_crest_mm_ < p.height_mm
+                                     ? kPi * p.radius_mm * p.radius_mm * (1.0 - std::sqrt(std::max(0.0, s.relief_crest_mm_) / p.height_mm))
+                                     : 0.0;
         s.pills_.push_back(p);
         s.pill_tone_.push_back(tone);
         break;

@@ -52,6 +52,11 @@ struct TruthPill {
   double height_mm = 0;        // peak above the local base surface (without relief)
   double radius_mm = 0;        // footprint radius where the bump meets the base surface
   double area_mm2 = 0;         // footprint where the bump rises above the reference level
+  // Footprint where the bump rises above the yarn's highest crest (relief_crest_mm): what stands
+  // out of the yarn structure, i.e. above the lowest plane that submerges it (METHOD.md §5.2).
+  // The relief amplitude of area_mm2 bounds the relief but is not its crest: plain weave's
+  // over-under checker peaks at 0.4 of it, twill at 0.87, knit at 0.8.
+  double area_above_crest_mm2 = 0;
   double height_above_reference_mm = 0;  // height_mm - relief amplitude
   // The pill's top above the base surface (without relief) with the fuzz it stands on: the
   // highest point of pill + fuzz terms over the pill. Heights are summed, so a pill on a fuzz
@@ -110,6 +115,7 @@ class Specimen {
   cv::Mat RasterizeHeight(cv::Point2d origin_mm, double spacing_mm, cv::Size grid) const;
 
   double relief_amplitude_mm() const { return relief_amplitude_mm_; }  // pills' reference level
+  double relief_crest_mm() const { return relief_crest_mm_; }  // the relief's highest point (0 without relief)
   double relief_period_mm() const { return relief_period_mm_; }
   double edge_zone_mm() const { return kEdgeZoneMm; }
 
@@ -127,7 +133,7 @@ class Specimen {
 
   SpecimenSpec spec_;
   int texture_ = 0;
-  double relief_amplitude_mm_ = 0.06, relief_period_mm_ = 1.0;
+  double relief_amplitude_mm_ = 0.06, relief_period_mm_ = 1.0, relief_crest_mm_ = 0.0;
   double texture_angle_rad_ = 0, texture_cos_ = 1, texture_sin_ = 0;
   cv::Point2d texture_shift_mm_;
   double lift_mm_ = 0;

@@ -85,6 +85,32 @@ TEST(Specimen, PillTruthMatchesTheSurface) {
   }
 }
 
+// The crest is the relief's highest point (below the amplitude for every texture: the amplitude
+// bounds the relief, plain weave peaks at 0.4 of it), and the crest area is the footprint above it.
+TEST(Specimen, PillAreaAboveTheCrestIsTheFootprintAboveTheHighestYarn) {
+  for (const char* texture : {"plain_weave", "twill", "knit"}) {
+    SpecimenSpec spec = Spec(0, 2);
+    spec.texture = texture;
+    const Specimen s = GenerateSpecimen(spec);
+    double highest = -1;
+    for (double y = -20; y <= 20; y += 0.01)
+      for (double x = -3; x <= 3; x += 0.01) highest = std::max(highest, s.ReliefHeight(x, y));
+    EXPECT_NEAR(s.relief_crest_mm(), highest, 0.002 * s.relief_amplitude_mm()) << texture;
+    EXPECT_LT(s.relief_crest_mm(), 0.9 * s.relief_amplitude_mm()) << texture;
+    ASSERT_FALSE(s.pills().empty());
+    for (std::size_t i = 0; i < s.pills().size(); i += 23) {
+      const TruthPill& p = s.pills()[i];
+      const double step = p.radius_mm / 100;
+      int inside = 0;
+      for (double dy = -p.radius_mm; dy <= p.radius_mm; dy += step)
+        for (double dx = -p.radius_mm; dx <= p.radius_mm; dx += step)
+          inside += s.PillHeight(p.center_mm.x + dx, p.center_mm.y + dy) > s.relief_crest_mm() ? 1 : 0;
+      EXPECT_NEAR(inside * step * step, p.area_above_crest_mm2, 0.03 * p.area_above_crest_mm2) << texture;
+      EXPECT_GT(p.area_above_crest_mm2, p.area_mm2);
+    }
+  }
+}
+
 TEST(Specimen, WrinkleTruthLiesOnTheCrest) {
   const Specimen s = GenerateSpecimen(Spec(0.8, 5));
   ASSERT_GT(s.wrinkles().size(), 10u);
