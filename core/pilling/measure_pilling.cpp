@@ -270,8 +270,11 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
     reference = pct.median_mm + options.reference_factor * residual_extent;
     result.reference_source = "auto: median + reference_factor * (median - P_low)";
   }
-  if (options.reference_mode != "fixed" && reference - stats.mean_mm < options.min_reference_offset_mm) {
-    reference = stats.mean_mm + options.min_reference_offset_mm;
+  // The floor stands above the median, the fabric level, not above the leveled mean: pills raise
+  // the mean (by 0.02 mm on a grade-1 plain weave), and a floor riding on it put the plane 0.053
+  // instead of 0.030 mm above the fabric there, shrinking every pill's area with the pill load.
+  if (options.reference_mode != "fixed" && reference - pct.median_mm < options.min_reference_offset_mm) {
+    reference = pct.median_mm + options.min_reference_offset_mm;
     result.reference_source = "auto, raised to min_reference_offset_mm";
   }
   if (result.texture_relief_mm < options.min_relief_mm) {

@@ -47,7 +47,7 @@ void PillingOptions::Describe(OptionSet& set) {
           "auto mode: low percentile of the leveled heights whose distance to the median is mirrored", 0.01, 49.0);
   set.Add("reference_factor", &reference_factor, "auto mode: multiple of (median - low percentile) above the median",
           0.01, 10.0);
-  set.Add("min_reference_offset_mm", &min_reference_offset_mm, "auto mode: smallest offset above the leveled mean (mm)",
+  set.Add("min_reference_offset_mm", &min_reference_offset_mm, "auto mode: smallest height of the plane above the median of the leveled surface (mm)",
           0.0, 5.0);
   set.Add("min_relief_mm", &min_relief_mm, "texture relief below this is reported as 'no texture relief' (mm)", 0.0, 1.0);
   set.Add("min_cluster_area_mm2", &min_cluster_area_mm2, "clusters above the plane smaller than this are noise (mm^2)",

@@ -31,7 +31,7 @@ struct PillingOptions {
   double reference_offset_mm = 0.15;
   double reference_tail_percent = 0.5;
   double reference_factor = 1.1;
-  double min_reference_offset_mm = 0.03;   // floor of the auto offset (surfaces without relief)
+  double min_reference_offset_mm = 0.03;   // floor of the auto plane above the median (surfaces without relief)
   double min_relief_mm = 0.005;            // below this the texture counts as "no relief"
 
   // Clusters and the pill / fuzz separation (thesis §5.2: by height and size).

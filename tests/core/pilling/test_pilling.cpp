@@ -291,6 +291,24 @@ TEST(MeasurePilling, SmallPillHeightsAreTheirTopsNotTheNearestSample) {
   EXPECT_LT(max_err, 0.045);
 }
 
+// A fine relief (crest below min_reference_offset_mm, like plain weave's 0.024 mm) under a heavy
+// pill load: the floored plane stands min_reference_offset_mm above the fabric, not above the
+// leveled mean, which the pills raise (fabricqa-bench-pilling: 0.030 mm above the fabric on a
+// grade-4.5 plain weave, 0.053 mm on grade 1, every pill area shrinking with the pill load).
+TEST(MeasurePilling, FlooredPlaneDoesNotRiseWithThePillLoad) {
+  for (int pills_per_row : {2, 12}) {
+    SyntheticSurface s;
+    s.relief_mm = 0.02;
+    s.relief_period_mm = 1.0;
+    s.noise_mm = 0.002;
+    s.pills = GridPills(s, pills_per_row, pills_per_row * 3 / 4, 31);
+    const PillingResult r = MeasurePilling(s.Build(), PillingOptions{});
+    const double plane_above_fabric = r.overlay.reference_height_mm - r.overlay.fabric_level_mm;
+    EXPECT_NEAR(plane_above_fabric, PillingOptions{}.min_reference_offset_mm, 0.004)
+        << pills_per_row << " pills a row, leveled mean " << r.overlay.leveled_mean_mm << " mm";
+  }
+}
+
 // Near the analysed region's edge the notch filter averaged the relief with the zero fill outside,
 // so the estimate faded towards the edge (fabricqa-bench-pilling: small pills within ~9 mm of the
 // edge off by up to 0.061 mm). A lattice whose period is not a whole number of DFT bins, NaN
