@@ -106,7 +106,9 @@ ValiditySummary ValidateDisparity(cv::Mat& disparity, const cv::Mat& good, const
     // Column counts of the good matches in rows y - r .. y + r, and the window counts.
     std::vector<std::int16_t> padded(static_cast<size_t>(w) + k - 1, 0), count(w);
     std::int16_t* column = padded.data() + r;
-    for (int j = std::max(0, y0 - r); j <= std::min(h - 1, y0 + r); ++j) AddRow(good.ptr<uchar>(j), w, 1, column);
+    for (int j = std::max(0, y0 - r); j <= std::min(h - 1, y0 + r); ++j) {
+      AddRow(good.ptr<uchar>(j), w, 1, column);
+    }
     const std::vector<std::uint8_t> none(refuted.empty() ? w : 0, 0);
     for (int y = y0; y < y1; ++y) {
       if (y > y0) {

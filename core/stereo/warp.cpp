@@ -188,7 +188,8 @@ __attribute__((target("avx2,fma"))) int WarpRowAvx2(const float* base, size_t st
     __m256i row = _mm256_sub_epi32(_mm256_cvttps_epi32(fy), one);
     __m256 s = _mm256_setzero_ps();
     const int row0 = _mm256_cvtsi256_si32(row);
-    const bool one_row = packed && _mm256_movemask_epi8(_mm256_cmpeq_epi32(row, _mm256_set1_epi32(row0))) == -1;
+    const bool one_row =
+        packed && _mm256_movemask_epi8(_mm256_cmpeq_epi32(row, _mm256_set1_epi32(row0))) == -1;
     if (one_row) {
       for (int k = 0; k < 4; ++k) {
         const int r = std::clamp(row0 + k, 0, h - 1);
