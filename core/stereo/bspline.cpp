@@ -38,6 +38,33 @@ void Prefilter1D(float* s, int n, int stride) {
   }
 }
 
+// The same for four rows of n samples at once, with the same arithmetic per row: one row's
+// recursions are chains of dependent multiply-adds (bound by their latency), four independent
+// chains overlap. cp: scratch of 4 n doubles.
+void Prefilter4Rows(float* const* rows, int n, double* cp) {
+  const double z = kPole;
+  double sum[4] = {0.0, 0.0, 0.0, 0.0}, zk = 1.0;
+  for (int k = 0, h = Horizon(n); k < h; ++k) {
+    for (int j = 0; j < 4; ++j) sum[j] += zk * rows[j][k];
+    zk *= z;
+  }
+  for (int j = 0; j < 4; ++j) cp[j] = sum[j];
+  for (int k = 1; k < n; ++k) {
+    for (int j = 0; j < 4; ++j) cp[4 * k + j] = rows[j][k] + z * cp[4 * (k - 1) + j];
+  }
+  double cm[4];
+  for (int j = 0; j < 4; ++j) {
+    cm[j] = (z / (z * z - 1.0)) * (cp[4 * (n - 1) + j] + z * cp[4 * (n - 2) + j]);
+    rows[j][n - 1] = static_cast<float>(6.0 * cm[j]);
+  }
+  for (int k = n - 2; k >= 0; --k) {
+    for (int j = 0; j < 4; ++j) {
+      cm[j] = z * (cm[j] - cp[4 * k + j]);
+      rows[j][k] = static_cast<float>(6.0 * cm[j]);
+    }
+  }
+}
+
 // The same filter applied to whole rows at once (column direction), so the inner loop runs
 // along contiguous memory.
 void PrefilterColumns(cv::Mat& m, int x0, int x1) {
@@ -178,7 +205,17 @@ void BsplineEvaluate(const cv::Mat& control, cv::Mat& disparity) {
 void BsplinePrefilter(cv::Mat& values) {
   CV_Assert(values.type() == CV_32F);
   ParallelRows(values.rows, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) Prefilter1D(values.ptr<float>(y), values.cols, 1);
+    const int n = values.cols;
+    int y = y0;
+    if (n >= 2) {
+      std::vector<double> cp(4 * static_cast<size_t>(n));
+      for (; y + 4 <= y1; y += 4) {
+        float* rows[4] = {values.ptr<float>(y), values.ptr<float>(y + 1), values.ptr<float>(y + 2),
+                          values.ptr<float>(y + 3)};
+        Prefilter4Rows(rows, n, cp.data());
+      }
+    }
+    for (; y < y1; ++y) Prefilter1D(values.ptr<float>(y), n, 1);
   });
   // Columns: split into vertical bands processed in parallel.
   const int bands = std::max(1, std::min(values.cols / 64, 8));
