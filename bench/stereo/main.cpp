@@ -121,6 +121,12 @@ void PrintMiddlebury(const std::string& data_dir) {
       r = Match(pair.left, pair.right, 0, pair.num_disparities - 1, o);
       add("ours proposed + option cost_filter_radius_px 9", DensifyForEvaluation(r.disparity),
           watch.ElapsedMs());
+      // ... with its segment planes (core/stereo/segment_planes.h).
+      o.cost_filter_segment_min_area_px = 100;
+      watch.Restart();
+      r = Match(pair.left, pair.right, 0, pair.num_disparities - 1, o);
+      add("ours proposed + option cost_filter_radius_px 9 + segment planes 100", DensifyForEvaluation(r.disparity),
+          watch.ElapsedMs());
     }
     double sgbm_ms = 0;
     cv::Mat sgbm = SgbmDense(pair.left, pair.right, 0, pair.num_disparities, &sgbm_ms);

@@ -12,6 +12,7 @@
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
 #include "core/stereo/pixel_cost.h"
+#include "core/stereo/segment_planes.h"
 #include "core/stereo/warp.h"
 #include "core/stereo/weighted_median.h"
 
@@ -180,6 +181,14 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
     median.sigma_space_px = static_cast<float>(opt.cost_filter_median_radius_px);
     median.sigma_grey = 25.5f;
     WeightedMedianFilter(guide, out.disparity, occluded == 0, median, out.disparity);
+  }
+  if (opt.cost_filter_segment_min_area_px > 0) {
+    // (core/stereo/segment_planes.h) After the median: the planes are fitted to its estimates.
+    SegmentPlaneParams planes;
+    planes.min_area_px = opt.cost_filter_segment_min_area_px;
+    planes.inlier_px = static_cast<float>(opt.cost_filter_plane_inlier_px);
+    FitSegmentPlanes(guide, out.disparity, static_cast<float>(min_d), static_cast<float>(max_d),
+                     planes);
   }
   return out;
 }

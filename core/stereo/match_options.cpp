@@ -60,6 +60,9 @@ void MatchOptions::Check() const {
               "\"ad_gradient\" or \"ncc\"");
   CheckOption(cost_filter_median_radius_px >= 0 && cost_filter_median_radius_px <= 32,
               "cost_filter_median_radius_px", "in [0, 32] (0 = off)");
+  CheckOption(cost_filter_segment_min_area_px >= 0, "cost_filter_segment_min_area_px",
+              ">= 0 (px; 0 = off)");
+  CheckOption(cost_filter_plane_inlier_px > 0.0, "cost_filter_plane_inlier_px", "> 0 (px)");
   CheckOption(verify_rho_t >= -1.0 && verify_rho_t < 1.0, "verify_rho_t", "in [-1, 1) (-1 = off)");
 }
 
@@ -106,6 +109,11 @@ void MatchOptions::Describe(OptionSet& set) {
           {"ad_gradient", "ncc"});
   set.Add("cost_filter_median_radius_px", &cost_filter_median_radius_px,
           "radius of the cost filter's weighted median of its estimate (px, 0 = off)", 0, 32);
+  set.Add("cost_filter_segment_min_area_px", &cost_filter_segment_min_area_px,
+          "cost filter: a disparity plane per colour region of at least this area (px, 0 = off)",
+          0, 1000000);
+  set.Add("cost_filter_plane_inlier_px", &cost_filter_plane_inlier_px,
+          "cost filter: estimates this close to their region's plane take its value (px)", 1e-3, 100.0);
 }
 
 }  // namespace fabricqa::stereo

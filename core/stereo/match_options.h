@@ -72,6 +72,10 @@ struct MatchOptions {
   // Then a joint weighted median of the estimate, guided by the left image, over this radius
   // (core/stereo/weighted_median.h; 0 = none).
   int cost_filter_median_radius_px = 9;
+  // Then, > 0: a plane per colour region of at least this area (px), grouped into layers, and
+  // the estimates on their layer's plane take its value (core/stereo/segment_planes.h); 0 = off.
+  int cost_filter_segment_min_area_px = 0;
+  double cost_filter_plane_inlier_px = 0.5;  // an estimate this close to a plane supports it (px)
 
   SubpixelMethod subpixel_method() const { return ParseSubpixelMethod(method); }
   void Check() const;
