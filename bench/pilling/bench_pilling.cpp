@@ -39,7 +39,11 @@ struct Args {
   bool timing = false;  // only the 2000 x 1400 timing
   int outliers = 0;     // print the N matched pills with the largest height errors (stderr)
   std::string pills_csv;  // every matched pill, truth beside measurement (for diagnosis)
+  double leveling_spacing_mm = 0;  // > 0: LevelingOptions::control_spacing_mm for every analysis
 };
+
+// The measurement options of every analysis: the defaults, with what the flags change.
+PillingOptions g_options;
 
 Args ParseArgs(int argc, char** argv) {
   Args a;
@@ -57,9 +61,10 @@ Args ParseArgs(int argc, char** argv) {
     else if (s == "--timing") a.timing = true;
     else if (s == "--outliers") a.outliers = std::atoi(next().c_str());
     else if (s == "--pills-csv") a.pills_csv = next();
+    else if (s == "--leveling-spacing-mm") a.leveling_spacing_mm = std::atof(next().c_str());
     else if (s == "--help") {
       std::cout << "fabricqa-bench-pilling [--per-texture N (3)] [--spacing-mm S (0.1)] [--features-out CSV] [--quick]\n"
-                   "       [--scale astm|fuzz] [--timing] [--outliers N] [--pills-csv CSV]\n"
+                   "       [--scale astm|fuzz] [--timing] [--outliers N] [--pills-csv CSV] [--leveling-spacing-mm S]\n"
                    "Simulated specimens of every ASTM grade (5..1, half grades) over plain_weave, twill and knit;\n"
                    "prints the acceptance tables of issue 7 as markdown. --scale fuzz: the fuzzing series\n"
                    "(Cotton Incorporated F1..F6, core/sim fuzz_level) and its model's cross-validation.\n";
@@ -227,7 +232,7 @@ void PrintTiming() {
   for (int i = 0; i < 7; ++i) {
     const std::clock_t c0 = std::clock();
     Stopwatch sw;
-    r = MeasurePilling(map, PillingOptions{});
+    r = MeasurePilling(map, g_options);
     runs.push_back(sw.ElapsedMs());
     cpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
   }
@@ -267,7 +272,7 @@ int RunFuzzing(const Args& args) {
         const sim::Specimen specimen = sim::GenerateSpecimen(spec);
         const HeightMap map = sim::SampleHeightMap(specimen, args.spacing_mm);
         Stopwatch sw;
-        const PillingResult r = MeasurePilling(map, PillingOptions{});
+        const PillingResult r = MeasurePilling(map, g_options);
         times_ms.push_back(sw.ElapsedMs());
         const std::string label = FormatGrade(GradeScale::kCottonFuzzing, levels[g]);
         const std::string id = textures[t] + "_" + label + "_" + std::to_string(k);
@@ -317,6 +322,7 @@ int RunFuzzing(const Args& args) {
 
 int Run(int argc, char** argv) {
   const Args args = ParseArgs(argc, argv);
+  if (args.leveling_spacing_mm > 0) g_options.leveling.control_spacing_mm = args.leveling_spacing_mm;
   cv::setNumThreads(2);
   if (args.timing) {
     PrintTiming();
@@ -346,7 +352,7 @@ int Run(int argc, char** argv) {
         const sim::Specimen specimen = sim::GenerateSpecimen(spec);
         const HeightMap map = sim::SampleHeightMap(specimen, args.spacing_mm);
         Stopwatch sw;
-        const PillingResult r = MeasurePilling(map, PillingOptions{});
+        const PillingResult r = MeasurePilling(map, g_options);
         times_ms.push_back(sw.ElapsedMs());
         const std::string id = textures[t] + "_g" + FormatGrade(GradeScale::kAstmPilling, grades[g]) + "_" + std::to_string(k);
         CompareWithTruth(id, specimen, map, r, detection);
@@ -457,7 +463,7 @@ int Run(int argc, char** argv) {
     spec.seed = 99;
     const sim::Specimen specimen = sim::GenerateSpecimen(spec);
     const HeightMap map = sim::SampleHeightMap(specimen, args.spacing_mm);
-    const PillingResult r = MeasurePilling(map, PillingOptions{});
+    const PillingResult r = MeasurePilling(map, g_options);
     std::printf("| %s | %d / %d | %.4f | no pills, < 0.02 |\n", texture.c_str(), r.features.pill_count,
                 r.features.fuzz_count, LevelingResidualRms(specimen, map, r));
   }

@@ -19,10 +19,13 @@ namespace fabricqa {
 
 struct LevelingOptions {
   // Control-point spacing. Drape and folds on a specimen have wavelengths of several cm; yarn
-  // texture repeats every 0.5-3 mm and pills are 1-6 mm across. With 15 mm spacing a 5 mm,
-  // 120 mm-wavelength fold is removed to 0.6 um RMS (20 mm: 2 um) while pills, down-weighted by
-  // the robust fit, and the yarn texture are far too small for the spline to follow.
-  double control_spacing_mm = 15.0;
+  // texture repeats every 0.5-3 mm and pills are 1-6 mm across. With 20 mm spacing a 5 mm,
+  // 120 mm-wavelength fold is removed to 2 um RMS (15 mm: 0.6 um) while pills, down-weighted by
+  // the robust fit, and the yarn texture are far too small for the spline to follow. 15 mm
+  // followed part of a low fuzz patch 6-20 mm across (its flanks lie below the robust cut-off,
+  // 4.685 x the 0.01 mm sigma floor) and lowered the pills on it by up to 0.06 mm
+  // (fabricqa-bench-pilling).
+  double control_spacing_mm = 20.0;
   double fit_block_mm = 1.0;       // block-mean size of the samples the fit is made on
   double smoothness = 1e-4;        // second-difference penalty, relative to the data term
   int robust_iterations = 4;       // IRLS passes after the first least-squares fit

@@ -407,6 +407,45 @@ TEST(YarnTexture, EdgeGainRestoresTheReliefNearTheEdge) {
   EXPECT_EQ(interior_change, 0.0);
 }
 
+// A pill on a wide, low fuzz patch (the simulator's pilled specimens have them: 6-20 mm across,
+// up to 0.12 mm high, heights summed): its top stands pill + patch above the fabric. The patch's
+// flanks lie below the leveling's robust cut-off, so a spline fine enough follows them and lowers
+// the pill (15 mm spacing: -0.052 mm on fabricqa-bench-pilling's knit_g1.5_0); 20 mm does not.
+TEST(MeasurePilling, PillOnAWideFuzzPatchKeepsThePatchUnderIt) {
+  SyntheticSurface s;
+  s.cols = 1200;
+  s.rows = 900;
+  s.relief_mm = 0.1;
+  s.relief_period_mm = 1.6;
+  s.noise_mm = 0.002;
+  HeightMap map = s.Build();
+  const cv::Point2d centre(62.3, 47.1);
+  const double patch_radius = 10.0, patch_height = 0.1, pill_radius = 1.0, pill_height = 0.85;
+  auto bump = [](double h, double radius, double d2) {
+    const double u = d2 / (radius * radius);
+    return u < 1 ? h * (1 - u) * (1 - u) : 0.0;
+  };
+  for (int r = 0; r < map.rows(); ++r) {
+    for (int c = 0; c < map.cols(); ++c) {
+      const double dx = c * s.spacing_mm - centre.x, dy = r * s.spacing_mm - centre.y, d2 = dx * dx + dy * dy;
+      map.height_mm.at<float>(r, c) += static_cast<float>(bump(patch_height, patch_radius, d2) + bump(pill_height, pill_radius, d2));
+    }
+  }
+  auto error = [&](double spacing_mm) {
+    PillingOptions options;
+    if (spacing_mm > 0) options.leveling.control_spacing_mm = spacing_mm;
+    const PillingResult r = MeasurePilling(map, options);
+    const FibreCluster* c = Nearest(r, centre, pill_radius);
+    EXPECT_NE(c, nullptr);
+    return c ? c->height_mm - (pill_height + patch_height) : 1.0;
+  };
+  const double with_default = error(0), with_15 = error(15);
+  std::cout << "pill on a fuzz patch: height error " << with_default << " mm (default spacing), " << with_15
+            << " mm (15 mm)\n";
+  // When written: -0.007 mm with the default 20 mm, -0.024 mm with 15 mm.
+  EXPECT_LT(std::abs(with_default), 0.015);
+}
+
 TEST(MeasurePilling, PillFreeDrapedSpecimenHasNoPills) {
   SyntheticSurface s;
   s.cols = 1200;
@@ -544,8 +583,8 @@ TEST(PillingOptions, CheckNamesTheOptionAndDescribeListsEachFieldOnce) {
   std::set<std::string> names;
   for (const auto& info : set.options()) EXPECT_TRUE(names.insert(info.name).second) << info.name;
   EXPECT_GE(names.size(), 20u);
-  set.Set("control_spacing_mm", "20");
-  EXPECT_DOUBLE_EQ(o.leveling.control_spacing_mm, 20.0);
+  set.Set("control_spacing_mm", "25");
+  EXPECT_DOUBLE_EQ(o.leveling.control_spacing_mm, 25.0);
   o.reference_mode = "sideways";
   try {
     o.Check();
