@@ -188,7 +188,7 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
     planes.min_area_px = opt.cost_filter_segment_min_area_px;
     planes.inlier_px = static_cast<float>(opt.cost_filter_plane_inlier_px);
     FitSegmentPlanes(guide, out.disparity, static_cast<float>(min_d), static_cast<float>(max_d),
-                     planes);
+                     planes, &lv, &rv);
   }
   return out;
 }

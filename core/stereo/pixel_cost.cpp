@@ -60,4 +60,28 @@ void PixelSimilarityAtShift(const PixelCostView& left, const PixelCostView& righ
   });
 }
 
+float PixelSimilarityAt(const PixelCostView& left, const PixelCostView& right, int x, int y,
+                        float d) {
+  const int w = left.grey.cols;
+  const float xr = static_cast<float>(x) - d;
+  if (!(xr >= 0.0f && xr <= static_cast<float>(w - 1))) return 0.0f;
+  const int x0 = std::min(static_cast<int>(xr), w - 2);
+  const float f = xr - static_cast<float>(x0), g = 1.0f - f;
+  float diff;
+  if (!left.colour.empty() && !right.colour.empty()) {
+    const float* cl = left.colour.ptr<float>(y) + 3 * x;
+    const float* cr = right.colour.ptr<float>(y) + 3 * x0;
+    diff = (std::abs(cl[0] - (g * cr[0] + f * cr[3])) + std::abs(cl[1] - (g * cr[1] + f * cr[4])) +
+            std::abs(cl[2] - (g * cr[2] + f * cr[5]))) / 3.0f;
+  } else {
+    const float* ir = right.grey.ptr<float>(y);
+    diff = std::abs(left.grey.ptr<float>(y)[x] - (g * ir[x0] + f * ir[x0 + 1]));
+  }
+  const float* gr = right.grad_x.ptr<float>(y);
+  const float grad = std::abs(left.grad_x.ptr<float>(y)[x] - (g * gr[x0] + f * gr[x0 + 1]));
+  const float c = (1.0f - kGradientWeight) * std::min(diff, kColourTruncation) +
+                  kGradientWeight * std::min(grad, kGradientTruncation);
+  return 1.0f - c / kMaxCost;
+}
+
 }  // namespace fabricqa::stereo

@@ -27,4 +27,9 @@ PixelCostView PreparePixelCostView(const cv::Mat& input, const cv::Mat& grey);
 void PixelSimilarityAtShift(const PixelCostView& left, const PixelCostView& right, int d,
                             cv::Mat& similarity);
 
+// The same similarity of the left pixel (x, y) at a fractional disparity d: the right view
+// linearly interpolated at x - d; 0 (the worst) where x - d is outside the right image.
+float PixelSimilarityAt(const PixelCostView& left, const PixelCostView& right, int x, int y,
+                        float d);
+
 }  // namespace fabricqa::stereo

@@ -10,6 +10,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/segmentation.hpp>
 
+#include "core/stereo/pixel_cost.h"
+
 namespace fabricqa::stereo {
 namespace {
 
@@ -108,6 +110,25 @@ bool FitRobust(const std::vector<cv::Point3f>& pts, const SegmentPlaneParams& pr
   return inliers >= prm.min_inliers;
 }
 
+// A region's plane for the assignment: least squares, then twice on the estimates within
+// max(inlier_px, 2.5 x the median residual) of it (a region's estimates after the layers are
+// mostly planar already; the few off it are left out).
+bool FitAdaptive(const std::vector<cv::Point3f>& pts, const SegmentPlaneParams& prm, Plane& plane) {
+  if (static_cast<int>(pts.size()) < prm.min_inliers) return false;
+  std::vector<char> use(pts.size(), 1);
+  std::vector<float> residual(pts.size());
+  for (int pass = 0; pass < 3; ++pass) {
+    if (!FitLeastSquares(pts, use, plane)) return false;
+    if (pass == 2) break;
+    for (size_t i = 0; i < pts.size(); ++i) residual[i] = std::abs(plane.At(pts[i].x, pts[i].y) - pts[i].z);
+    std::vector<float> sorted = residual;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const float tol = std::max(prm.inlier_px, 2.5f * sorted[sorted.size() / 2]);
+    for (size_t i = 0; i < pts.size(); ++i) use[i] = residual[i] <= tol;
+  }
+  return true;
+}
+
 }  // namespace
 
 void SegmentPlaneParams::Check() const {
@@ -136,10 +157,11 @@ cv::Mat SegmentLabels(const cv::Mat& guide, const SegmentPlaneParams& prm) {
 }
 
 int FitSegmentPlanes(const cv::Mat& guide, cv::Mat& disparity, float min_d, float max_d,
-                     const SegmentPlaneParams& prm) {
+                     const SegmentPlaneParams& prm, const PixelCostView* left,
+                     const PixelCostView* right) {
   prm.Check();
   if (prm.min_area_px == 0) return 0;
-  return FitPlanesToSegments(SegmentLabels(guide, prm), disparity, min_d, max_d, prm);
+  return FitPlanesToSegments(SegmentLabels(guide, prm), disparity, min_d, max_d, prm, left, right);
 }
 
 namespace {
@@ -163,7 +185,8 @@ struct PlaneSums {
 }  // namespace
 
 int FitPlanesToSegments(const cv::Mat& labels, cv::Mat& disparity, float min_d, float max_d,
-                        const SegmentPlaneParams& prm) {
+                        const SegmentPlaneParams& prm, const PixelCostView* left,
+                        const PixelCostView* right) {
   CV_Assert(disparity.type() == CV_32F && disparity.isContinuous() && labels.type() == CV_32S &&
             labels.size() == disparity.size());
   const int w = labels.cols, h = labels.rows;
@@ -267,6 +290,64 @@ int FitPlanesToSegments(const cv::Mat& labels, cv::Mat& disparity, float min_d, 
       if (std::isfinite(in[i]) && std::abs(in[i] - fit) <= prm.inlier_px) out[i] = fit;
     }
   }
+  if (left == nullptr || right == nullptr) return static_cast<int>(layer_plane.size());
+  // Plane assignment by the matching cost (Klaus et al.): a region whose estimates the filtered
+  // winner placed off as a whole (a dark patch of little texture: the filter carried its
+  // neighbours' cost in) takes a neighbouring region's plane when the per-pixel similarity summed
+  // over its reliable pixels is higher there than at its own estimates. Decided for all regions
+  // from the same map.
+  CV_Assert(left->grey.size() == disparity.size() && right->grey.size() == disparity.size());
+  const cv::Mat after = disparity.clone();
+  const float* af = after.ptr<float>();
+  std::vector<Plane> fitted(regions);
+  std::vector<char> has_plane(regions, 0);
+  cv::parallel_for_(cv::Range(0, regions), [&](const cv::Range& range) {
+    std::vector<cv::Point3f> p;
+    for (int r = range.start; r < range.end; ++r) {
+      p.clear();
+      for (int k = start[r]; k < start[r + 1]; ++k) {
+        const int i = order[k];
+        if (std::isfinite(af[i])) p.emplace_back(i % w - cx, i / w - cy, af[i]);
+      }
+      has_plane[r] = FitAdaptive(p, prm, fitted[r]);
+    }
+  });
+  cv::parallel_for_(cv::Range(0, regions), [&](const cv::Range& range) {
+    for (int r = range.start; r < range.end; ++r) {
+      double current = 0.0;
+      int n = 0;
+      for (int k = start[r]; k < start[r + 1]; ++k) {
+        const int i = order[k];
+        if (!std::isfinite(af[i])) continue;
+        current += PixelSimilarityAt(*left, *right, i % w, i / w, af[i]);
+        ++n;
+      }
+      if (n < prm.min_inliers) continue;
+      double best = current;
+      int winner = -1;
+      for (int c : adj[r]) {
+        if (!has_plane[c]) continue;
+        double sum = 0.0;
+        for (int k = start[r]; k < start[r + 1]; ++k) {
+          const int i = order[k];
+          if (!std::isfinite(af[i])) continue;
+          const int x = i % w, y = i / w;
+          const float d = static_cast<float>(std::clamp(fitted[c].At(x - cx, y - cy), double(min_d), double(max_d)));
+          sum += PixelSimilarityAt(*left, *right, x, y, d);
+        }
+        if (sum > best) {
+          best = sum;
+          winner = c;
+        }
+      }
+      if (winner < 0) continue;
+      for (int k = start[r]; k < start[r + 1]; ++k) {
+        const int i = order[k];
+        if (!std::isfinite(af[i])) continue;
+        out[i] = static_cast<float>(std::clamp(fitted[winner].At(i % w - cx, i / w - cy), double(min_d), double(max_d)));
+      }
+    }
+  });
   return static_cast<int>(layer_plane.size());
 }
 

@@ -8,7 +8,9 @@
 // check), and neighbouring regions whose estimates lie on a region's plane are grouped with it
 // into one layer (Klaus et al.'s grouping; the plane refitted to the whole layer), so that a
 // small region, or one with few reliable estimates, takes the plane of the larger surface.
-// Then every reliable estimate within inlier_px of its layer's plane takes the plane's value.
+// Then every reliable estimate within inlier_px of its layer's plane takes the plane's value, and
+// a region takes a neighbouring region's plane where the per-pixel matching cost says it fits
+// better (Klaus et al.'s plane assignment, without their iterations).
 // Why: in areas of little texture the filtered cost is flat and each pixel's sub-pixel estimate
 // is noise of a few tenths of a pixel; a plane through many such estimates is not. Estimates off
 // the plane (another object inside the colour region, an occlusion) and the left-right failures
@@ -18,6 +20,8 @@
 #include <opencv2/core/mat.hpp>
 
 namespace fabricqa::stereo {
+
+struct PixelCostView;
 
 struct SegmentPlaneParams {
   int min_area_px = 0;            // regions merged below this area (px); 0 = off
@@ -38,12 +42,17 @@ struct SegmentPlaneParams {
 cv::Mat SegmentLabels(const cv::Mat& guide, const SegmentPlaneParams& params);
 
 // disparity: CV_32F, NaN = unreliable (not used, not changed); the reliable estimates on their
-// layer's plane take its value, clamped to [min_d, max_d]. Returns the number of layers.
+// layer's plane take its value, clamped to [min_d, max_d]. With the two views' per-pixel cost
+// (core/stereo/pixel_cost.h), then each region's reliable estimates take a neighbouring region's
+// plane where the summed similarity is higher there (Klaus et al.'s plane assignment). Returns
+// the number of layers.
 int FitPlanesToSegments(const cv::Mat& labels, cv::Mat& disparity, float min_d, float max_d,
-                        const SegmentPlaneParams& params);
+                        const SegmentPlaneParams& params, const PixelCostView* left = nullptr,
+                        const PixelCostView* right = nullptr);
 
 // SegmentLabels then FitPlanesToSegments; nothing when params.min_area_px is 0.
 int FitSegmentPlanes(const cv::Mat& guide, cv::Mat& disparity, float min_d, float max_d,
-                     const SegmentPlaneParams& params);
+                     const SegmentPlaneParams& params, const PixelCostView* left = nullptr,
+                     const PixelCostView* right = nullptr);
 
 }  // namespace fabricqa::stereo

@@ -10,6 +10,7 @@
 
 #include "core/stereo/evaluate.h"
 #include "core/stereo/matcher.h"
+#include "core/stereo/pixel_cost.h"
 #include "core/stereo/segment_planes.h"
 
 namespace fabricqa::stereo {
@@ -195,6 +196,53 @@ TEST(SegmentPlanes, TheCostFilterOnAPatchOfLittleTextureComesCloserToItsPlane) {
       EvaluateDisparity(DensifyForEvaluation(planes.disparity), s.disparity, all, {0.5, 1.0});
   EXPECT_LE(a1.rms, a0.rms + 0.005);
   EXPECT_LE(a1.bad_percent[0], a0.bad_percent[0] + 0.1);
+}
+
+// A region whose estimates are off by 0.8 px as a whole (as the filtered winner places a dark
+// patch): its own plane fits them, but the per-pixel cost of the two views says its neighbour's
+// plane is the right one, and the region takes it.
+TEST(SegmentPlanes, ARegionPlacedOffAsAWholeTakesTheNeighboursPlaneTheCostPrefers) {
+  const cv::Size size(160, 100);
+  auto plane = [](double x, double y) { return 10.2 + 0.02 * x + 0.01 * y; };
+  const cv::Mat tex = Texture(size, 31, 120.0, 25.0);
+  cv::Mat left = tex.clone(), right(size, CV_32F);
+  for (int y = 0; y < size.height; ++y) {
+    for (int xr = 0; xr < size.width; ++xr) {
+      // d = a x + b y + c at the left column x = (xr + b y + c) / (1 - a).
+      const double x = std::clamp((xr + 10.2 + 0.01 * y) / (1.0 - 0.02), 0.0, size.width - 1.001);
+      const int x0 = static_cast<int>(x);
+      const double f = x - x0;
+      right.at<float>(y, xr) =
+          static_cast<float>((1.0 - f) * tex.at<float>(y, x0) + f * tex.at<float>(y, x0 + 1));
+    }
+  }
+  const PixelCostView lv = PreparePixelCostView(left, left), rv = PreparePixelCostView(right, right);
+  cv::Mat labels(size, CV_32S), estimate(size, CV_32F);
+  cv::RNG rng(32);
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const bool off = x >= 100;
+      labels.at<int>(y, x) = off ? 1 : 0;
+      estimate.at<float>(y, x) =
+          static_cast<float>(plane(x, y) + (off ? 0.8 : 0.0) + rng.gaussian(0.05));
+    }
+  }
+  SegmentPlaneParams params;
+  params.min_area_px = 100;
+  cv::Mat without = estimate.clone();
+  FitPlanesToSegments(labels, without, 0.0f, 40.0f, params);
+  FitPlanesToSegments(labels, estimate, 0.0f, 40.0f, params, &lv, &rv);
+  double e_without = 0.0, e_with = 0.0;
+  int n = 0;
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 100; x < size.width - 12; ++x) {  // the right view ends ~12 px before
+      e_without += std::abs(without.at<float>(y, x) - plane(x, y));
+      e_with += std::abs(estimate.at<float>(y, x) - plane(x, y));
+      ++n;
+    }
+  }
+  EXPECT_GT(e_without / n, 0.7);
+  EXPECT_LT(e_with / n, 0.05);
 }
 
 TEST(SegmentPlanes, OptionsAreChecked) {
