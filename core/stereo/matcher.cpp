@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include <sys/resource.h>
 
@@ -15,7 +16,9 @@
 #include "core/jobs/job.h"
 #include "core/stereo/bspline.h"
 #include "core/stereo/cost_filter.h"
+#include "core/stereo/fast_math.h"
 #include "core/stereo/grey.h"
+#include "core/stereo/hot_loop.h"
 #include "core/stereo/narrow_fit.h"
 #include "core/stereo/peak_rows.h"
 #include "core/stereo/ncc.h"
@@ -139,11 +142,6 @@ int MedianSize(cv::Size coarse, int median_px) {
   return std::max(1, std::min(median_px, cap));
 }
 
-int OddAtLeast(int v, int minimum) {
-  v = std::max(v, minimum);
-  return v % 2 ? v : v + 1;
-}
-
 inline int Mirror(int i, int n) {
   if (n == 1) return 0;
   if (i < 0) return -i;
@@ -162,6 +160,8 @@ struct BandResult {
   cv::Mat init;       // phase-1 disparity: the peak at good matches, the upsampled estimate else
   cv::Mat rho_centre; // NCC at the upsampled estimate (shift 0)
   cv::Mat best_shift; // CV_32S, winning shift of the band
+  // With keep_neighbours: NCC one shift below / above the winner (-2 where not measured).
+  cv::Mat rho_minus, rho_plus;
 };
 
 // Phase 1 at a finer level: NCC in a band of +/- band_px around the upsampled estimate, with
@@ -169,9 +169,13 @@ struct BandResult {
 // the peak is sampled at fractional disparities).
 BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
                      const WindowStats& ws, const cv::Mat& d_up, const cv::Mat& lr_ok,
-                     const MatchOptions& opt) {
+                     const MatchOptions& opt, bool keep_neighbours) {
   const int w = left.cols, band = opt.band_px;
   BandResult out;
+  if (keep_neighbours) {
+    out.rho_minus.create(left.size(), CV_32F);
+    out.rho_plus.create(left.size(), CV_32F);
+  }
   out.best_shift.create(left.size(), CV_32S);
   out.rho_centre.create(left.size(), CV_32F);
   out.good.create(left.size(), CV_8U);
@@ -185,6 +189,10 @@ BandResult MatchBand(const cv::Mat& left, const WindowStats& ls, const cv::Mat& 
     const int y = row.y;
     std::copy(row.best_shift, row.best_shift + w, out.best_shift.ptr<int>(y));
     std::copy(row.rho_centre, row.rho_centre + w, out.rho_centre.ptr<float>(y));
+    if (keep_neighbours) {
+      std::copy(row.rho_before, row.rho_before + w, out.rho_minus.ptr<float>(y));
+      std::copy(row.rho_after, row.rho_after + w, out.rho_plus.ptr<float>(y));
+    }
     BandFitRow(row.best_shift, row.best_rho, row.rho_before, row.rho_after, ls.std.ptr<float>(y),
                lr_ok.ptr<uchar>(y), d_up.ptr<float>(y), w, band, sigma_t, rho_t,
                out.good.ptr<uchar>(y), out.init.ptr<float>(y), out.model.mu.ptr<float>(y),
@@ -228,47 +236,123 @@ void RefitModel(const cv::Mat& left, const cv::Mat& right,
   });
 }
 
-// Residual vertical disparity: NCC one row up and down in the resampled right image, a
-// Gaussian fit per good pixel, then a wide weighted average (the residual comes from the
-// calibration and varies slowly over the image).
+// The vertical offset of one pixel's NCC peak in 2-D. On oblique stripes (a twill) a vertical
+// shift of the right view looks like a horizontal one, and a fit along the column alone takes the
+// horizontal error in as a vertical offset. So: a quadratic in log NCC (a Gaussian peak, as the
+// thesis models it) through the centre, its four axis neighbours and the diagonal ones, the
+// peak of that, and the pixel's weight rho_centre * det(H) / (h_xx h_yy): the share of its
+// vertical curvature left when the horizontal shift is free (1 for isotropic texture, 0 for
+// stripes). num = dy * weight, den = weight at good matches whose band winner is the estimate
+// itself (left_n / right_n are then its NCC one column either side) and whose centre is the
+// peak; 0 elsewhere. Shifts as NccAtShift's: the right window at (x - sx, y + sy).
+FQA_HOT_LOOP void VerticalFit2DRow(const float* __restrict up, const float* __restrict down,
+                                   const float* __restrict left_n, const float* __restrict right_n,
+                                   const float* __restrict pp, const float* __restrict mm,
+                                   const float* __restrict centre,
+                                   const int* __restrict best_shift, const uchar* __restrict good,
+                                   int w, float* __restrict num, float* __restrict den) {
+  constexpr float kFloor = 1e-3f;
+  // (& rather than &&, selects rather than branches: the loop runs 8 pixels at a time.)
+  for (int x = 0; x < w; ++x) {
+    const float c = centre[x];
+    const bool peak = (good[x] != 0) & (best_shift[x] == 0) & (c >= up[x]) & (c >= down[x]) &
+                      (c >= left_n[x]) & (c >= right_n[x]);
+    const float l0 = FastLog(std::max(c, kFloor));
+    const float lu = FastLog(std::max(up[x], kFloor)), ld = FastLog(std::max(down[x], kFloor));
+    const float lm = FastLog(std::max(left_n[x], kFloor)), lp = FastLog(std::max(right_n[x], kFloor));
+    const float lpp = FastLog(std::max(pp[x], kFloor)), lmm = FastLog(std::max(mm[x], kFloor));
+    const float gx = 0.5f * (lp - lm), gy = 0.5f * (ld - lu);
+    const float hxx = lp - 2.0f * l0 + lm, hyy = ld - 2.0f * l0 + lu;
+    // L(1, 1) + L(-1, -1) = 2 l0 + hxx + hyy + 2 hxy (both diagonals: the odd terms cancel; one
+    // alone made the denim's estimate worse than the 1-D fit).
+    const float hxy = 0.5f * (lpp + lmm - 2.0f * l0 - hxx - hyy);
+    const float det = hxx * hyy - hxy * hxy;
+    const bool ok = peak & (hxx < -1e-6f) & (hyy < -1e-6f) & (det > 1e-12f);
+    const float safe_det = ok ? det : 1.0f;
+    const float dy = std::clamp((gx * hxy - gy * hxx) / safe_det, -0.5f, 0.5f);
+    const float weight = c * safe_det / (ok ? hxx * hyy : 1.0f);
+    num[x] = ok ? dy * weight : 0.0f;
+    den[x] = ok ? weight : 0.0f;
+  }
+}
+
+// Residual vertical disparity (METHOD.md §6) comes from the calibration: one smooth field over
+// the image. Each level adds a quadratic in x and y, fitted by weighted least squares to the
+// per-pixel 2-D peak offsets of VerticalFit2DRow. (It was a box average, a quarter of the image
+// wide, of 1-D fits one row up and down: on the denim at full resolution that put bands of
+// +/- 0.05 mm height error into the surface where the true vertical disparity is 0.)
 void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& warped,
                     const WindowStats& ws, const BandResult& band, double limit, int window_px,
                     cv::Mat& vertical) {
   const int w = left.cols, h = left.rows;
-  cv::Mat up, down, product, box;
+  cv::Mat up, down, pp, mm, product, box;
   NccAtShift(left, ls, warped, ws, 0, -1, window_px, up, product, box);
   NccAtShift(left, ls, warped, ws, 0, 1, window_px, down, product, box);
-  // The NCC passes' scratch holds the weighted offsets (every pixel is written): 20 MB less at
-  // level 1 of a full-size match.
-  cv::Mat num = product, den = box;
+  NccAtShift(left, ls, warped, ws, 1, 1, window_px, pp, product, box);
+  NccAtShift(left, ls, warped, ws, -1, -1, window_px, mm, product, box);
   product.release();
   box.release();
+  // Weighted least squares of the quadratic in u = x / cx - 1, t = y / cy - 1 (scaled to [-1, 1]
+  // for conditioning): within a row t is constant, so each row needs only the sums of w u^k
+  // (k <= 4) and of w dy u^k (k <= 2); the normal equations are built from those afterwards.
+  const double cx = 0.5 * w, cy = 0.5 * h;
+  std::vector<cv::Vec<double, 8>> row_sums(h);
   ParallelRows(h, [&](int y0, int y1) {
+    std::vector<float> num(w), den(w);
     for (int y = y0; y < y1; ++y) {
-      VerticalFitRow(up.ptr<float>(y), band.rho_centre.ptr<float>(y), down.ptr<float>(y),
-                     band.good.ptr<uchar>(y), w, num.ptr<float>(y), den.ptr<float>(y));
+      VerticalFit2DRow(up.ptr<float>(y), down.ptr<float>(y), band.rho_minus.ptr<float>(y),
+                       band.rho_plus.ptr<float>(y), pp.ptr<float>(y), mm.ptr<float>(y),
+                       band.rho_centre.ptr<float>(y), band.best_shift.ptr<int>(y),
+                       band.good.ptr<uchar>(y), w, num.data(), den.data());
+      double w0 = 0, w1 = 0, w2 = 0, w3 = 0, w4 = 0, n0 = 0, n1 = 0, n2 = 0;
+      for (int x = 0; x < w; ++x) {
+        const double u = x / cx - 1.0, u2 = u * u, e = den[x], n = num[x];
+        w0 += e;
+        w1 += e * u;
+        w2 += e * u2;
+        w3 += e * u2 * u;
+        w4 += e * u2 * u2;
+        n0 += n;
+        n1 += n * u;
+        n2 += n * u2;
+      }
+      row_sums[y] = {w0, w1, w2, w3, w4, n0, n1, n2};
     }
   });
   up.release();
   down.release();
-  const int k = OddAtLeast(std::min(w, h) / 4, 15);
-  cv::Mat sn, se;
-  // OpenCV's box filter runs on one thread (~8 ms each at 2.5 Mpx): the two side by side.
-  cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& r) {
-    for (int i = r.start; i < r.end; ++i) {
-      cv::boxFilter(i == 0 ? num : den, i == 0 ? sn : se, CV_32F, cv::Size(k, k), cv::Point(-1, -1),
-                    false, cv::BORDER_REFLECT_101);
+  pp.release();
+  mm.release();
+  // Basis 1, u, t, u^2, u t, t^2 as (power of u, power of t).
+  constexpr int kU[6] = {0, 1, 0, 2, 1, 0}, kT[6] = {0, 0, 1, 0, 1, 2};
+  cv::Matx<double, 6, 6> ata = cv::Matx<double, 6, 6>::zeros();
+  cv::Vec<double, 6> atb = cv::Vec<double, 6>::all(0.0);
+  double weight = 0.0;
+  for (int y = 0; y < h; ++y) {
+    const cv::Vec<double, 8>& m = row_sums[y];
+    if (m[0] <= 0.0) continue;
+    const double t = y / cy - 1.0, tp[5] = {1.0, t, t * t, t * t * t, t * t * t * t};
+    for (int i = 0; i < 6; ++i) {
+      atb[i] += tp[kT[i]] * m[5 + kU[i]];
+      for (int j = 0; j < 6; ++j) ata(i, j) += tp[kT[i] + kT[j]] * m[kU[i] + kU[j]];
     }
-  });
+    weight += m[0];
+  }
   if (vertical.empty()) vertical = cv::Mat::zeros(left.size(), CV_32F);
+  // A few hundred well-conditioned windows are plenty for 6 coefficients; with fewer (a blank or
+  // purely striped view) the estimate stays as it is.
+  if (weight < 100.0) return;
+  cv::Vec<double, 6> p;
+  if (!cv::solve(ata, atb, p, cv::DECOMP_CHOLESKY)) return;
   const float lim = static_cast<float>(limit);
   ParallelRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float* a = sn.ptr<float>(y);
-      const float* b = se.ptr<float>(y);
       float* v = vertical.ptr<float>(y);
+      const double t = y / cy - 1.0;
+      const double a0 = p[0] + p[2] * t + p[5] * t * t, a1 = p[1] + p[4] * t;
       for (int x = 0; x < w; ++x) {
-        if (b[x] > 1.0f) v[x] = std::clamp(v[x] + a[x] / b[x], -lim, lim);
+        const double u = x / cx - 1.0;
+        v[x] = std::clamp(v[x] + static_cast<float>(a0 + (a1 + p[3] * u) * u), -lim, lim);
       }
     }
   });
@@ -437,7 +521,8 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
     WarpRight(pr[l], d_up, vertical, warped);
     // One set of window stats of the resampled image for the band and the vertical search.
     const WindowStats ws = ComputeWindowStats(warped, opt.window_px);
-    BandResult band = MatchBand(pl[l], ls, warped, ws, d_up, lr_ok, opt);
+    const bool search_vertical = l > 0 && opt.vertical_search_px > 0.0;
+    BandResult band = MatchBand(pl[l], ls, warped, ws, d_up, lr_ok, opt, search_vertical);
     clock.Lap("level" + std::to_string(l) + "_band");
     if (l > 0 && opt.vertical_search_px > 0.0) {
       // Limit in this level's pixels, with room for the estimate to overshoot while it settles.
