@@ -84,15 +84,4 @@ FQA_HOT_LOOP void RefitRow(const float* __restrict rm, const float* __restrict r
   }
 }
 
-FQA_HOT_LOOP void VerticalFitRow(const float* __restrict u, const float* __restrict c,
-                                 const float* __restrict dn, const std::uint8_t* __restrict g,
-                                 int w, float* __restrict num, float* __restrict den) {
-  for (int x = 0; x < w; ++x) {
-    const bool peak = (g[x] != 0) & (c[x] >= u[x]) & (c[x] >= dn[x]);
-    const float off = FitGaussian(u[x], c[x], dn[x]).offset;
-    num[x] = peak ? off * c[x] : 0.0f;
-    den[x] = peak ? c[x] : 0.0f;
-  }
-}
-
 }  // namespace fabricqa::stereo

@@ -1,5 +1,5 @@
 #pragma once
-// The per-pixel peak fits of the band search, the fractional re-fit and the vertical search as
+// The per-pixel peak fits of the band search and the fractional re-fit as
 // row kernels: written inside the matcher's row lambdas, with branches around FitGaussian,
 // they ran one pixel at a time (no AVX2 clone; ~15 % of a full-size match). Here they are
 // branch-free selects in FQA_HOT_LOOP functions, 8 pixels at a time, with the same arithmetic.
@@ -23,11 +23,5 @@ void BandFitRow(const int* best_shift, const float* best_rho, const float* rho_b
 void RefitRow(const float* rho_minus, const float* rho_centre, const float* rho_plus,
               const float* d, const std::uint8_t* good, const int* only, int w, float step,
               float rho_t, float* mu, float* inv_k, float* rho0, float* init);
-
-// UpdateVertical's per-pixel term: at good matches whose centre NCC is at least that one row up
-// and down, the Gaussian offset weighted by the centre NCC (num) and the weight (den); 0
-// elsewhere.
-void VerticalFitRow(const float* up, const float* centre, const float* down,
-                    const std::uint8_t* good, int w, float* num, float* den);
 
 }  // namespace fabricqa::stereo

@@ -1,6 +1,6 @@
 // The peak fits' row kernels against the per-pixel code with branches they replaced (the
 // matcher's band fit, fractional re-fit and vertical term), on random rows that take every
-// branch. The kernels may contract multiply-adds (FMA in the AVX2 clone): values within 1e-5.
+// matcher's band fit and fractional re-fit), on random rows that take every
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -127,29 +127,6 @@ TEST(PeakRows, RefitMatchesThePerPixelFit) {
     ExpectNear(ik, ik_ref, "inv_k");
     ExpectNear(r0, r0_ref, "rho0");
     ExpectNear(init, init_ref, "init");
-  }
-}
-
-TEST(PeakRows, VerticalTermMatchesThePerPixelFit) {
-  cv::RNG rng(7);
-  for (int trial = 0; trial < 20; ++trial) {
-    const auto u = Uniform(rng, 0.0f, 1.0f), c = Uniform(rng, 0.3f, 1.0f);
-    const auto dn = Uniform(rng, 0.0f, 1.0f);
-    const auto g = Flags(rng, 0.8);
-    std::vector<float> num(kW), den(kW);
-    VerticalFitRow(u.data(), c.data(), dn.data(), g.data(), kW, num.data(), den.data());
-    std::vector<float> num_ref(kW, 0.0f), den_ref(kW, 0.0f);
-    int peaks = 0;
-    for (int x = 0; x < kW; ++x) {
-      if (g[x] && c[x] >= u[x] && c[x] >= dn[x]) {
-        num_ref[x] = FitGaussian(u[x], c[x], dn[x]).offset * c[x];
-        den_ref[x] = c[x];
-        ++peaks;
-      }
-    }
-    EXPECT_GT(peaks, 3);
-    ExpectNear(num, num_ref, "num");
-    ExpectNear(den, den_ref, "den");
   }
 }
 
