@@ -206,15 +206,15 @@ int main(int argc, char** argv) {
       const Rectification& R = rec.rectification;
       cv::Mat de(pair.left.xyz.size(), CV_32F, cv::Scalar(NAN));
       for (int r = 0; r < de.rows; ++r)
-        for (int c = 0; c < de.cols; ++c) {
-          const cv::Vec3f tp = pair.left.xyz.at<cv::Vec3f>(r, c);
-          if (!std::isfinite(tp[2]) || !std::isfinite(error_map.at<float>(r, c))) continue;
+        for (int col = 0; col < de.cols; ++col) {
+          const cv::Vec3f tp = pair.left.xyz.at<cv::Vec3f>(r, col);
+          if (!std::isfinite(tp[2]) || !std::isfinite(error_map.at<float>(r, col))) continue;
           const cv::Vec3d q = R.R1 * cv::Vec3d(tp);
           const cv::Vec3d a = R.P1 * cv::Vec4d(q[0], q[1], q[2], 1), b = R.P2 * cv::Vec4d(q[0], q[1], q[2], 1);
           const double xl = a[0] / a[2], yl = a[1] / a[2], xr = b[0] / b[2];
           const int ix = int(std::lround(xl)), iy = int(std::lround(yl));
           if (ix < 0 || iy < 0 || ix >= rec.disparity.cols || iy >= rec.disparity.rows) continue;
-          de.at<float>(r, c) = rec.disparity.at<float>(iy, ix) - float(xl - xr);
+          de.at<float>(r, col) = rec.disparity.at<float>(iy, ix) - float(xl - xr);
         }
       WritePfm(dump_dir + "/case" + std::to_string(case_index) + "_disp_error.pfm", de);
       DumpErrorMap(dump_dir, "case" + std::to_string(case_index) + "_proposed", error_map);

@@ -71,7 +71,9 @@ TEST(SimulatedFuzz, PillOnAFuzzPatchIsMeasuredToItsTop) {
     const double fuzz = specimen.FuzzHeight(p.center_mm.x, p.center_mm.y);
     EXPECT_GE(p.top_above_base_mm, p.height_mm + fuzz - 1e-9);
     EXPECT_LE(p.top_above_base_mm, p.height_mm + fuzz + 0.01);
-    if (fuzz == 0) EXPECT_EQ(p.top_above_base_mm, p.height_mm);
+    if (fuzz == 0) {
+      EXPECT_EQ(p.top_above_base_mm, p.height_mm);
+    }
     if (fuzz < 0.03) continue;
     if (std::abs(p.center_mm.x) > 0.5 * spec.size_mm.width - margin - 2 * p.radius_mm ||
         std::abs(p.center_mm.y) > 0.5 * spec.size_mm.height - margin - 2 * p.radius_mm) {

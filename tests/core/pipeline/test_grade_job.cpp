@@ -127,7 +127,9 @@ TEST_F(GradeJobTest, AFileThatCannotBeWrittenFailsTheJobNamingIt) {
   EXPECT_FALSE(fs::exists(out / "result.json"));
   EXPECT_TRUE(fs::is_directory(out / "surface.ply"));
   const std::string db = (dir_ / "results.sqlite").string();
-  if (fs::exists(db)) EXPECT_TRUE(ResultsStore::Open(db)->Query(ResultQuery{}).empty());
+  if (fs::exists(db)) {
+    EXPECT_TRUE(ResultsStore::Open(db)->Query(ResultQuery{}).empty());
+  }
 }
 
 TEST_F(GradeJobTest, SimulatedCapturesAreUncompressedTiffOrPngOnRequest) {
