@@ -29,35 +29,17 @@
 #include "core/sim/surface_score.h"
 #include "core/store/results_store.h"
 #include "core/surface/triangulation.h"
+#include "bench/pipeline/sgbm_peer.h"
 
 using namespace fabricqa;
+using bench::CpuMs;
+using bench::SgbmDisparity;
 
 namespace {
 
 using sim::ScoreSurfaceAgainstTruth;
 using sim::SurfaceScore;
 
-// Process CPU time (all threads): the machine is shared, so wall time alone says little.
-double CpuMs() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-cv::Mat SgbmDisparity(const cv::Mat& left, const cv::Mat& right, int dmin, int dmax, double* ms, double* cpu_ms) {
-  cv::Mat gl, gr;
-  cv::cvtColor(left, gl, cv::COLOR_BGR2GRAY);
-  cv::cvtColor(right, gr, cv::COLOR_BGR2GRAY);
-  const int range = ((dmax - dmin + 15) / 16) * 16;
-  auto sgbm = cv::StereoSGBM::create(dmin, range, 5, 8 * 25, 32 * 25, 1, 63, 10, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
-  Stopwatch w;
-  const double cpu0 = CpuMs();
-  cv::Mat d16;
-  sgbm->compute(gl, gr, d16);
-  *ms = w.ElapsedMs();
-  *cpu_ms = CpuMs() - cpu0;
-  cv::Mat d;
-  d16.convertTo(d, CV_32F, 1.0 / 16);
-  // SGBM marks unmatched pixels with (minDisparity - 1) * 16.
-  d.setTo(INFINITY, d16 <= (dmin - 1) * 16);
-  return d;
-}
 
 // Error map for looking at where the error is: PFM (mm; NaN = not scored, +inf = hole) and a
 // PNG (grey = |error| / 0.2 mm, red = hole, black = not scored).

@@ -29,12 +29,13 @@
 #include "core/sim/renderer.h"
 #include "core/sim/simulation.h"
 #include "core/sim/surface_score.h"
+#include "bench/pipeline/sgbm_peer.h"
 
 using namespace fabricqa;
+using bench::CpuMs;
+using bench::SgbmDisparity;
 
 namespace {
-
-double CpuMs() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 struct PlaneFit {
   long points = 0;
@@ -98,22 +99,6 @@ std::vector<cv::Vec3d> ScoredWorldPoints(const cv::Mat& xyz_left, const cv::Mat&
     }
   }
   return points;
-}
-
-cv::Mat SgbmDisparity(const cv::Mat& left, const cv::Mat& right, int dmin, int dmax, double* cpu_ms) {
-  cv::Mat gl = left, gr = right;
-  if (left.channels() == 3) cv::cvtColor(left, gl, cv::COLOR_BGR2GRAY);
-  if (right.channels() == 3) cv::cvtColor(right, gr, cv::COLOR_BGR2GRAY);
-  const int range = ((dmax - dmin + 15) / 16) * 16;
-  auto sgbm = cv::StereoSGBM::create(dmin, range, 5, 8 * 25, 32 * 25, 1, 63, 10, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
-  const double cpu0 = CpuMs();
-  cv::Mat d16;
-  sgbm->compute(gl, gr, d16);
-  *cpu_ms = CpuMs() - cpu0;
-  cv::Mat d;
-  d16.convertTo(d, CV_32F, 1.0 / 16);
-  d.setTo(std::numeric_limits<float>::infinity(), d16 <= (dmin - 1) * 16);
-  return d;
 }
 
 void PrintRow(const char* method, const PlaneFit& fit, const sim::SurfaceScore& score, double cpu_ms) {
@@ -189,9 +174,9 @@ int main(int argc, char** argv) {
   }
 
   Reconstruction peer = rectified;
-  double sgbm_cpu = 0;
+  double sgbm_ms = 0, sgbm_cpu = 0;
   peer.disparity = SgbmDisparity(rectified.left_rectified, right_rectified, rectified.min_disparity,
-                                 rectified.max_disparity, &sgbm_cpu);
+                                 rectified.max_disparity, &sgbm_ms, &sgbm_cpu);
   ReconstructSurface(calibration, base, peer);
   cv::Mat error_map;
   const sim::SurfaceScore score = ScoreSurfaceAgainstTruth(peer.xyz_left, pair.left.xyz, scene->specimen(), rig, &error_map);
