@@ -6,9 +6,13 @@
 //  2. live-preview fps per camera with both streaming, through the GUI's own code: CaptureSession's
 //     rig, LivePreview / CameraPreview (frame conversion, histogram, sharpness, optional peaking
 //     and loupe on the camera threads, queued hand-over, painting) in an offscreen QApplication.
+//  3. with --grade N: Capture & Grade of N specimens through the GUI's own path (CaptureSession:
+//     the capture job, then the grade job it submits, both on the queue's workers, the outcome
+//     delivered to the GUI thread by the job snapshots): from start() to gradeFinished(), at full
+//     resolution, the specimen's radiance rendered beforehand (a real camera delivers its files).
 // Wall and process CPU time are printed with the load average: the machine is shared.
 //
-//   QT_QPA_PLATFORM=offscreen fabricqa-bench-capture [--quick] [--preview-seconds N]
+//   QT_QPA_PLATFORM=offscreen fabricqa-bench-capture [--quick] [--preview-seconds N] [--grade N]
 //   (--quick: half resolution only, one repeat)
 #include <QApplication>
 #include <QElapsedTimer>
@@ -18,9 +22,13 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "core/camera/stereo_rig.h"
+#include "core/common/atomic_file.h"
+#include "core/common/json.h"
+#include "core/common/process_memory.h"
 #include "core/common/stopwatch.h"
 #include "core/jobs/job_queue.h"
 #include "core/pipeline/simulated_rig.h"
@@ -144,16 +152,83 @@ void PreviewFps(const std::string& dir, double seconds, bool aids) {
   preview.stop();
 }
 
+// The grade job's own stage timings (result.json's timings_ms, wall ms) of specimen `code`.
+std::string StageTimings(const std::string& dir, const std::string& code) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename() != "result.json" || e.path().string().find(code + "-") == std::string::npos) continue;
+    const Json timings = Json::Parse(ReadFileBytes(e.path().string())).At("timings_ms");
+    std::string text;
+    for (const char* stage : {"read_images", "rectify", "match", "surface", "wrinkles", "pills", "grade", "files_wait"}) {
+      if (const Json* v = timings.Find(stage)) text += std::string(stage) + " " + std::to_string(static_cast<int>(v->AsDouble())) + ", ";
+    }
+    return text.empty() ? text : text.substr(0, text.size() - 2);
+  }
+  return "?";
+}
+
+// Capture & Grade as the operator's click runs it, full resolution.
+void GuiCaptureAndGrade(const std::string& dir, int specimens) {
+  JobQueue queue;
+  ui::JobEventBridge events(queue);
+  ui::CaptureSessionOptions options;
+  options.db_path = (fs::path(dir) / "results.sqlite").string();
+  options.sessions_dir = (fs::path(dir) / "sessions").string();
+  options.rig_assignment_path = (fs::path(dir) / "rig.json").string();
+  options.calibrations_dir = (fs::path(dir) / "calibrations").string();
+  options.simulated_scale = 1.0;
+  ui::CaptureSession session(queue, events, options);
+  sim::SpecimenSpec spec;
+  spec.wrinkle_severity = 0.45;
+  spec.pilling_grade = 3;
+  session.simulatedRig()->Place(spec);
+  SimulatedFrameRequest warm;
+  warm.full_resolution = true;
+  session.simulatedRig()->Frame(0, warm);
+  session.simulatedRig()->Frame(1, warm);
+
+  QString finished, failed;
+  QObject::connect(&session, &ui::CaptureSession::gradeFinished, [&](const QString& code, const QString&) { finished = code; });
+  QObject::connect(&session, &ui::CaptureSession::gradeFailed,
+                   [&](const QString& code, const QString& message) { failed = code + ": " + message; });
+  for (int i = 0; i < specimens; ++i) {
+    SpecimenRecord specimen;
+    specimen.code = "GUI-BENCH-" + std::to_string(i + 1);
+    specimen.test_method = "AATCC TM124";
+    finished.clear();
+    failed.clear();
+    QElapsedTimer timer;
+    timer.start();
+    const double cpu0 = CpuMs();
+    session.start(specimen, std::nullopt);
+    while (finished.isEmpty() && failed.isEmpty() && timer.elapsed() < 300000) {
+      QApplication::processEvents(QEventLoop::AllEvents, 5);
+    }
+    const qint64 wall = timer.elapsed();
+    const double cpu = CpuMs() - cpu0;
+    if (!failed.isEmpty()) {
+      std::printf("| %d | failed: %s | | |\n", i + 1, failed.toStdString().c_str());
+    } else {
+      std::printf("| %d | %s | %lld | %.0f | %s |\n", i + 1, finished.toStdString().c_str(),
+                  static_cast<long long>(wall), cpu, StageTimings(dir, specimen.code).c_str());
+    }
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The memory policy of fabricqa's main(), so the GUI path is timed as the workstation runs it.
+  fabricqa::RetainFreedMemory();
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   bool quick = false;
   double preview_seconds = 10;
+  int grade_specimens = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     if (a == "--preview-seconds" && i + 1 < argc) preview_seconds = std::stod(argv[++i]);
+    if (a == "--grade" && i + 1 < argc) grade_specimens = std::stoi(argv[++i]);
   }
   QTemporaryDir user_dirs;
   qputenv("XDG_DATA_HOME", (user_dirs.path() + "/data").toUtf8());
@@ -175,6 +250,11 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|\n");
   PreviewFps(dir + "/plain", preview_seconds, false);
   PreviewFps(dir + "/aids", preview_seconds, true);
+  if (grade_specimens > 0) {
+    std::printf("\nCapture & Grade through CaptureSession (the GUI's path), full resolution, start() to "
+                "gradeFinished():\n\n| specimen | code | wall ms | process CPU ms | grade job stages, wall ms |\n|---|---|---|---|---|\n");
+    GuiCaptureAndGrade(dir + "/grade", grade_specimens);
+  }
   std::printf("\nload average at end: %s\n", LoadAverage().c_str());
   return 0;
 }
