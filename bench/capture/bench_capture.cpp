@@ -16,7 +16,9 @@
 //   (--quick: half resolution only, one repeat)
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <cstdio>
 #include <ctime>
@@ -200,9 +202,15 @@ void GuiCaptureAndGrade(const std::string& dir, int specimens) {
     timer.start();
     const double cpu0 = CpuMs();
     session.start(specimen, std::nullopt);
-    while (finished.isEmpty() && failed.isEmpty() && timer.elapsed() < 300000) {
-      QApplication::processEvents(QEventLoop::AllEvents, 5);
-    }
+    // The GUI thread sleeps in its event loop as the workstation's does (a processEvents() loop
+    // would spin a core away from the jobs).
+    QEventLoop loop;
+    QTimer::singleShot(300000, &loop, &QEventLoop::quit);
+    const auto quit_finished = QObject::connect(&session, &ui::CaptureSession::gradeFinished, &loop, &QEventLoop::quit);
+    const auto quit_failed = QObject::connect(&session, &ui::CaptureSession::gradeFailed, &loop, &QEventLoop::quit);
+    if (finished.isEmpty() && failed.isEmpty()) loop.exec();
+    QObject::disconnect(quit_finished);
+    QObject::disconnect(quit_failed);
     const qint64 wall = timer.elapsed();
     const double cpu = CpuMs() - cpu0;
     if (!failed.isEmpty()) {
