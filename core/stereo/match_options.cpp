@@ -98,8 +98,9 @@ void MatchOptions::Describe(OptionSet& set) {
   set.Add("verify_rho_t", &verify_rho_t,
           "textured pixels whose NCC at the final disparity is below this are invalid (-1 = off)", -1.0, 0.99);
   set.Add("cost_filter_radius_px", &cost_filter_radius_px,
-          "scenes with depth edges: search the whole range at full resolution with the NCC "
-          "filtered edge-aware (guided filter radius, px; 0 = off, the coarse-to-fine method)", 0, 64);
+          "scenes with depth edges: search the whole range at full resolution with the cost "
+          "(cost_filter_cost) filtered edge-aware (guided filter radius, px; 0 = off, the coarse-to-fine "
+          "method)", 0, 64);
   set.Add("cost_filter_eps", &cost_filter_eps,
           "guided filter regularization of the cost filter (grey levels squared)", 1e-6, 1e9);
   set.Add("cost_filter_refine_passes", &cost_filter_refine_passes,
