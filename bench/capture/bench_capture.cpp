@@ -100,14 +100,20 @@ void CaptureLatency(double scale, int repeats, const std::string& dir) {
   std::fflush(stdout);
 }
 
-void PreviewFps(const std::string& dir, double seconds, bool aids) {
-  JobQueue queue;
-  ui::JobEventBridge events(queue);
+// A capture session whose database, sessions, rig pairing and calibrations all live in `dir`.
+ui::CaptureSessionOptions SessionOptionsIn(const std::string& dir) {
   ui::CaptureSessionOptions options;
   options.db_path = (fs::path(dir) / "results.sqlite").string();
   options.sessions_dir = (fs::path(dir) / "sessions").string();
   options.rig_assignment_path = (fs::path(dir) / "rig.json").string();
-  ui::CaptureSession session(queue, events, options);
+  options.calibrations_dir = (fs::path(dir) / "calibrations").string();
+  return options;
+}
+
+void PreviewFps(const std::string& dir, double seconds, bool aids) {
+  JobQueue queue;
+  ui::JobEventBridge events(queue);
+  ui::CaptureSession session(queue, events, SessionOptionsIn(dir));
   ui::LivePreview preview(session);
   preview.resize(1400, 700);
   preview.show();
@@ -172,11 +178,7 @@ std::string StageTimings(const std::string& dir, const std::string& code) {
 void GuiCaptureAndGrade(const std::string& dir, int specimens) {
   JobQueue queue;
   ui::JobEventBridge events(queue);
-  ui::CaptureSessionOptions options;
-  options.db_path = (fs::path(dir) / "results.sqlite").string();
-  options.sessions_dir = (fs::path(dir) / "sessions").string();
-  options.rig_assignment_path = (fs::path(dir) / "rig.json").string();
-  options.calibrations_dir = (fs::path(dir) / "calibrations").string();
+  ui::CaptureSessionOptions options = SessionOptionsIn(dir);
   options.simulated_scale = 1.0;
   ui::CaptureSession session(queue, events, options);
   sim::SpecimenSpec spec;
