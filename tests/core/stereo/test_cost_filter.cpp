@@ -9,21 +9,12 @@
 
 #include "core/stereo/evaluate.h"
 #include "core/stereo/matcher.h"
+#include "tests/core/stereo/band_limited_texture.h"
 
 namespace fabricqa::stereo {
 namespace {
 
-// Band-limited random texture (grey levels, std ~contrast).
-cv::Mat Texture(cv::Size size, std::uint64_t seed, double mean_grey, double contrast) {
-  cv::RNG rng(seed);
-  cv::Mat t(size, CV_32F);
-  rng.fill(t, cv::RNG::NORMAL, 0.0, 1.0);
-  cv::GaussianBlur(t, t, cv::Size(0, 0), 1.0);
-  cv::Scalar mean, std;
-  cv::meanStdDev(t, mean, std);
-  t = (t - mean[0]) * (contrast / std[0]) + mean_grey;
-  return t;
-}
+using test::BandLimitedTexture;
 
 struct StepScene {
   cv::Mat left, right;  // CV_8U
@@ -40,8 +31,8 @@ StepScene MakeStepScene() {
   const cv::Size size(320, 240);
   const cv::Rect block(120, 60, 90, 110), bar(60, 20, 5, 200);
   const int d_back = 6, d_block = 16, d_bar = 13;
-  const cv::Mat back = Texture(size, 1, 80.0, 25.0), front = Texture(size, 2, 150.0, 25.0),
-                thin = Texture(size, 3, 200.0, 20.0);
+  const cv::Mat back = BandLimitedTexture(size, 1, 80.0, 25.0), front = BandLimitedTexture(size, 2, 150.0, 25.0),
+                thin = BandLimitedTexture(size, 3, 200.0, 20.0);
   StepScene s;
   s.disparity.create(size, CV_32F);
   cv::Mat left(size, CV_32F), right(size, CV_32F);
@@ -156,7 +147,7 @@ TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
   const cv::Size size(200, 120);
   const cv::Rect bar(90, 10, 5, 100);
   const int d_back = 4, d_bar = 12;
-  const cv::Mat back = Texture(size, 21, 110.0, 25.0);
+  const cv::Mat back = BandLimitedTexture(size, 21, 110.0, 25.0);
   cv::Mat left(size, CV_32F), right(size, CV_32F), truth(size, CV_32F, cv::Scalar(d_back));
   truth(bar).setTo(d_bar);
   for (int y = 0; y < size.height; ++y) {

@@ -10,11 +10,14 @@
 
 #include "core/stereo/evaluate.h"
 #include "core/stereo/matcher.h"
+#include "tests/core/stereo/band_limited_texture.h"
 #include "core/stereo/pixel_cost.h"
 #include "core/stereo/segment_planes.h"
 
 namespace fabricqa::stereo {
 namespace {
+
+using test::BandLimitedTexture;
 
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
 
@@ -108,17 +111,6 @@ TEST(SegmentPlanes, ARegionWithFewReliableEstimatesJoinsItsNeighboursLayer) {
   EXPECT_LT(std::sqrt(sq_layer / n), 0.03);
 }
 
-// Band-limited random texture (grey levels, std ~contrast).
-cv::Mat Texture(cv::Size size, std::uint64_t seed, double mean_grey, double contrast) {
-  cv::RNG rng(seed);
-  cv::Mat t(size, CV_32F);
-  rng.fill(t, cv::RNG::NORMAL, 0.0, 1.0);
-  cv::GaussianBlur(t, t, cv::Size(0, 0), 1.0);
-  cv::Scalar mean, std;
-  cv::meanStdDev(t, mean, std);
-  return (t - mean[0]) * (contrast / std[0]) + mean_grey;
-}
-
 // A piecewise-planar scene: a slanted background plane with a patch of little texture (2 grey
 // levels against 25) painted on it, and a slanted block in front; sub-pixel disparities, the
 // right view resampled from the left textures, 1 grey level of seeded noise per view.
@@ -134,8 +126,8 @@ PlanarScene MakePlanarScene() {
   const cv::Rect block(140, 50, 70, 80);
   auto back_d = [](double x, double y) { return 8.3 + 0.02 * x + 0.01 * y; };
   auto block_d = [](double x, double y) { return 17.6 + 0.015 * x - 0.01 * y; };
-  cv::Mat back = Texture(size, 21, 90.0, 25.0);
-  const cv::Mat flat = Texture(size, 22, 150.0, 2.0), front = Texture(size, 23, 170.0, 25.0);
+  cv::Mat back = BandLimitedTexture(size, 21, 90.0, 25.0);
+  const cv::Mat flat = BandLimitedTexture(size, 22, 150.0, 2.0), front = BandLimitedTexture(size, 23, 170.0, 25.0);
   flat(s.patch).copyTo(back(s.patch));
   cv::Mat left(size, CV_32F), right(size, CV_32F);
   s.disparity.create(size, CV_32F);
@@ -204,7 +196,7 @@ TEST(SegmentPlanes, TheCostFilterOnAPatchOfLittleTextureComesCloserToItsPlane) {
 TEST(SegmentPlanes, ARegionPlacedOffAsAWholeTakesTheNeighboursPlaneTheCostPrefers) {
   const cv::Size size(160, 100);
   auto plane = [](double x, double y) { return 10.2 + 0.02 * x + 0.01 * y; };
-  const cv::Mat tex = Texture(size, 31, 120.0, 25.0);
+  const cv::Mat tex = BandLimitedTexture(size, 31, 120.0, 25.0);
   cv::Mat left = tex.clone(), right(size, CV_32F);
   for (int y = 0; y < size.height; ++y) {
     for (int xr = 0; xr < size.width; ++xr) {
