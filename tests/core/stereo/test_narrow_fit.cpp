@@ -54,6 +54,23 @@ float CatmullRomAt(const cv::Mat& img, float xs, float ys) {
   return static_cast<float>(s);
 }
 
+// WarpRight's largest difference from Catmull-Rom at the same positions (vertical: empty = none),
+// the clamping at the image edges as WarpRight does.
+double WorstWarpError(const cv::Mat& right, const cv::Mat& d, const cv::Mat& vertical) {
+  cv::Mat out;
+  WarpRight(right, d, vertical, out);
+  double worst = 0.0;
+  for (int y = 0; y < right.rows; ++y) {
+    for (int x = 0; x < right.cols; ++x) {
+      const float xs = std::clamp(x - d.at<float>(y, x), -2.0f, right.cols + 1.0f);
+      const float ys = vertical.empty() ? static_cast<float>(y)
+                                        : std::clamp(y + vertical.at<float>(y, x), 0.0f, right.rows - 1.0f);
+      worst = std::max(worst, double(std::abs(out.at<float>(y, x) - CatmullRomAt(right, xs, ys))));
+    }
+  }
+  return worst;
+}
+
 TEST(Warp, MatchesCatmullRomAtFractionalPositionsAndEdges) {
   cv::Mat right(37, 53, CV_32F);  // 53 = 6 x 8 + a tail of 5
   cv::RNG rng(11);
@@ -63,19 +80,7 @@ TEST(Warp, MatchesCatmullRomAtFractionalPositionsAndEdges) {
   rng.fill(v, cv::RNG::UNIFORM, -1.6, 1.6);
   v.row(3).setTo(0.0f);
   for (const bool with_vertical : {false, true}) {
-    cv::Mat out;
-    WarpRight(right, d, with_vertical ? v : cv::Mat(), out);
-    double worst = 0.0;
-    for (int y = 0; y < right.rows; ++y) {
-      for (int x = 0; x < right.cols; ++x) {
-        const float xs = std::clamp(x - d.at<float>(y, x), -2.0f, right.cols + 1.0f);
-        const float ys = with_vertical
-                             ? std::clamp(y + v.at<float>(y, x), 0.0f, right.rows - 1.0f)
-                             : static_cast<float>(y);
-        worst = std::max(worst, double(std::abs(out.at<float>(y, x) - CatmullRomAt(right, xs, ys))));
-      }
-    }
-    EXPECT_LT(worst, 1e-3) << "vertical " << with_vertical;
+    EXPECT_LT(WorstWarpError(right, d, with_vertical ? v : cv::Mat()), 1e-3) << "vertical " << with_vertical;
   }
 }
 
@@ -96,18 +101,7 @@ TEST(Warp, SmoothEstimatesMatchCatmullRom) {
       }
     }
     for (const bool with_vertical : {false, true}) {
-      cv::Mat out;
-      WarpRight(right, d, with_vertical ? v : cv::Mat(), out);
-      double worst = 0.0;
-      for (int y = 0; y < right.rows; ++y) {
-        for (int x = 0; x < right.cols; ++x) {
-          const float xs = std::clamp(x - d.at<float>(y, x), -2.0f, right.cols + 1.0f);
-          const float ys = with_vertical
-                               ? std::clamp(y + v.at<float>(y, x), 0.0f, right.rows - 1.0f)
-                               : static_cast<float>(y);
-          worst = std::max(worst, double(std::abs(out.at<float>(y, x) - CatmullRomAt(right, xs, ys))));
-        }
-      }
+      const double worst = WorstWarpError(right, d, with_vertical ? v : cv::Mat());
       EXPECT_LT(worst, 1e-3) << "slope " << slope << ", vertical " << with_vertical;
     }
   }
