@@ -205,11 +205,13 @@ TEST(StereoRig, ReadOnlySessionFolderFailsBeforeAnyShutterFires) {
   EXPECT_EQ(api->Calls("1002", GphotoOp::kCapture), 0);
 }
 
-TEST(StereoRig, DiskFullWhileSavingLeavesNothingOfThePair) {
+// The disk fills while the image of `failing_side` ("_left" / "_right") is written: the capture
+// fails naming `reason` and nothing of the pair stays in the session folder.
+void ExpectDiskFullKeepsNothing(const std::string& failing_side, const std::string& reason) {
   TempDir config("rigcfg"), session("session");
   StereoRig rig(Sim("s1", 1), Sim("s2", 2), (config.path() / "rig.json").string());
-  rig.SetFileWriter([](const std::string& path, std::string_view bytes) {
-    if (path.find("_right") != std::string::npos) {
+  rig.SetFileWriter([failing_side](const std::string& path, std::string_view bytes) {
+    if (path.find(failing_side) != std::string::npos) {
       ThrowBadInput("cannot write '" + path + "': No space left on device (nothing was saved)");
     }
     WriteFileAtomically(path, bytes);
@@ -219,32 +221,20 @@ TEST(StereoRig, DiskFullWhileSavingLeavesNothingOfThePair) {
     FAIL() << "expected an error";
   } catch (const Error& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
+    EXPECT_NE(message.find(reason), std::string::npos) << message;
     EXPECT_NE(message.find("Nothing of this pair was kept"), std::string::npos) << message;
   }
-  EXPECT_TRUE(FilesIn(session.path()).empty());  // the left image was removed again, no sidecar
+  EXPECT_TRUE(FilesIn(session.path()).empty()) << failing_side;  // no image, no sidecar
+}
+
+TEST(StereoRig, DiskFullWhileSavingLeavesNothingOfThePair) {
+  ExpectDiskFullKeepsNothing("_right", "No space left on device");  // the left image is removed again
 }
 
 TEST(StereoRig, DiskFullOnTheLeftImageRemovesTheRightWrittenMeanwhile) {
   // The two images are written at the same time: the right one is complete when the left fails,
   // and goes again.
-  TempDir config("rigcfg"), session("session");
-  StereoRig rig(Sim("s1", 1), Sim("s2", 2), (config.path() / "rig.json").string());
-  rig.SetFileWriter([](const std::string& path, std::string_view bytes) {
-    if (path.find("_left") != std::string::npos) {
-      ThrowBadInput("cannot write '" + path + "': No space left on device (nothing was saved)");
-    }
-    WriteFileAtomically(path, bytes);
-  });
-  try {
-    rig.CapturePair({session.str(), "", ""});
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("the left image"), std::string::npos) << message;
-    EXPECT_NE(message.find("Nothing of this pair was kept"), std::string::npos) << message;
-  }
-  EXPECT_TRUE(FilesIn(session.path()).empty());
+  ExpectDiskFullKeepsNothing("_left", "the left image");
 }
 
 TEST(StereoRig, BothCamerasFailingIsAnErrorNamingBoth) {
