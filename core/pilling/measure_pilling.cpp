@@ -12,6 +12,7 @@
 #include "core/common/error.h"
 #include "core/common/log.h"
 #include "core/common/stopwatch.h"
+#include "core/pilling/cluster_split.h"
 #include "core/pilling/surface_statistics.h"
 #include "core/pilling/yarn_texture.h"
 
@@ -151,8 +152,10 @@ bool YarnReliefVisible(const cv::Mat& leveled, const cv::Mat& relief, const cv::
 // count fully. Pixel counting alone is off by about half the rim, which for a pill 0.6 mm across
 // at 0.1 mm sampling is +-15 % of its area. Samples of the cluster and its 8-neighbours that
 // belong to no other cluster are visited.
+// A pill cut down to its dome (PillBase) has the plane at its base + `offset` instead, and its
+// outside neighbours in the fuzz left of its patch (`remainder`) count too.
 double SubsampleArea(const cv::Mat& surface, const cv::Mat& labels, int id, const cv::Rect& bbox, double reference,
-                     double pixel_area) {
+                     const PillBase& base, double offset, const std::vector<char>& remainder, double pixel_area) {
   const cv::Rect roi = cv::Rect(bbox.x - 1, bbox.y - 1, bbox.width + 2, bbox.height + 2) &
                        cv::Rect(0, 0, surface.cols, surface.rows);
   auto in_cluster = [&](int r, int c) { return labels.at<int>(r, c) == id; };
@@ -160,7 +163,7 @@ double SubsampleArea(const cv::Mat& surface, const cv::Mat& labels, int id, cons
   for (int r = roi.y; r < roi.y + roi.height; ++r) {
     for (int c = roi.x; c < roi.x + roi.width; ++c) {
       const int l = labels.at<int>(r, c);
-      if (l != id && l != 0) continue;
+      if (l != id && l != 0 && !(base.local && remainder[static_cast<std::size_t>(l)])) continue;
       bool rim = false, touches = l == id;
       for (int dr = -1; dr <= 1; ++dr) {
         for (int dc = -1; dc <= 1; ++dc) {
@@ -188,8 +191,9 @@ double SubsampleArea(const cv::Mat& surface, const cv::Mat& labels, int id, cons
       const double g = std::sqrt(gx * gx + gy * gy);
       // The linear ramp across a sample spans |gx| + |gy| at most; beyond that the sample is
       // wholly above or below.
-      const double share = g > 1e-9 ? std::clamp(0.5 + (z - reference) / (std::abs(gx) + std::abs(gy)), 0.0, 1.0)
-                                    : (z > reference ? 1.0 : 0.0);
+      const double level = base.local ? base.At(r, c) + offset : reference;
+      const double share = g > 1e-9 ? std::clamp(0.5 + (z - level) / (std::abs(gx) + std::abs(gy)), 0.0, 1.0)
+                                    : (z > level ? 1.0 : 0.0);
       area_px += share;
     }
   }
@@ -292,8 +296,8 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
     uchar* a = above.ptr<uchar>(r);
     for (int c = 0; c < above.cols; ++c) a[c] = p[c] > reference ? 255 : 0;  // NaN compares false
   }
-  cv::Mat labels, cc_stats, centroids;
-  const int label_count = cv::connectedComponentsWithStats(above, labels, cc_stats, centroids, 8, CV_32S);
+  cv::Mat labels;
+  int label_count = cv::connectedComponents(above, labels, 8, CV_32S);
 
   // Peaks are located on a lightly smoothed surface (the maximum of raw samples is biased upwards
   // by reconstruction noise) and their height is a least-squares quadratic at that sample, which
@@ -324,18 +328,49 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
   }
   const double fabric_level = fabric_n > 0 ? fabric_sum / static_cast<double>(fabric_n) : stats.mean_mm;
 
+  // Two pills joined by a fuzz patch (or by each other's flanks) are one component above the
+  // plane: split at the saddles.
+  std::vector<LabelStats> label_stats = ComputeLabelStats(labels, label_count);
+  label_count = SplitAtSaddles(smooth, smooth_raw, labels, label_count, label_stats, options.split_prominence_mm);
+  label_stats = ComputeLabelStats(labels, label_count);
+
+  // A pill standing on a fuzz patch: its area is its dome's footprint above the patch plus the
+  // plane's offset above the fabric, not the patch's part above the plane, which is fuzz.
   const int min_pixels = std::max(1, static_cast<int>(std::ceil(options.min_cluster_area_mm2 / pixel_area_mm2)));
+  const double offset = reference - fabric_level;
+  DomeCut domes;
+  domes.bases.resize(static_cast<std::size_t>(label_count));
+  domes.remainder.assign(static_cast<std::size_t>(label_count), 0);
+  if (options.pill_on_patch_base) {
+    DomeCutOptions cut;
+    cut.pill_min_height_mm = options.pill_min_height_mm;
+    cut.outlier_mm = options.split_prominence_mm;  // what stands out more is another pill, not the patch
+    cut.min_pixels = min_pixels;
+    // The ring the base is fitted on spans at least two yarn periods (1 mm without a periodic
+    // relief): over less, what the relief removal leaves of the yarn biases a small pill's base.
+    cut.min_ring_px = static_cast<int>(std::ceil((texture.peaks > 0 ? 2 * texture.dominant_period_mm : 1.0) / spacing));
+    domes = CutPillsToDomes(clusters_surface, smooth, smooth_raw, labels, label_count, label_stats, reference,
+                            fabric_level, cut, [&](int id) {
+                              return !YarnReliefVisible(result.leveled_mm, texture.relief_mm, labels, id,
+                                                        label_stats[static_cast<std::size_t>(id)].bbox);
+                            });
+  }
+  const std::vector<PillBase>& bases = domes.bases;
+  const std::vector<char>& remainder = domes.remainder;
+
   result.cluster_mask = cv::Mat::zeros(labels.size(), CV_8U);
   for (int id = 1; id < label_count; ++id) {
-    const int area_px = cc_stats.at<int>(id, cv::CC_STAT_AREA);
+    const LabelStats& ls = label_stats[static_cast<std::size_t>(id)];
+    const int area_px = ls.area_px;
     if (area_px < min_pixels) continue;
+    const PillBase& base = bases[static_cast<std::size_t>(id)];
     FibreCluster cluster;
-    cluster.bbox_px = {cc_stats.at<int>(id, cv::CC_STAT_LEFT), cc_stats.at<int>(id, cv::CC_STAT_TOP),
-                       cc_stats.at<int>(id, cv::CC_STAT_WIDTH), cc_stats.at<int>(id, cv::CC_STAT_HEIGHT)};
-    cluster.center_px = {centroids.at<double>(id, 0), centroids.at<double>(id, 1)};
+    cluster.bbox_px = ls.bbox;
+    cluster.center_px = ls.centroid;
     cluster.center_mm = map.PlanePoint(cluster.center_px.x, cluster.center_px.y);
     cluster.area_mm2 = options.subsample_area
-                           ? SubsampleArea(clusters_surface, labels, id, cluster.bbox_px, reference, pixel_area_mm2)
+                           ? SubsampleArea(clusters_surface, labels, id, cluster.bbox_px, reference, base, offset,
+                                           remainder, pixel_area_mm2)
                            : area_px * pixel_area_mm2;
     cluster.yarn_relief_on_top =
         detextured && YarnReliefVisible(result.leveled_mm, texture.relief_mm, labels, id, cluster.bbox_px);
@@ -345,7 +380,9 @@ PillingResult MeasurePilling(const HeightMap& map, const PillingOptions& options
                                    cluster.peak_px);
     cluster.height_mm = peak - fabric_level;
     cluster.height_above_reference_mm = std::max(0.0, peak - reference);
-    cluster.kind = cluster.height_mm >= options.pill_min_height_mm && cluster.area_mm2 >= options.pill_min_area_mm2
+    // What is left of a patch around a dome stays fuzz: its top is the dome's foot.
+    cluster.kind = !remainder[static_cast<std::size_t>(id)] && cluster.height_mm >= options.pill_min_height_mm &&
+                           cluster.area_mm2 >= options.pill_min_area_mm2
                        ? ClusterKind::kPill
                        : ClusterKind::kFuzz;
     // The centre on the specimen's actual (unleveled) surface, at the pill's top.

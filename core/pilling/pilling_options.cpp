@@ -23,6 +23,7 @@ void PillingOptions::Check() const {
   CheckOption(pill_min_height_mm >= 0 && pill_min_height_mm <= 20, "pill_min_height_mm", "in [0, 20] mm");
   CheckOption(pill_min_area_mm2 >= 0 && pill_min_area_mm2 <= 1000, "pill_min_area_mm2", "in [0, 1000] mm^2");
   CheckOption(peak_smoothing_px >= 0 && peak_smoothing_px <= 10, "peak_smoothing_px", "in [0, 10]");
+  CheckOption(split_prominence_mm > 0 && split_prominence_mm <= 5, "split_prominence_mm", "in (0, 5] mm");
   CheckOption(bearing_height_mm >= -10 && bearing_height_mm <= 10, "bearing_height_mm", "in [-10, 10] mm");
   CheckOption(smr_height_mm >= -10 && smr_height_mm <= 10, "smr_height_mm", "in [-10, 10] mm");
   CheckOption(overlay_grid_mm > 0 && overlay_grid_mm <= 100, "overlay_grid_mm", "in (0, 100] mm");
@@ -59,6 +60,11 @@ void PillingOptions::Describe(OptionSet& set) {
   set.Add("pill_min_area_mm2", &pill_min_area_mm2, "a pill covers at least this area above the plane (mm^2); "
           "smaller clusters are fuzz", 0.0, 1000.0);
   set.Add("peak_smoothing_px", &peak_smoothing_px, "box radius (samples) smoothing the surface for peak heights", 0, 10);
+  set.Add("split_prominence_mm", &split_prominence_mm,
+          "a cluster is split at a saddle when the lower peak stands at least this high above it (mm)", 0.001, 5.0);
+  set.Add("pill_on_patch_base", &pill_on_patch_base,
+          "a pill's area is its dome's footprint above the local level of the fuzz patch it stands on "
+          "(off: the whole cluster above the plane)");
   set.Add("bearing_height_mm", &bearing_height_mm, "height above the leveled mean of the bearing ratio tp (mm)", -10.0, 10.0);
   set.Add("smr_height_mm", &smr_height_mm, "height c above the leveled mean of the material ratio Smr(c) (mm)", -10.0, 10.0);
   set.Add("overlay_grid_mm", &overlay_grid_mm, "grid spacing of the leveling surface in the overlay data (mm)", 0.01, 100.0);

@@ -42,6 +42,14 @@ struct PillingOptions {
   double pill_min_height_mm = 0.25;        // peak above the fabric level
   double pill_min_area_mm2 = 0.1;          // projected area above the reference plane
   int peak_smoothing_px = 1;               // box radius locating the peak; quadratic-fit radius
+  // A cluster is split at a saddle when the lower peak stands at least this high above it: two
+  // pills joined by a fuzz patch are two pills. Above what the yarn relief leaves on the
+  // de-textured surface (<= 0.035 mm near the region's edge) and below a pill over the patch it
+  // stands on (pill_min_height_mm less a patch of up to 0.12 mm); docs/pilling.md §5.
+  double split_prominence_mm = 0.1;
+  // A pill's area is its dome's footprint above the local level of what it stands on (a fuzz
+  // patch), the patch's part above the plane being fuzz; off: the cluster above the plane.
+  bool pill_on_patch_base = true;
 
   // Heights at which the bearing ratio tp and the material ratio Smr(c) are taken, above the
   // leveled mean.
