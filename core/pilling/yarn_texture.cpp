@@ -12,77 +12,6 @@
 namespace fabricqa {
 namespace {
 
-// The notch filter's kernel is wide (a few bins in frequency are tens of millimetres in space), so
-// next to the edge of the analysed region, where the zero fill outside carries no relief, the
-// estimate is the relief averaged with nothing: its amplitude falls towards the edge and the
-// de-textured surface keeps part of the yarn, which moved small pills' heights there by up to
-// 0.06 mm. Near the edge the relief is therefore re-estimated as the band-limited field (the same
-// spectral bins) that best fits the data inside the region, which continues the lattice outside
-// instead of assuming it flat. Only samples within edge_correction_mm of the region's edge take
-// the re-estimate (blended over the next edge_blend_mm), so the interior keeps the first
-// estimate exactly.
-void ExtrapolateAtEdge(const cv::Mat& leveled_mm, double spacing_mm, const YarnTextureOptions& options,
-                       const std::vector<std::pair<int, cv::Vec2f>>& kept_bins, cv::Mat& spectrum, cv::Mat& relief) {
-  if (!(options.edge_correction_mm > 0)) return;
-  cv::Mat inside(leveled_mm.size(), CV_8U);
-  for (int r = 0; r < leveled_mm.rows; ++r) {
-    const float* p = leveled_mm.ptr<float>(r);
-    uchar* m = inside.ptr<uchar>(r);
-    for (int c = 0; c < leveled_mm.cols; ++c) m[c] = std::isfinite(p[c]) ? 255 : 0;
-  }
-  cv::Mat padded_inside(relief.size(), CV_8U, cv::Scalar(0));
-  inside.copyTo(padded_inside(cv::Rect(0, 0, inside.cols, inside.rows)));
-  cv::Mat distance_px;  // to the nearest sample outside the region (or the DFT pad)
-  cv::distanceTransform(padded_inside, distance_px, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const float full_px = static_cast<float>(options.edge_correction_mm / spacing_mm);
-  const float blend_px = static_cast<float>(std::max(options.edge_blend_mm, 1e-6) / spacing_mm);
-  if (cv::countNonZero(distance_px < full_px + blend_px) == 0) return;
-
-  // The band-limited u that best matches the data inside, min |M (u - s)|^2 over u in the kept
-  // bins, solves P M u = P M s = relief (P: keep the bins, M: the region). Gerchberg-Papoulis is
-  // Richardson's iteration on it and needs ~10 steps near the edge; conjugate gradients a few.
-  cv::Mat mask_f;
-  padded_inside.convertTo(mask_f, CV_32F, 1.0 / 255.0);
-  auto apply = [&](const cv::Mat& u, cv::Mat& out) {  // P M u
-    cv::Mat masked = u.mul(mask_f);
-    cv::dft(masked, spectrum, cv::DFT_COMPLEX_OUTPUT);
-    std::vector<std::pair<int, cv::Vec2f>> bins;
-    bins.reserve(kept_bins.size());
-    for (const auto& entry : kept_bins) {
-      bins.emplace_back(entry.first, spectrum.at<cv::Vec2f>(entry.first / spectrum.cols, entry.first % spectrum.cols));
-    }
-    spectrum.setTo(cv::Scalar::all(0));
-    for (const auto& [index, value] : bins) spectrum.at<cv::Vec2f>(index / spectrum.cols, index % spectrum.cols) = value;
-    cv::idft(spectrum, out, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-  };
-  cv::Mat extrapolated = relief.clone(), residual, direction, a_direction;
-  apply(extrapolated, a_direction);
-  residual = relief - a_direction;
-  direction = residual.clone();
-  double rr = residual.dot(residual);
-  for (int it = 0; it < options.edge_iterations && rr > 0; ++it) {
-    apply(direction, a_direction);
-    const double pap = direction.dot(a_direction);
-    if (!(pap > 0)) break;
-    const double alpha = rr / pap;
-    cv::scaleAdd(direction, alpha, extrapolated, extrapolated);
-    cv::scaleAdd(a_direction, -alpha, residual, residual);
-    const double rr_next = residual.dot(residual);
-    cv::scaleAdd(direction, rr_next / rr, residual, direction);
-    rr = rr_next;
-  }
-  for (int r = 0; r < relief.rows; ++r) {
-    const float* d = distance_px.ptr<float>(r);
-    const float* e = extrapolated.ptr<float>(r);
-    float* t = relief.ptr<float>(r);
-    for (int c = 0; c < relief.cols; ++c) {
-      if (d[c] >= full_px + blend_px) continue;
-      const float w = std::clamp((d[c] - full_px) / blend_px, 0.f, 1.f);  // 0: second estimate
-      t[c] = w * t[c] + (1.f - w) * e[c];
-    }
-  }
-}
-
 // The notch filter's output is the relief times the filter's response to the analysed region,
 // which is 1 deep inside and falls towards the edge (about 1/3 of the relief at the edge itself on
 // fabricqa-bench-pilling's knit); the fall depends on how far each lattice frequency lies off the
@@ -263,7 +192,6 @@ YarnTexture EstimateYarnTexture(const cv::Mat& leveled_mm, double spacing_mm, co
   for (const auto& [index, value] : kept_bins) spectrum.at<cv::Vec2f>(index / cols, index % cols) = value;
   cv::Mat relief;
   cv::idft(spectrum, relief, cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-  ExtrapolateAtEdge(leveled_mm, spacing_mm, options, kept_bins, spectrum, relief);
   RescaleAtEdge(leveled_mm, spacing_mm, options, relief);
   // A view, not a copy: callers read it row by row.
   out.relief_mm = relief(cv::Rect(0, 0, leveled_mm.cols, leveled_mm.rows));

@@ -19,14 +19,6 @@ struct YarnTextureOptions {
   // one noisy sample would set; 99.5 put the reference plane below the crests of plain weave and
   // so enlarged every pill's area above it (+4.9 % mean area error, docs/benchmarks.md).
   double crest_percentile = 99.9;
-  // Near the analysed region's edge the relief can be re-estimated with the lattice continued
-  // outside (yarn_texture.cpp): fully within edge_correction_mm, blended over edge_blend_mm more.
-  // Off (0) by default: on fabricqa-bench-pilling it recovered the relief at the edge but did not
-  // bring the edge pills within 0.05 mm (max 0.061 -> 0.063 mm, P95 0.0173 -> 0.0163 mm) and
-  // tripled the texture step (2000 x 1400: ~680 ms CPU, over the 500 ms budget); docs/benchmarks.md.
-  double edge_correction_mm = 0.0;
-  double edge_blend_mm = 5.0;
-  int edge_iterations = 2;  // conjugate-gradient steps of that re-estimate
   // The estimate's fall towards the edge corrected by a gain fitted to the data (yarn_texture.cpp):
   // within edge_gain_zone_mm of the region's edge, over edge_gain_window_mm boxes, at most
   // edge_gain_max. fabricqa-bench-pilling: the small pills within ~9 mm of the edge, which the

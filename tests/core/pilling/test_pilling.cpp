@@ -309,56 +309,12 @@ TEST(MeasurePilling, FlooredPlaneDoesNotRiseWithThePillLoad) {
   }
 }
 
-// Near the analysed region's edge the notch filter averaged the relief with the zero fill outside,
-// so the estimate faded towards the edge (fabricqa-bench-pilling: small pills within ~9 mm of the
-// edge off by up to 0.061 mm). A lattice whose period is not a whole number of DFT bins, NaN
-// outside a 3 mm margin: the relief must be recovered up to the edge, and the interior must
-// keep the estimate it had without the edge correction.
-TEST(YarnTexture, ReliefKeepsItsAmplitudeUpToTheRegionEdge) {
-  SyntheticSurface s;
-  s.relief_mm = 0.08;
-  s.relief_period_mm = 1.23;
-  s.noise_mm = 0.002;
-  s.seed = 11;
-  const HeightMap map = s.Build();
-  const int margin = 30;
-  cv::Mat leveled(map.height_mm.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
-  const cv::Rect region(margin, margin, s.cols - 2 * margin, s.rows - 2 * margin);
-  cv::Mat inner = map.height_mm(region) - cv::mean(map.height_mm(region))[0];
-  inner.copyTo(leveled(region));
-  YarnTextureOptions corrected, uncorrected;
-  corrected.edge_correction_mm = 10;  // opt-in (its CPU cost, yarn_texture.h)
-  corrected.edge_iterations = 2;
-  uncorrected.edge_correction_mm = 0;
-  corrected.edge_gain_window_mm = uncorrected.edge_gain_window_mm = 0;  // the re-estimate alone
-  const YarnTexture with = EstimateYarnTexture(leveled, s.spacing_mm, corrected);
-  const YarnTexture without = EstimateYarnTexture(leveled, s.spacing_mm, uncorrected);
-  ASSERT_GT(with.peaks, 0);
-  double edge_err_with = 0, edge_err_without = 0, interior_change = 0;
-  const int edge_band = 30;  // 3 mm next to the region's edge
-  for (int r = region.y; r < region.y + region.height; ++r) {
-    for (int c = region.x; c < region.x + region.width; ++c) {
-      const int d = std::min({r - region.y, c - region.x, region.y + region.height - 1 - r,
-                              region.x + region.width - 1 - c});
-      const double truth = s.Relief(c * s.spacing_mm, r * s.spacing_mm);
-      const float a = with.relief_mm.at<float>(r, c), b = without.relief_mm.at<float>(r, c);
-      if (d < edge_band) {
-        edge_err_with = std::max(edge_err_with, std::abs(a - truth));
-        edge_err_without = std::max(edge_err_without, std::abs(b - truth));
-      } else if (d > 160) {  // beyond edge_correction_mm + edge_blend_mm
-        interior_change = std::max(interior_change, static_cast<double>(std::abs(a - b)));
-      }
-    }
-  }
-  std::cout << "edge error with / without correction: " << edge_err_with << " / " << edge_err_without << " mm\n";
-  EXPECT_LT(edge_err_with, 0.3 * s.relief_mm);
-  EXPECT_GT(edge_err_without, 0.3 * s.relief_mm);  // the case is a real one for the old estimate
-  EXPECT_EQ(interior_change, 0.0);
-}
-
-// The default correction of the same fall: the estimate rescaled by the gain fitted to the data
-// near the edge (edge_gain_window_mm). Same lattice off the DFT bins, with pills on it that the
-// gain fit must leave out; deeper inside than edge_gain_zone_mm the estimate is untouched.
+// Near the analysed region's edge the notch filter averages the relief with the zero fill outside,
+// so the estimate fades towards the edge (fabricqa-bench-pilling: small pills within ~9 mm of the
+// edge off by up to 0.061 mm). The correction: the estimate rescaled by the gain fitted to the
+// data near the edge (edge_gain_window_mm). A lattice whose period is not a whole number of DFT
+// bins, with pills on it that the gain fit must leave out; deeper inside than edge_gain_zone_mm
+// the estimate is untouched.
 TEST(YarnTexture, EdgeGainRestoresTheReliefNearTheEdge) {
   SyntheticSurface s;
   s.relief_mm = 0.08;
