@@ -138,6 +138,7 @@ std::string ErrorByBorderDistance(const cv::Mat& error_map, const cv::Mat& truth
 // -1 = all, DUMP_DIR: error maps of every case there; capture-and-grade timing (SPECIMENS graded
 // one after the other, 3 by default) when all cases run, or alone with "cg" (the surface cases
 // with SGBM cost minutes of CPU at full resolution).
+// FABRICQA_BENCH_SEED=N renders the specimens of seed N instead of 5 (the same four cases).
 int main(int argc, char** argv) {
   // The same memory policy as fabricqa and fabricqa-cli, so Capture & Grade is timed as they run it.
   fabricqa::RetainFreedMemory();
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
     spec.specimen.wrinkle_severity = c.severity;
     spec.specimen.pilling_grade = c.grade;
     spec.seed = 5;
+    if (const char* seed = std::getenv("FABRICQA_BENCH_SEED")) spec.seed = std::strtoull(seed, nullptr, 10);
     spec = spec.Seeded();
     const sim::VirtualRig rig(spec.rig);
     const auto scene = sim::BuildSpecimenScene(spec, rig);

@@ -51,6 +51,12 @@ void MatchOptions::Check() const {
   CheckOption(plane_relief_px >= 0.0, "plane_relief_px", ">= 0 (0 = off)");
   CheckOption(phase2_max_pixels >= 0.0, "phase2_max_pixels", ">= 0");
   CheckOption(verify_min_pixels >= 0.0, "verify_min_pixels", ">= 0");
+  CheckOption(normalized_fit_weight >= 0.0 && normalized_fit_weight <= 1.0, "normalized_fit_weight",
+              "in [0, 1] (0 = off)");
+  CheckOption(normalized_fit_window_px >= 3 && normalized_fit_window_px <= 31 &&
+                  normalized_fit_window_px % 2 == 1,
+              "normalized_fit_window_px", "odd, in [3, 31]");
+  CheckOption(normalized_fit_floor_grey > 0.0, "normalized_fit_floor_grey", "> 0 (grey levels)");
   CheckOption(cost_filter_radius_px >= 0 && cost_filter_radius_px <= 64, "cost_filter_radius_px",
               "in [0, 64] (0 = off)");
   CheckOption(cost_filter_eps > 0.0, "cost_filter_eps", "> 0 (grey levels squared)");
@@ -95,6 +101,12 @@ void MatchOptions::Describe(OptionSet& set) {
   set.Add("phase2_max_pixels", &phase2_max_pixels,
           "levels larger than this (pixels) skip phase 2 and fit the peak next to the coarser estimate", 0.0, 1e300);
   set.Add("verify_min_pixels", &verify_min_pixels, "verify only images of at least this many pixels", 0.0, 1e300);
+  set.Add("normalized_fit_weight", &normalized_fit_weight,
+          "narrow-fit levels: weight of a second peak fit on contrast-normalized views (0 = off)", 0.0, 1.0);
+  set.Add("normalized_fit_window_px", &normalized_fit_window_px,
+          "box of the local contrast normalization (odd, px)", 3, 31);
+  set.Add("normalized_fit_floor_grey", &normalized_fit_floor_grey,
+          "local contrast below this is not amplified by the normalization (grey levels)", 1e-3, 255.0);
   set.Add("verify_rho_t", &verify_rho_t,
           "textured pixels whose NCC at the final disparity is below this are invalid (-1 = off)", -1.0, 0.99);
   set.Add("cost_filter_radius_px", &cost_filter_radius_px,

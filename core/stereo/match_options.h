@@ -41,6 +41,16 @@ struct MatchOptions {
   // correlation peak next to the upsampled estimate (core/stereo/narrow_fit.h).
   double phase2_max_pixels = 3e6;
   double refit_step_px = 0.25;
+  // Beyond the thesis: at a narrow-fit level the peak is fitted a second time on both views with
+  // their local contrast equalized (core/stereo/contrast_normalize.h: where the albedo follows
+  // the relief, as on denim, the plain fit reads the disparity at the stripes' edges). Where both
+  // fits find the peak the disparity is (1 - w) x the plain fit + w x the normalized one, where
+  // only the normalized fit finds it, that one. 0 = off. The normalized fit alone is noisier on
+  // weaves whose texture is strong everywhere; the blend of the two is better than either on
+  // the simulated specimens (docs/benchmarks.md, "End to end").
+  double normalized_fit_weight = 0.7;
+  int normalized_fit_window_px = 3;        // box of the local mean and contrast (odd)
+  double normalized_fit_floor_grey = 2.0;  // contrast below this is not amplified (grey levels)
   std::string method = "proposed";
   // Beyond the thesis.
   double vertical_search_px = 1.0;  // residual vertical disparity tolerated (full-res px); 0 = off

@@ -19,6 +19,7 @@
 #include "core/stereo/fast_math.h"
 #include "core/stereo/grey.h"
 #include "core/stereo/hot_loop.h"
+#include "core/stereo/contrast_normalize.h"
 #include "core/stereo/narrow_fit.h"
 #include "core/stereo/peak_rows.h"
 #include "core/stereo/ncc.h"
@@ -493,7 +494,19 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       ls = WindowStats{};
       good.release();
       model = PeakModel{};
-      NarrowFitResult fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt);
+      NarrowFitResult fit;
+      if (opt.normalized_fit_weight > 0.0) {
+        NarrowFitPair normalized;
+        normalized.left = NormalizeLocalContrast(pl[l], opt.normalized_fit_window_px,
+                                                 opt.normalized_fit_floor_grey);
+        normalized.right = NormalizeLocalContrast(pr[l], opt.normalized_fit_window_px,
+                                                  opt.normalized_fit_floor_grey);
+        normalized.weight = static_cast<float>(opt.normalized_fit_weight);
+        clock.Lap("level" + std::to_string(l) + "_normalize");
+        fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt, false, &normalized);
+      } else {
+        fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt);
+      }
       d_up.release();
       // The verification needs only the narrow fit's weak mask from here on.
       ls = WindowStats{};

@@ -168,11 +168,27 @@ FQA_HOT_LOOP void FitRow(const float* __restrict rm, const float* __restrict rc,
            sigma_t, rho_t, verify_rho_t, d, good, ik, r0, weak);
 }
 
+// Folds the second pair's fit of one row into the first's: where both found the peak, the
+// blend; where only the second did, its estimate, model and good flag. (weak stays the first
+// pair's: the verification's test is on the plain views.)
+FQA_HOT_LOOP void MergeRow(const float* __restrict d2, const uchar* __restrict good2,
+                           const float* __restrict ik2, const float* __restrict r02, int w,
+                           float weight, float* __restrict d, uchar* __restrict good,
+                           float* __restrict ik, float* __restrict r0) {
+  for (int x = 0; x < w; ++x) {
+    const bool second = good2[x] != 0, both = second & (good[x] != 0);
+    d[x] = both ? d[x] + weight * (d2[x] - d[x]) : (second ? d2[x] : d[x]);
+    ik[x] = second & !both ? ik2[x] : ik[x];
+    r0[x] = second & !both ? r02[x] : r0[x];
+    good[x] = second ? 255 : good[x];
+  }
+}
+
 }  // namespace
 
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
-                          const MatchOptions& opt, bool keep_maps) {
+                          const MatchOptions& opt, bool keep_maps, const NarrowFitPair* second) {
   const int w = left.cols, h = left.rows;
   const int r = opt.window_px / 2, k = 2 * r + 1;
   const float norm = 1.0f / static_cast<float>(k * k);
@@ -194,20 +210,31 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
   // row go to a ring of k + 1 rows, and each output row sums k of them. Nothing image-sized is
   // held besides the outputs (the whole-image version made ten 40 MB temporaries at 10 Mpx,
   // and first-touching fresh memory is a large part of the cost on this VM).
+  if (second) {
+    CV_Assert(second->left.size() == left.size() && second->right.size() == right.size() &&
+              second->left.type() == CV_32F && second->right.type() == CV_32F);
+  }
+  const int pairs = second ? 2 : 1;
+  const size_t row_channels = static_cast<size_t>(kChannels) * pairs * w;
   ParallelRows(h, [&](int y0, int y1) {
     const int slots = k + 1;
-    std::vector<float> ring(static_cast<size_t>(slots) * kChannels * w);
+    std::vector<float> ring(static_cast<size_t>(slots) * row_channels);
     std::vector<int> ring_row(slots, -1);
     std::vector<float> warped(w), raw(static_cast<size_t>(kChannels) * w), pad(w + 2 * r);
-    std::vector<float> sums(static_cast<size_t>(kChannels) * w), mw(w), iw(w), ml(w), il(w);
+    std::vector<float> sums(row_channels), mw(w), iw(w), ml(w), il(w);
     std::vector<float> rm_row(w), rp_row(w), rc_row(w), sd_row(w);
+    // The second pair's fit of the current row, merged into the first's.
+    std::vector<float> d2, ik2, r02, sd2, rc2;
+    std::vector<uchar> good2, weak2;
+    if (second) {
+      d2.resize(w), ik2.resize(w), r02.resize(w), sd2.resize(w), rc2.resize(w);
+      good2.resize(w), weak2.resize(w);
+    }
     std::vector<const float*> rows(k);
-    auto row_sums = [&](int j) -> const float* {
-      const int slot = j % slots;
-      float* dst = ring.data() + static_cast<size_t>(slot) * kChannels * w;
-      if (ring_row[slot] == j) return dst;
-      WarpRightRow(right, d_up.ptr<float>(j), vertical, j, warped.data());
-      const float* l = left.ptr<float>(j);
+    // The window row sums of pair p's channels for source row j (dst: kChannels rows of w).
+    auto channel_sums = [&](const cv::Mat& l_image, const cv::Mat& r_image, int j, float* dst) {
+      WarpRightRow(r_image, d_up.ptr<float>(j), vertical, j, warped.data());
+      const float* l = l_image.ptr<float>(j);
       const float* q = warped.data();
       float* c_l = raw.data() + static_cast<size_t>(kL) * w;
       float* c_l2 = raw.data() + static_cast<size_t>(kL2) * w;
@@ -221,34 +248,49 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
         RowBoxSum(raw.data() + static_cast<size_t>(c) * w, w, r, pad.data(),
                   dst + static_cast<size_t>(c) * w);
       }
+    };
+    auto row_sums = [&](int j) -> const float* {
+      const int slot = j % slots;
+      float* dst = ring.data() + static_cast<size_t>(slot) * row_channels;
+      if (ring_row[slot] == j) return dst;
+      channel_sums(left, right, j, dst);
+      if (second) channel_sums(second->left, second->right, j, dst + static_cast<size_t>(kChannels) * w);
       ring_row[slot] = j;
       return dst;
+    };
+    // NCC at -1, 0, +1 and the peak fit of one pair's sums (channel block at `s`).
+    auto fit_row = [&](const float* s, int y, float* sd, float* rho_c, float* d, uchar* good,
+                       float* ik, float* r0, uchar* weak) {
+      const float* s_l = s + static_cast<size_t>(kL) * w;
+      const float* s_l2 = s + static_cast<size_t>(kL2) * w;
+      const float* s_w = s + static_cast<size_t>(kW) * w;
+      const float* s_w2 = s + static_cast<size_t>(kW2) * w;
+      const float* s_m = s + static_cast<size_t>(kProdMinus) * w;
+      const float* s_c = s + static_cast<size_t>(kProdCentre) * w;
+      const float* s_p = s + static_cast<size_t>(kProdPlus) * w;
+      WindowMoments(s_w, s_w2, w, norm, kMinStd, mw.data(), iw.data(), nullptr);
+      WindowMoments(s_l, s_l2, w, norm, kMinStd, ml.data(), il.data(), sd);
+      NccTriple(s_m, s_c, s_p, ml.data(), il.data(), mw.data(), iw.data(), w, norm, rm_row.data(),
+                rho_c, rp_row.data());
+      FitRow(rm_row.data(), rho_c, rp_row.data(), lr_ok.ptr<uchar>(y), sd, d_up.ptr<float>(y), w,
+             sigma_t, rho_t, verify_rho_t, d, good, ik, r0, weak);
     };
     for (int y = y0; y < y1; ++y) {
       for (int t = 0; t < k; ++t) rows[t] = row_sums(Reflect101(y - r + t, h));
       // The channels of a ring row are contiguous: one sum over all of them.
-      SumRows(rows.data(), k, 0, kChannels * w, sums.data());
-      const float* s_l = sums.data() + static_cast<size_t>(kL) * w;
-      const float* s_l2 = sums.data() + static_cast<size_t>(kL2) * w;
-      const float* s_w = sums.data() + static_cast<size_t>(kW) * w;
-      const float* s_w2 = sums.data() + static_cast<size_t>(kW2) * w;
-      const float* s_m = sums.data() + static_cast<size_t>(kProdMinus) * w;
-      const float* s_c = sums.data() + static_cast<size_t>(kProdCentre) * w;
-      const float* s_p = sums.data() + static_cast<size_t>(kProdPlus) * w;
+      SumRows(rows.data(), k, 0, static_cast<int>(row_channels), sums.data());
       float* sd = keep_maps ? out.left_std.ptr<float>(y) : sd_row.data();
-      WindowMoments(s_w, s_w2, w, norm, kMinStd, mw.data(), iw.data(), nullptr);
-      WindowMoments(s_l, s_l2, w, norm, kMinStd, ml.data(), il.data(), sd);
-      const uchar* lr = lr_ok.ptr<uchar>(y);
-      const float* du = d_up.ptr<float>(y);
-      float* d = out.disparity.ptr<float>(y);
       float* rho_c = keep_maps ? out.rho_centre.ptr<float>(y) : rc_row.data();
+      float* d = out.disparity.ptr<float>(y);
       uchar* good = out.good.ptr<uchar>(y);
       float* ik = out.model.inv_k.ptr<float>(y);
       float* r0 = out.model.rho0.ptr<float>(y);
-      NccTriple(s_m, s_c, s_p, ml.data(), il.data(), mw.data(), iw.data(), w, norm, rm_row.data(),
-                rho_c, rp_row.data());
-      FitRow(rm_row.data(), rho_c, rp_row.data(), lr, sd, du, w, sigma_t, rho_t, verify_rho_t, d,
-             good, ik, r0, out.weak.ptr<uchar>(y));
+      fit_row(sums.data(), y, sd, rho_c, d, good, ik, r0, out.weak.ptr<uchar>(y));
+      if (second) {
+        fit_row(sums.data() + static_cast<size_t>(kChannels) * w, y, sd2.data(), rc2.data(),
+                d2.data(), good2.data(), ik2.data(), r02.data(), weak2.data());
+        MergeRow(d2.data(), good2.data(), ik2.data(), r02.data(), w, second->weight, d, good, ik, r0);
+      }
     }
   });
   return out;

@@ -31,12 +31,23 @@ struct NarrowFitResult {
   cv::Mat rho_centre, left_std;
 };
 
+// A second pair of views of the same scene (the contrast-normalized ones,
+// MatchOptions::normalized_fit_weight), fitted in the same pass along the same estimate. Where
+// both pairs find the peak the disparity is (1 - weight) x the first's + weight x the second's;
+// where only the second does, its estimate, model and good flag. `weak` and the kept maps stay
+// the first pair's (the verification's NCC test is on the plain views).
+struct NarrowFitPair {
+  cv::Mat left, right;  // CV_32F, the sizes of the first pair
+  float weight = 0.0f;
+};
+
 // left: this level's left image (its window stats are computed in the same pass); right: this level's right image, resampled
 // inside along d_up and `vertical` (may be empty) as WarpRight does; lr_ok: the coarse left-right
 // check, upsampled (CV_8U).
 NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
                           const cv::Mat& d_up, const cv::Mat& vertical, const cv::Mat& lr_ok,
-                          const MatchOptions& options, bool keep_maps = false);
+                          const MatchOptions& options, bool keep_maps = false,
+                          const NarrowFitPair* second = nullptr);
 
 // NCC of each left window with the right image resampled at disparity + offsets[i] (and
 // `vertical`, may be empty), i.e. NccAtShift at shift 0 on WarpRight's output, for every offset in
