@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <utility>
 
 #include <Eigen/Dense>
@@ -16,16 +15,12 @@ namespace {
 // fabric: a (1 - r^2/R^2)^2 dome reaches its foot R at 1.85 of that radius, and the fit needs a
 // ring of the patch around it about as wide.
 constexpr double kBaseWindowPerHalfRadius = 4.0;
-// The dome with its skirt, left out of that fit: its foot and a little more (1.2 R).
+// The dome with its skirt, left out of that fit: its foot and a little more (1.08 R).
 constexpr double kFootPerHalfRadius = 2.0;
 // A pill whose fitted base stands less than this above the fabric level at its top stands on the
 // fabric (within the fit's error, 2.5 % of a pill's area); unless its cluster reaches beyond its
 // foot onto something else, the cluster is left as it is.
 constexpr double kRaisedBaseMm = 0.005;
-// How far a path down a dome may climb again and still be on the dome: above the noise on the
-// smoothed surface (~2 um) and the steps around a dip in a flank, below the rise of a patch
-// beside the pill above the pill's foot (0.013 mm on fabricqa-bench-pilling's plain_weave_g1_2).
-constexpr float kClimbToleranceMm = 0.0f;
 
 // Union-find over the samples of one component's bounding box, reused between components.
 struct Flood {
@@ -242,28 +237,22 @@ cv::Mat DomeFootprint(const cv::Mat& surface, const cv::Mat& smooth, const cv::M
            labels.at<int>(r, c) == id && surface.at<float>(r, c) > base.At(r, c) + offset;
   };
   if (!inside(peak.y, peak.x)) return dome;
-  // Best-first from the top: each sample's level is the lowest point of the highest path to it;
-  // a path may climb kClimbToleranceMm above its lowest point (noise, and the steps around a
-  // dip in the flank), no more.
-  using Entry = std::pair<float, int>;  // level, index in bbox
-  std::priority_queue<Entry> queue;
-  const int w = bbox.width;
-  auto index = [&](int r, int c) { return (r - bbox.y) * w + (c - bbox.x); };
-  queue.push({smooth.at<float>(peak.y, peak.x), index(peak.y, peak.x)});
-  while (!queue.empty()) {
-    const auto [level, i] = queue.top();
-    queue.pop();
-    uchar& here = dome.at<uchar>(i / w, i % w);
-    if (here) continue;
-    here = 255;
-    const int pr = bbox.y + i / w, pc = bbox.x + i % w;
+  // No tolerance for climbing: the patch beside a pill rises only ~0.013 mm above the pill's foot
+  // (fabricqa-bench-pilling's plain_weave_g1_2), and 0.002 mm let it in already (docs/benchmarks.md).
+  std::vector<cv::Point> stack{peak};
+  dome.at<uchar>(peak.y - bbox.y, peak.x - bbox.x) = 255;
+  while (!stack.empty()) {
+    const cv::Point p = stack.back();
+    stack.pop_back();
+    const float top = smooth.at<float>(p.y, p.x);
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
-        const int r = pr + dr, c = pc + dc;
-        if ((dr == 0 && dc == 0) || !inside(r, c) || dome.at<uchar>(r - bbox.y, c - bbox.x)) continue;
-        const float z = smooth.at<float>(r, c);
-        if (z > level + kClimbToleranceMm) continue;
-        queue.push({std::min(level, z), index(r, c)});
+        const int r = p.y + dr, c = p.x + dc;
+        if ((dr == 0 && dc == 0) || !inside(r, c)) continue;
+        uchar& d = dome.at<uchar>(r - bbox.y, c - bbox.x);
+        if (d || smooth.at<float>(r, c) > top) continue;
+        d = 255;
+        stack.push_back({c, r});
       }
     }
   }

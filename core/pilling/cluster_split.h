@@ -50,10 +50,9 @@ PillBase FitPillBase(const cv::Mat& surface, cv::Point peak, double peak_mm, dou
                      double fabric_level_mm, int foot_radius_px, int window_radius_px, double outlier_mm);
 
 // The dome of the pill whose top is `peak` in region `id`: the samples reached from the top by
-// paths that do not climb again on `smooth` (beyond a noise tolerance) and stay above
-// base + offset on `surface`, within the base's fit window. Without the no-climb rule the part of
-// a patch that rises beside the pill above the fitted base would count as dome. CV_8U over
-// `bbox`, 255 = dome.
+// paths that never climb on `smooth` and stay above base + offset on `surface`, within the base's
+// fit window. Without the no-climb rule the part of a patch that rises beside the pill above the
+// fitted base would count as dome. CV_8U over `bbox`, 255 = dome.
 cv::Mat DomeFootprint(const cv::Mat& surface, const cv::Mat& smooth, const cv::Mat& labels, int id,
                       const cv::Rect& bbox, cv::Point peak, const PillBase& base, double offset);
 
