@@ -4,7 +4,10 @@
 //
 //   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-middlebury]
 //                         [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]
-//                         [--refits-per-level N] [--iterations N] [--retain-heap]
+//                         [--refits-per-level N] [--iterations N] [--retain-heap] [--pair NAME]
+//
+// --pair NAME: only the Middlebury pairs whose name contains NAME (e.g. tsukuba), and of the
+// matchers only ours proposed (with the option's rows) and SGBM: for quick looks at one pair.
 //
 // --retain-heap: glibc keeps freed memory in the heap (no mmap per large block, no trim), so a
 // buffer freed by one stage is reused by the next without first-touch page faults, which cost
@@ -94,12 +97,15 @@ struct Row {
   double ms;
 };
 
+std::string g_pair_filter;  // --pair
+
 void PrintMiddlebury(const std::string& data_dir) {
   const std::vector<std::string> pairs = {"middlebury-tsukuba", "middlebury-venus",
                                           "middlebury-teddy", "middlebury-aloe-opencv"};
   const std::vector<double> thresholds = {0.5, 1.0, 2.0};
   std::cout << "### Middlebury (dense maps, every pixel of the mask counts)\n\n";
   for (const auto& name : pairs) {
+    if (!g_pair_filter.empty() && name.find(g_pair_filter) == std::string::npos) continue;
     const MiddleburyPair pair = LoadMiddleburyPair(data_dir + "/" + name);
     std::vector<Row> rows;
     auto add = [&](const std::string& matcher, const cv::Mat& d, double ms) {
@@ -108,6 +114,7 @@ void PrintMiddlebury(const std::string& data_dir) {
       }
     };
     for (const char* method : {"proposed", "integer", "parabola", "gaussian"}) {
+      if (!g_pair_filter.empty() && std::string(method) != "proposed") continue;
       MatchOptions o;
       o.method = method;
       Stopwatch watch;
@@ -233,13 +240,14 @@ int main(int argc, char** argv) {
     else if (a == "--phase2-max-pixels" && i + 1 < argc) g_phase2_max_pixels = std::stod(argv[++i]);
     else if (a == "--refits-per-level" && i + 1 < argc) g_refits_per_level = std::stoi(argv[++i]);
     else if (a == "--iterations" && i + 1 < argc) g_iterations = std::stoi(argv[++i]);
+    else if (a == "--pair" && i + 1 < argc) g_pair_filter = argv[++i];
     else if (a == "--retain-heap") {
       fabricqa::RetainFreedMemory();
     }
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
                    "[--skip-middlebury] [--skip-baselines-large] [--reps N] [--phase2-max-pixels N] [--refits-per-level N] "
-                   "[--iterations N] [--retain-heap]\n";
+                   "[--iterations N] [--retain-heap] [--pair NAME]\n";
       return 2;
     }
   }

@@ -71,6 +71,52 @@ void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
   disparity = out;
 }
 
+// The same pass for the per-pixel cost: the similarity the volume was built from, at the
+// estimate and one pixel either side of it (the right view interpolated), filtered by the same
+// guided filter. (The NCC pass above, after the per-pixel cost, moved Tsukuba's estimates off
+// the volume's own peaks: bad>0.5 11.8 % without passes, 16.4 % with two.)
+void RefinePassPixelCost(const PixelCostView& lv, const PixelCostView& rv,
+                         cv::ximgproc::GuidedFilter& filter, cv::Mat& disparity, cv::Mat& best_rho) {
+  const int w = disparity.cols, h = disparity.rows;
+  cv::Mat similarity[3], filtered[3];
+  for (int s = -1; s <= 1; ++s) {
+    cv::Mat& m = similarity[s + 1];
+    m.create(disparity.size(), CV_32F);
+    ParallelRows(h, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        const float* d = disparity.ptr<float>(y);
+        float* o = m.ptr<float>(y);
+        for (int x = 0; x < w; ++x) o[x] = PixelSimilarityAt(lv, rv, x, y, d[x] + static_cast<float>(s));
+      }
+    });
+    filter.filter(m, filtered[s + 1]);
+  }
+  cv::Mat out(disparity.size(), CV_32F);
+  best_rho.create(disparity.size(), CV_32F);
+  ParallelRows(h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* d = disparity.ptr<float>(y);
+      const float* rm = filtered[0].ptr<float>(y);
+      const float* rc = filtered[1].ptr<float>(y);
+      const float* rp = filtered[2].ptr<float>(y);
+      float* o = out.ptr<float>(y);
+      float* br = best_rho.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        float step;
+        if (rc[x] >= rm[x] && rc[x] >= rp[x]) {
+          step = FitGaussian(rm[x], rc[x], rp[x]).offset;
+          br[x] = rc[x];
+        } else {
+          step = rm[x] > rp[x] ? -1.0f : 1.0f;
+          br[x] = std::max(rm[x], rp[x]);
+        }
+        o[x] = d[x] + step;
+      }
+    }
+  });
+  disparity = out;
+}
+
 }  // namespace
 
 CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
@@ -170,7 +216,11 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
   out.rho = track.best_rho;
   track = ShiftTracker{};
   for (int pass = 0; pass < opt.cost_filter_refine_passes; ++pass) {
-    RefinePass(left, ls, right, *filter, opt.window_px, out.disparity, out.rho);
+    if (ncc) {
+      RefinePass(left, ls, right, *filter, opt.window_px, out.disparity, out.rho);
+    } else {
+      RefinePassPixelCost(lv, rv, *filter, out.disparity, out.rho);
+    }
   }
   out.disparity.setTo(std::numeric_limits<float>::quiet_NaN(), occluded);
   if (opt.cost_filter_median_radius_px > 0) {

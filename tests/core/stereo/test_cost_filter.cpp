@@ -9,6 +9,7 @@
 
 #include "core/stereo/evaluate.h"
 #include "core/stereo/matcher.h"
+#include "core/stereo/synthetic_pair.h"
 #include "tests/core/stereo/band_limited_texture.h"
 
 namespace fabricqa::stereo {
@@ -179,6 +180,32 @@ TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
   EXPECT_GT(ea.bad_percent[0], 50.0);
   EXPECT_LT(eb.bad_percent[0], 35.0);
   EXPECT_LT(eb.bad_percent[0], 0.5 * ea.bad_percent[0]);
+}
+
+TEST(CostFilter, SubPixelPassesRefineWithTheVolumesOwnCost) {
+  // A slanted plane: the winner of the integer volume is up to half a pixel off; the passes
+  // fit the same per-pixel similarity around the estimate and must bring it closer, and they
+  // must not undo the thin bar the per-pixel cost keeps.
+  SyntheticPlaneSpec spec;
+  spec.size = cv::Size(240, 160);
+  spec.d0 = 8.3;
+  spec.dx = 0.013;
+  spec.dy = 0.007;
+  spec.seed = 31;
+  const SyntheticPair plane = MakeSlantedPlanePair(spec);
+  cv::Mat inner(spec.size, CV_8U, cv::Scalar(0));
+  inner(cv::Rect(30, 10, spec.size.width - 40, spec.size.height - 20)).setTo(255);
+  MatchOptions none, passes;
+  none.cost_filter_radius_px = passes.cost_filter_radius_px = 9;
+  none.cost_filter_refine_passes = 0;
+  ASSERT_EQ(passes.cost_filter_refine_passes, 2);  // the option's default
+  const DisparityErrors e0 = EvaluateDisparity(
+      DensifyForEvaluation(Match(plane.left, plane.right, 0, 24, none).disparity), plane.disparity, inner, {0.5});
+  const DisparityErrors e2 = EvaluateDisparity(
+      DensifyForEvaluation(Match(plane.left, plane.right, 0, 24, passes).disparity), plane.disparity, inner, {0.5});
+  std::printf("slanted plane, per-pixel cost: RMS %.4f px without passes, %.4f px with two\n", e0.rms, e2.rms);
+  EXPECT_LT(e2.rms, 0.8 * e0.rms);
+  EXPECT_LT(e2.rms, 0.13);  // measured 0.156 -> 0.114
 }
 
 TEST(CostFilter, RejectsAnUnknownCostAndMedianRadius) {
