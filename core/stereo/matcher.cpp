@@ -6,13 +6,10 @@
 #include <sstream>
 #include <vector>
 
-#include <sys/resource.h>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/log.h"
-#include "core/common/stopwatch.h"
 #include "core/jobs/job.h"
 #include "core/stereo/bspline.h"
 #include "core/stereo/cost_filter.h"
@@ -26,69 +23,12 @@
 #include "core/stereo/phase1.h"
 #include "core/stereo/plane_prior.h"
 #include "core/stereo/refine.h"
+#include "core/stereo/stage_clock.h"
 #include "core/stereo/validity.h"
 #include "core/stereo/warp.h"
 
 namespace fabricqa::stereo {
 namespace {
-
-// cv::setNumThreads is process-wide: restore the caller's setting on the way out.
-class ThreadScope {
- public:
-  explicit ThreadScope(int threads) : previous_(cv::getNumThreads()), active_(threads > 0) {
-    if (active_) cv::setNumThreads(threads);
-  }
-  ~ThreadScope() {
-    if (active_) cv::setNumThreads(previous_);
-  }
-  ThreadScope(const ThreadScope&) = delete;
-  ThreadScope& operator=(const ThreadScope&) = delete;
-
- private:
-  int previous_;
-  bool active_;
-};
-
-// Process CPU time (all threads), ms: on a shared machine the wall time of a stage also measures
-// the neighbours, so the log gives both.
-double ProcessCpuMs() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
-         (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
-}
-
-// Minor page faults so far (first touches of fresh memory: ~2.5 ms of CPU per 1000 on this VM).
-long ProcessMinorFaults() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_minflt;
-}
-
-class StageClock {
- public:
-  explicit StageClock(std::vector<std::pair<std::string, double>>& out)
-      : out_(out), cpu_start_(ProcessCpuMs()), faults_start_(ProcessMinorFaults()) {}
-  void Lap(const std::string& stage) {
-    out_.emplace_back(stage, watch_.ElapsedMs());
-    watch_.Restart();
-    const double cpu = ProcessCpuMs();
-    const long faults = ProcessMinorFaults();
-    cpu_text_ << " " << stage << "=" << static_cast<long>(cpu - cpu_start_);
-    fault_text_ << " " << stage << "=" << faults - faults_start_;
-    cpu_start_ = cpu;
-    faults_start_ = faults;
-  }
-  std::string CpuText() const { return cpu_text_.str(); }
-  std::string FaultText() const { return fault_text_.str(); }
-
- private:
-  std::vector<std::pair<std::string, double>>& out_;
-  Stopwatch watch_;
-  double cpu_start_;
-  long faults_start_;
-  std::ostringstream cpu_text_, fault_text_;
-};
 
 std::string SizeText(const cv::Mat& m) {
   return std::to_string(m.cols) + " x " + std::to_string(m.rows);
