@@ -12,9 +12,10 @@ namespace fabricqa {
 namespace {
 
 // The window a pill's base is fitted over, in radii of the dome at half its height above the
-// fabric: a (1 - r^2/R^2)^2 dome reaches its foot R at 1.85 of that radius, and the fit needs a
-// ring of the patch around it about as wide.
-constexpr double kBaseWindowPerHalfRadius = 4.0;
+// fabric: a (1 - r^2/R^2)^2 dome reaches its foot R at 1.85 of that radius, and the fit takes the
+// ring from 2 to 3.5 of them (1.1-1.9 R). Wider, the quadratic follows a 3-10 mm patch less well
+// (fabricqa-bench-pilling, areas outside 10 %: 5 radii 10 pills, 4 radii 3, 3.5 and 3 radii 2).
+constexpr double kBaseWindowPerHalfRadius = 3.5;
 // The dome with its skirt, left out of that fit: its foot and a little more (1.08 R).
 constexpr double kFootPerHalfRadius = 2.0;
 // A pill whose fitted base stands less than this above the fabric level at its top stands on the
