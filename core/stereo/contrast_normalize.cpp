@@ -11,44 +11,6 @@
 namespace fabricqa::stereo {
 namespace {
 
-// cv::BORDER_REFLECT_101, the box filters' border rule (cv::boxFilter's default).
-inline int Reflect101(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) {
-    if (i < 0) i = -i;
-    if (i >= n) i = 2 * n - 2 - i;
-  }
-  return i;
-}
-
-// Sum of `row` over [x - r, x + r] for every x, reflected at the ends; pad: w + 2 r floats.
-FQA_HOT_LOOP void HorizontalSum(const float* row, int w, int r, float* pad, float* out) {
-  for (int i = -r; i < 0; ++i) pad[i + r] = row[Reflect101(i, w)];
-  for (int x = 0; x < w; ++x) pad[x + r] = row[x];
-  for (int i = w; i < w + r; ++i) pad[i + r] = row[Reflect101(i, w)];
-  for (int x = 0; x < w; ++x) out[x] = pad[x];
-  for (int t = 1; t <= 2 * r; ++t) {
-    const float* p = pad + t;
-    for (int x = 0; x < w; ++x) out[x] += p[x];
-  }
-}
-
-// Sum of k rows into out (vertical box sums); the 3-row case unrolled, so it vectorizes.
-FQA_HOT_LOOP void SumRows(const float* const* rows, int k, int w, float* __restrict out) {
-  if (k == 3) {
-    const float* __restrict a = rows[0];
-    const float* __restrict b = rows[1];
-    const float* __restrict c = rows[2];
-    for (int x = 0; x < w; ++x) out[x] = (a[x] + b[x]) + c[x];
-    return;
-  }
-  for (int x = 0; x < w; ++x) out[x] = rows[0][x];
-  for (int t = 1; t < k; ++t) {
-    const float* __restrict src = rows[t];
-    for (int x = 0; x < w; ++x) out[x] += src[x];
-  }
-}
-
 FQA_HOT_LOOP void Detail(const float* __restrict g, const float* __restrict box_sum, int w,
                          float norm, float* __restrict detail, float* __restrict energy) {
   for (int x = 0; x < w; ++x) {
@@ -85,7 +47,7 @@ cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_
     auto grey_sum = [&](int j) -> const float* {
       float* dst = grey_sums.data() + static_cast<size_t>(j % slots) * w;
       if (grey_row[j % slots] != j) {
-        HorizontalSum(grey.ptr<float>(j), w, r, pad.data(), dst);
+        RowBoxSum(grey.ptr<float>(j), w, r, pad.data(), dst);
         grey_row[j % slots] = j;
       }
       return dst;
@@ -96,9 +58,9 @@ cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_
       if (detail_row[slot] != j) {
         for (int t = 0; t < k; ++t) rows[t] = grey_sum(Reflect101(j - r + t, h));
         float* d = details.data() + static_cast<size_t>(slot) * w;
-        SumRows(rows.data(), k, w, box.data());
+        SumRows(rows.data(), k, 0, w, box.data());
         Detail(grey.ptr<float>(j), box.data(), w, norm, d, energy.data());
-        HorizontalSum(energy.data(), w, r, pad.data(), energy_sums.data() + static_cast<size_t>(slot) * w);
+        RowBoxSum(energy.data(), w, r, pad.data(), energy_sums.data() + static_cast<size_t>(slot) * w);
         detail_row[slot] = j;
       }
       return slot;
@@ -111,7 +73,7 @@ cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_
         e_rows[t] = energy_sums.data() + static_cast<size_t>(slot) * w;
         if (j == y) centre = slot;
       }
-      SumRows(e_rows.data(), k, w, box.data());
+      SumRows(e_rows.data(), k, 0, w, box.data());
       Normalize(details.data() + static_cast<size_t>(centre) * w, box.data(), w, norm, floor2,
                 kGain, out.ptr<float>(y));
     }

@@ -12,6 +12,16 @@
 
 namespace fabricqa::stereo {
 
+// The border rule of cv::BORDER_REFLECT_101, which the image-wide box filters use.
+inline int Reflect101(int i, int n) {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) {
+    if (i < 0) i = -i;
+    if (i >= n) i = 2 * n - 2 - i;
+  }
+  return i;
+}
+
 // Window sums along a row (window 2r + 1, cv::BORDER_REFLECT_101 ends) of `raw` (w values) into
 // `out`; pad holds w + 2r floats of scratch.
 void RowBoxSum(const float* raw, int w, int r, float* pad, float* out);

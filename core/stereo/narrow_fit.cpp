@@ -18,18 +18,7 @@ namespace {
 // W, W^2, and L times W one column right, in place and one column left.
 enum Channel { kL, kL2, kW, kW2, kProdMinus, kProdCentre, kProdPlus, kChannels };
 
-// The border rule of cv::BORDER_REFLECT_101, which the image-wide box filters use.
-inline int Reflect101(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) {
-    if (i < 0) i = -i;
-    if (i >= n) i = 2 * n - 2 - i;
-  }
-  return i;
-}
-
 }  // namespace
-
 FQA_HOT_LOOP void RowBoxSum(const float* raw, int w, int r, float* pad, float* out) {
   if (w > 2 * r) {
     for (int i = 0; i < r; ++i) {
