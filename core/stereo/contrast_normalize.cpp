@@ -27,13 +27,15 @@ FQA_HOT_LOOP void Normalize(const float* __restrict detail, const float* __restr
 
 }  // namespace
 
-cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_grey) {
+cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_grey,
+                               cv::Mat* energy_out) {
   CV_Assert(grey.type() == CV_32F && window_px >= 1 && window_px % 2 == 1);
   constexpr float kGain = 20.0f;
   const int w = grey.cols, h = grey.rows, r = window_px / 2, k = window_px;
   const float norm = 1.0f / static_cast<float>(k * k);
   const float floor2 = static_cast<float>(floor_grey * floor_grey);
   cv::Mat out(grey.size(), CV_32F);
+  if (energy_out) energy_out->create(grey.size(), CV_32F);
   // One streaming pass per stripe of rows: row sums of the grey image, then the detail row (grey
   // minus the box mean) and the row sums of its square, each in a small ring of rows, so nothing
   // image-sized is made besides the output (two box filters and their temporaries cost 4x the
@@ -74,6 +76,10 @@ cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_
         if (j == y) centre = slot;
       }
       SumRows(e_rows.data(), k, 0, w, box.data());
+      if (energy_out) {
+        float* e = energy_out->ptr<float>(y);
+        for (int x = 0; x < w; ++x) e[x] = box[x] * norm;
+      }
       Normalize(details.data() + static_cast<size_t>(centre) * w, box.data(), w, norm, floor2,
                 kGain, out.ptr<float>(y));
     }

@@ -17,6 +17,9 @@ namespace fabricqa::stereo {
 // windows keep a grey-level std of about 20 (sigma_t keeps its meaning); window_px: the box (odd);
 // floor_grey: contrast below this (grey levels) is not amplified, so noise on flat areas stays
 // small. CV_32F in, CV_32F out.
-cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_grey);
+// energy (optional): the local energy itself, the box mean of (g - box mean)^2 (grey levels^2),
+// which NarrowFitPair::left_energy takes.
+cv::Mat NormalizeLocalContrast(const cv::Mat& grey, int window_px, double floor_grey,
+                               cv::Mat* energy = nullptr);
 
 }  // namespace fabricqa::stereo

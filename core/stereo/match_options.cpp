@@ -53,6 +53,8 @@ void MatchOptions::Check() const {
   CheckOption(verify_min_pixels >= 0.0, "verify_min_pixels", ">= 0");
   CheckOption(normalized_fit_weight >= 0.0 && normalized_fit_weight <= 1.0, "normalized_fit_weight",
               "in [0, 1] (0 = off)");
+  CheckOption(normalized_fit_full_share >= 0.0 && normalized_fit_full_share < 1.0,
+              "normalized_fit_full_share", "in [0, 1)");
   CheckOption(normalized_fit_window_px >= 3 && normalized_fit_window_px <= 31 &&
                   normalized_fit_window_px % 2 == 1,
               "normalized_fit_window_px", "odd, in [3, 31]");
@@ -102,7 +104,10 @@ void MatchOptions::Describe(OptionSet& set) {
           "levels larger than this (pixels) skip phase 2 and fit the peak next to the coarser estimate", 0.0, 1e300);
   set.Add("verify_min_pixels", &verify_min_pixels, "verify only images of at least this many pixels", 0.0, 1e300);
   set.Add("normalized_fit_weight", &normalized_fit_weight,
-          "narrow-fit levels: weight of a second peak fit on contrast-normalized views (0 = off)", 0.0, 1.0);
+          "narrow-fit levels: largest weight of a second peak fit on contrast-normalized views (0 = off)", 0.0, 1.0);
+  set.Add("normalized_fit_full_share", &normalized_fit_full_share,
+          "the normalized fit has its full weight where the window's contrast sits on this share of "
+          "its pixels or fewer, none where it is even", 0.0, 0.99);
   set.Add("normalized_fit_window_px", &normalized_fit_window_px,
           "box of the local contrast normalization (odd, px)", 3, 31);
   set.Add("normalized_fit_floor_grey", &normalized_fit_floor_grey,

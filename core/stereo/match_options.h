@@ -42,13 +42,15 @@ struct MatchOptions {
   double phase2_max_pixels = 3e6;
   double refit_step_px = 0.25;
   // Beyond the thesis: at a narrow-fit level the peak is fitted a second time on both views with
-  // their local contrast equalized (core/stereo/contrast_normalize.h: where the albedo follows
-  // the relief, as on denim, the plain fit reads the disparity at the stripes' edges). Where both
-  // fits find the peak the disparity is (1 - w) x the plain fit + w x the normalized one, where
-  // only the normalized fit finds it, that one. 0 = off. The normalized fit alone is noisier on
-  // weaves whose texture is strong everywhere; the blend of the two is better than either on
-  // the simulated specimens (docs/benchmarks.md, "End to end").
-  double normalized_fit_weight = 0.7;
+  // their local contrast equalized (core/stereo/contrast_normalize.h). NCC weighs each pixel by
+  // its squared gradient, so where a window's contrast sits on a few pixels (denim: the weft's
+  // edges on the ridges' lower flanks) the plain fit reads their disparity. Where both fits find
+  // the peak the disparity is blended, the normalized fit weighted by normalized_fit_weight where
+  // the window's contrast is carried by normalized_fit_full_share of its pixels or fewer, by 0
+  // where it is spread evenly (the plain fit is the less noisy one there), linear between
+  // (NarrowFitPair::left_energy); where only the normalized fit finds it, that one. 0 = off.
+  double normalized_fit_weight = 1.0;
+  double normalized_fit_full_share = 0.5;  // effective share of the window's pixels (0..1)
   int normalized_fit_window_px = 3;        // box of the local mean and contrast (odd)
   double normalized_fit_floor_grey = 2.0;  // contrast below this is not amplified (grey levels)
   std::string method = "proposed";

@@ -438,10 +438,11 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       if (opt.normalized_fit_weight > 0.0) {
         NarrowFitPair normalized;
         normalized.left = NormalizeLocalContrast(pl[l], opt.normalized_fit_window_px,
-                                                 opt.normalized_fit_floor_grey);
+                                                 opt.normalized_fit_floor_grey, &normalized.left_energy);
         normalized.right = NormalizeLocalContrast(pr[l], opt.normalized_fit_window_px,
                                                   opt.normalized_fit_floor_grey);
         normalized.weight = static_cast<float>(opt.normalized_fit_weight);
+        normalized.full_share = static_cast<float>(opt.normalized_fit_full_share);
         clock.Lap("level" + std::to_string(l) + "_normalize");
         fit = NarrowFit(pl[l], pr[l], d_up, vertical, lr_ok, opt, false, &normalized);
       } else {

@@ -162,14 +162,26 @@ FQA_HOT_LOOP void FitRow(const float* __restrict rm, const float* __restrict rc,
 // pair's: the verification's test is on the plain views.)
 FQA_HOT_LOOP void MergeRow(const float* __restrict d2, const uchar* __restrict good2,
                            const float* __restrict ik2, const float* __restrict r02, int w,
-                           float weight, float* __restrict d, uchar* __restrict good,
-                           float* __restrict ik, float* __restrict r0) {
+                           const float* __restrict weight, float* __restrict d,
+                           uchar* __restrict good, float* __restrict ik, float* __restrict r0) {
   for (int x = 0; x < w; ++x) {
     const bool second = good2[x] != 0, both = second & (good[x] != 0);
-    d[x] = both ? d[x] + weight * (d2[x] - d[x]) : (second ? d2[x] : d[x]);
+    d[x] = both ? d[x] + weight[x] * (d2[x] - d[x]) : (second ? d2[x] : d[x]);
     ik[x] = second & !both ? ik2[x] : ik[x];
     r0[x] = second & !both ? r02[x] : r0[x];
     good[x] = second ? 255 : good[x];
+  }
+}
+
+// The merge weight of one row from the window sums of the left's energy e and e^2 (see
+// NarrowFitPair::left_energy).
+FQA_HOT_LOOP void ConcentrationWeights(const float* __restrict s_e, const float* __restrict s_e2,
+                                       int w, float pixels, float weight, float full_share,
+                                       float* __restrict out) {
+  const float slope = weight / (1.0f - full_share);
+  for (int x = 0; x < w; ++x) {
+    const float share = s_e2[x] > 1e-12f ? s_e[x] * s_e[x] / (pixels * s_e2[x]) : 1.0f;
+    out[x] = std::clamp(slope * (1.0f - share), 0.0f, weight);
   }
 }
 
@@ -204,7 +216,13 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
               second->left.type() == CV_32F && second->right.type() == CV_32F);
   }
   const int pairs = second ? 2 : 1;
-  const size_t row_channels = static_cast<size_t>(kChannels) * pairs * w;
+  const bool by_energy = second && !second->left_energy.empty();
+  if (by_energy) {
+    CV_Assert(second->left_energy.size() == left.size() && second->left_energy.type() == CV_32F &&
+              second->full_share >= 0.0f && second->full_share < 1.0f);
+  }
+  // The second pair's merge weight per pixel needs the window sums of e and e^2: two more channels.
+  const size_t row_channels = (static_cast<size_t>(kChannels) * pairs + (by_energy ? 2 : 0)) * w;
   ParallelRows(h, [&](int y0, int y1) {
     const int slots = k + 1;
     std::vector<float> ring(static_cast<size_t>(slots) * row_channels);
@@ -213,11 +231,12 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
     std::vector<float> sums(row_channels), mw(w), iw(w), ml(w), il(w);
     std::vector<float> rm_row(w), rp_row(w), rc_row(w), sd_row(w);
     // The second pair's fit of the current row, merged into the first's.
-    std::vector<float> d2, ik2, r02, sd2, rc2;
+    std::vector<float> d2, ik2, r02, sd2, rc2, merge_weight;
     std::vector<uchar> good2, weak2;
     if (second) {
       d2.resize(w), ik2.resize(w), r02.resize(w), sd2.resize(w), rc2.resize(w);
       good2.resize(w), weak2.resize(w);
+      merge_weight.assign(w, second->weight);
     }
     std::vector<const float*> rows(k);
     // The window row sums of pair p's channels for source row j (dst: kChannels rows of w).
@@ -244,6 +263,18 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       if (ring_row[slot] == j) return dst;
       channel_sums(left, right, j, dst);
       if (second) channel_sums(second->left, second->right, j, dst + static_cast<size_t>(kChannels) * w);
+      if (by_energy) {
+        const float* e = second->left_energy.ptr<float>(j);
+        float* c_e = raw.data();
+        float* c_e2 = raw.data() + w;
+        for (int x = 0; x < w; ++x) {
+          c_e[x] = e[x];
+          c_e2[x] = e[x] * e[x];
+        }
+        float* e_dst = dst + static_cast<size_t>(2 * kChannels) * w;
+        RowBoxSum(c_e, w, r, pad.data(), e_dst);
+        RowBoxSum(c_e2, w, r, pad.data(), e_dst + w);
+      }
       ring_row[slot] = j;
       return dst;
     };
@@ -278,7 +309,13 @@ NarrowFitResult NarrowFit(const cv::Mat& left, const cv::Mat& right,
       if (second) {
         fit_row(sums.data() + static_cast<size_t>(kChannels) * w, y, sd2.data(), rc2.data(),
                 d2.data(), good2.data(), ik2.data(), r02.data(), weak2.data());
-        MergeRow(d2.data(), good2.data(), ik2.data(), r02.data(), w, second->weight, d, good, ik, r0);
+        if (by_energy) {
+          const float* s_e = sums.data() + static_cast<size_t>(2 * kChannels) * w;
+          ConcentrationWeights(s_e, s_e + w, w, static_cast<float>(k * k), second->weight,
+                               second->full_share, merge_weight.data());
+        }
+        MergeRow(d2.data(), good2.data(), ik2.data(), r02.data(), w, merge_weight.data(), d, good,
+                 ik, r0);
       }
     }
   });

@@ -39,6 +39,14 @@ struct NarrowFitResult {
 struct NarrowFitPair {
   cv::Mat left, right;  // CV_32F, the sizes of the first pair
   float weight = 0.0f;
+  // Optional (CV_32F, the left's size): the left view's local contrast energy e
+  // (NormalizeLocalContrast's). Then the weight is per pixel: `weight` where the NCC window's
+  // contrast is concentrated on `full_share` of its pixels or fewer, falling linearly to 0 where
+  // it is spread evenly. The share is the effective pixel count (sum e)^2 / sum e^2 over the
+  // window divided by its pixels: the plain fit reads the disparity of the pixels that carry
+  // the contrast, which is only right when they are most of the window.
+  cv::Mat left_energy;
+  float full_share = 0.5f;
 };
 
 // left: this level's left image (its window stats are computed in the same pass); right: this level's right image, resampled

@@ -3,6 +3,7 @@
 // follows its relief.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -40,9 +41,15 @@ cv::Mat ReferenceNormalization(const cv::Mat& g, int window_px, double floor_gre
 TEST(ContrastNormalize, MatchesWholeImageBoxFiltersUpToTheBorders) {
   const cv::Mat g = RandomTexture(cv::Size(131, 77), 3);
   for (int window : {3, 5, 7}) {
-    const cv::Mat ours = NormalizeLocalContrast(g, window, 2.0);
+    cv::Mat energy;
+    const cv::Mat ours = NormalizeLocalContrast(g, window, 2.0, &energy);
     const cv::Mat reference = ReferenceNormalization(g, window, 2.0);
     EXPECT_LT(cv::norm(ours, reference, cv::NORM_INF), 1e-3) << "window " << window;
+    cv::Mat mean, reference_energy;
+    cv::boxFilter(g, mean, CV_32F, cv::Size(window, window));
+    const cv::Mat detail = g - mean;
+    cv::boxFilter(detail.mul(detail), reference_energy, CV_32F, cv::Size(window, window));
+    EXPECT_LT(cv::norm(energy, reference_energy, cv::NORM_INF), 1e-3 * cv::norm(reference_energy, cv::NORM_INF));
   }
   // A single row and a single column (the reflection's degenerate cases) do not crash and stay finite.
   for (const cv::Mat& thin : {g.row(5).clone(), g.col(7).clone()}) {
@@ -114,6 +121,39 @@ TEST(NarrowFit, MergesTheSecondPairsFit) {
     EXPECT_EQ(wrong, 0) << "weight " << weight;
     EXPECT_GT(both, static_cast<int>(left.total() / 2));
   }
+  // Per pixel, from the left's energy: the weight where the 5 x 5 window's contrast sits on half
+  // of its pixels' worth or fewer ((sum e)^2 / (25 sum e^2) <= 0.5), 0 where it is even.
+  second.weight = 0.8f;
+  second.full_share = 0.5f;
+  cv::Mat energy;
+  NormalizeLocalContrast(left, 3, 2.0, &energy);
+  // Half of the image with its contrast on a few pixels (a sparse set of bright dots), a
+  // quarter with it even, the rest as the texture has it.
+  energy.colRange(0, energy.cols / 2).setTo(0.5f);
+  energy.colRange(energy.cols / 2, 3 * energy.cols / 4).setTo(50.0f);
+  for (int y = 0; y < energy.rows; y += 3) {
+    for (int x = 0; x < energy.cols / 2; x += 3) energy.at<float>(y, x) = 400.0f;
+  }
+  second.left_energy = energy;
+  const NarrowFitResult m = NarrowFit(left, right, d_up, cv::Mat(), lr_ok, opt, false, &second);
+  cv::Mat s1, s2;
+  cv::boxFilter(energy, s1, CV_32F, cv::Size(5, 5), cv::Point(-1, -1), false);
+  cv::boxFilter(energy.mul(energy), s2, CV_32F, cv::Size(5, 5), cv::Point(-1, -1), false);
+  int wrong = 0, full = 0, none = 0;
+  for (int y = 0; y < left.rows; ++y) {
+    for (int x = 0; x < left.cols; ++x) {
+      if (!a.good.at<uchar>(y, x) || !b.good.at<uchar>(y, x)) continue;
+      const float share = s1.at<float>(y, x) * s1.at<float>(y, x) / (25.0f * s2.at<float>(y, x));
+      const float weight = std::clamp(0.8f * (1.0f - share) / 0.5f, 0.0f, 0.8f);
+      full += weight == 0.8f;
+      none += weight < 0.05f;
+      const float da = a.disparity.at<float>(y, x), db = b.disparity.at<float>(y, x);
+      if (std::abs(m.disparity.at<float>(y, x) - (da + weight * (db - da))) > 1e-4f) ++wrong;
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(full, static_cast<int>(left.total() / 5));
+  EXPECT_GT(none, static_cast<int>(left.total() / 10));
 }
 
 // A ridged surface whose albedo follows the ridges, as denim's: bright stripes (the weft) on the
