@@ -26,21 +26,13 @@ inline int Mirror(int i, int n) {
   return i;
 }
 
-// One sub-pixel pass: the right image resampled along `disparity`, the filtered NCC at column
-// shifts -1, 0, +1 of it, and the Gaussian through them where the centre wins (else a whole
-// step towards the winner, which the next pass fits).
-void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
-                cv::ximgproc::GuidedFilter& filter, int window_px, cv::Mat& disparity,
-                cv::Mat& best_rho) {
-  const int w = left.cols, h = left.rows;
-  cv::Mat warped;
-  WarpRight(right, disparity, cv::Mat(), warped);
-  const WindowStats ws = ComputeWindowStats(warped, window_px);
-  cv::Mat rho, product, box, filtered[3];
-  for (int s = -1; s <= 1; ++s) {
-    NccAtShift(left, ls, warped, ws, s, 0, window_px, rho, product, box);
-    filter.filter(rho, filtered[s + 1]);
-  }
+// The step of one sub-pixel pass from the filtered similarity at the estimate and one pixel
+// either side (filtered[0..2]): the Gaussian's centre where the estimate wins, else a whole step
+// towards the winner, which the next pass fits. along_slope: the samples came from the right
+// image resampled along the estimate, so a one-column shift is a disparity step of (1 - dD/dx).
+void StepToFilteredPeak(const cv::Mat (&filtered)[3], bool along_slope, cv::Mat& disparity,
+                        cv::Mat& best_rho) {
+  const int w = disparity.cols, h = disparity.rows;
   cv::Mat out(disparity.size(), CV_32F);
   best_rho.create(disparity.size(), CV_32F);
   ParallelRows(h, [&](int y0, int y1) {
@@ -52,9 +44,7 @@ void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
       float* o = out.ptr<float>(y);
       float* br = best_rho.ptr<float>(y);
       for (int x = 0; x < w; ++x) {
-        // A shift of the resampled image is a disparity step of (1 - dD/dx) (the resampling
-        // followed the slope).
-        const float slope = 0.5f * (d[Mirror(x + 1, w)] - d[Mirror(x - 1, w)]);
+        const float slope = along_slope ? 0.5f * (d[Mirror(x + 1, w)] - d[Mirror(x - 1, w)]) : 0.0f;
         const float f = std::clamp(1.0f - slope, 0.5f, 1.5f);
         float step;
         if (rc[x] >= rm[x] && rc[x] >= rp[x]) {
@@ -71,6 +61,22 @@ void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
   disparity = out;
 }
 
+// One sub-pixel pass of the NCC cost: the right image resampled along `disparity`, the filtered
+// NCC at column shifts -1, 0, +1 of it.
+void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
+                cv::ximgproc::GuidedFilter& filter, int window_px, cv::Mat& disparity,
+                cv::Mat& best_rho) {
+  cv::Mat warped;
+  WarpRight(right, disparity, cv::Mat(), warped);
+  const WindowStats ws = ComputeWindowStats(warped, window_px);
+  cv::Mat rho, product, box, filtered[3];
+  for (int s = -1; s <= 1; ++s) {
+    NccAtShift(left, ls, warped, ws, s, 0, window_px, rho, product, box);
+    filter.filter(rho, filtered[s + 1]);
+  }
+  StepToFilteredPeak(filtered, true, disparity, best_rho);
+}
+
 // The same pass for the per-pixel cost: the similarity the volume was built from, at the
 // estimate and one pixel either side of it (the right view interpolated), filtered by the same
 // guided filter. (The NCC pass above, after the per-pixel cost, moved Tsukuba's estimates off
@@ -78,43 +84,19 @@ void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
 void RefinePassPixelCost(const PixelCostView& lv, const PixelCostView& rv,
                          cv::ximgproc::GuidedFilter& filter, cv::Mat& disparity, cv::Mat& best_rho) {
   const int w = disparity.cols, h = disparity.rows;
-  cv::Mat similarity[3], filtered[3];
+  cv::Mat similarity, filtered[3];
   for (int s = -1; s <= 1; ++s) {
-    cv::Mat& m = similarity[s + 1];
-    m.create(disparity.size(), CV_32F);
+    similarity.create(disparity.size(), CV_32F);
     ParallelRows(h, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         const float* d = disparity.ptr<float>(y);
-        float* o = m.ptr<float>(y);
+        float* o = similarity.ptr<float>(y);
         for (int x = 0; x < w; ++x) o[x] = PixelSimilarityAt(lv, rv, x, y, d[x] + static_cast<float>(s));
       }
     });
-    filter.filter(m, filtered[s + 1]);
+    filter.filter(similarity, filtered[s + 1]);
   }
-  cv::Mat out(disparity.size(), CV_32F);
-  best_rho.create(disparity.size(), CV_32F);
-  ParallelRows(h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* d = disparity.ptr<float>(y);
-      const float* rm = filtered[0].ptr<float>(y);
-      const float* rc = filtered[1].ptr<float>(y);
-      const float* rp = filtered[2].ptr<float>(y);
-      float* o = out.ptr<float>(y);
-      float* br = best_rho.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        float step;
-        if (rc[x] >= rm[x] && rc[x] >= rp[x]) {
-          step = FitGaussian(rm[x], rc[x], rp[x]).offset;
-          br[x] = rc[x];
-        } else {
-          step = rm[x] > rp[x] ? -1.0f : 1.0f;
-          br[x] = std::max(rm[x], rp[x]);
-        }
-        o[x] = d[x] + step;
-      }
-    }
-  });
-  disparity = out;
+  StepToFilteredPeak(filtered, false, disparity, best_rho);
 }
 
 }  // namespace
