@@ -4,6 +4,8 @@
 // Deviations from the thesis, each an option of MatchOptions (measured in docs/benchmarks.md):
 // - levels above phase2_max_pixels (default 3 Mpx: level 0 of a full-resolution pair) skip
 //   phase 2 and fit the NCC peak next to the upsampled estimate (narrow_fit.h) — speed;
+// - there, a second peak fit on contrast-normalized views blended in where a window's contrast
+//   sits on few pixels (contrast_normalize.h, normalized_fit_*) — albedo that follows the relief;
 // - verification: textured pixels outside M that do not correlate at their final disparity are
 //   invalid (verify_rho_t, images >= verify_min_pixels);
 // - the flat set-up prior (plane_prior.h, plane_relief_px; off here, on in the reconstruction);
