@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/edge_filter.hpp>
 
+#include "core/stereo/cross_scale.h"
 #include "core/stereo/ncc.h"
 #include "core/stereo/phase1.h"
 #include "core/stereo/pixel_cost.h"
@@ -61,18 +62,39 @@ void StepToFilteredPeak(const cv::Mat (&filtered)[3], bool along_slope, cv::Mat&
   disparity = out;
 }
 
+// The cross-scale filtered similarity, but the full-resolution term alone where keep_fine is set
+// (the pixels whose full-resolution winner was kept; empty = none).
+void FilterKeepingFine(CrossScaleGuidedFilter& filter, const cv::Mat& keep_fine,
+                       const cv::Mat& similarity, cv::Mat& out) {
+  cv::Mat fine;
+  filter.Filter(similarity, out, &fine);
+  if (!keep_fine.empty()) fine.copyTo(out, keep_fine);
+}
+
+// The right view's winner-take-all over the shifts of one filtered volume: the best similarity
+// and its shift, per right pixel.
+struct RightWinners {
+  cv::Mat best, shift;
+  void Reset(cv::Size size, int min_d) {
+    best.create(size, CV_32F);
+    best.setTo(-2.0f);
+    shift.create(size, CV_32S);
+    shift.setTo(min_d);
+  }
+};
+
 // One sub-pixel pass of the NCC cost: the right image resampled along `disparity`, the filtered
 // NCC at column shifts -1, 0, +1 of it.
 void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right,
-                cv::ximgproc::GuidedFilter& filter, int window_px, cv::Mat& disparity,
-                cv::Mat& best_rho) {
+                CrossScaleGuidedFilter& filter, const cv::Mat& keep_fine, int window_px,
+                cv::Mat& disparity, cv::Mat& best_rho) {
   cv::Mat warped;
   WarpRight(right, disparity, cv::Mat(), warped);
   const WindowStats ws = ComputeWindowStats(warped, window_px);
   cv::Mat rho, product, box, filtered[3];
   for (int s = -1; s <= 1; ++s) {
     NccAtShift(left, ls, warped, ws, s, 0, window_px, rho, product, box);
-    filter.filter(rho, filtered[s + 1]);
+    FilterKeepingFine(filter, keep_fine, rho, filtered[s + 1]);
   }
   StepToFilteredPeak(filtered, true, disparity, best_rho);
 }
@@ -82,7 +104,8 @@ void RefinePass(const cv::Mat& left, const WindowStats& ls, const cv::Mat& right
 // guided filter. (The NCC pass above, after the per-pixel cost, moved Tsukuba's estimates off
 // the volume's own peaks: bad>0.5 11.8 % without passes, 16.4 % with two.)
 void RefinePassPixelCost(const PixelCostView& lv, const PixelCostView& rv,
-                         cv::ximgproc::GuidedFilter& filter, cv::Mat& disparity, cv::Mat& best_rho) {
+                         CrossScaleGuidedFilter& filter, const cv::Mat& keep_fine,
+                         cv::Mat& disparity, cv::Mat& best_rho) {
   const int w = disparity.cols, h = disparity.rows;
   cv::Mat similarity, filtered[3];
   for (int s = -1; s <= 1; ++s) {
@@ -94,7 +117,7 @@ void RefinePassPixelCost(const PixelCostView& lv, const PixelCostView& rv,
         for (int x = 0; x < w; ++x) o[x] = PixelSimilarityAt(lv, rv, x, y, d[x] + static_cast<float>(s));
       }
     });
-    filter.filter(similarity, filtered[s + 1]);
+    FilterKeepingFine(filter, keep_fine, similarity, filtered[s + 1]);
   }
   StepToFilteredPeak(filtered, false, disparity, best_rho);
 }
@@ -117,8 +140,8 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
   // -> 19.34 / 1.198, teddy 15.79 / 2.163 -> 14.82 / 2.108, venus 1.93 / 0.483 -> 1.76 / 0.464;
   // the filter takes ~6x as long.
   const cv::Mat& guide = lv.colour.empty() ? left : lv.colour;
-  cv::Ptr<cv::ximgproc::GuidedFilter> filter =
-      cv::ximgproc::createGuidedFilter(guide, opt.cost_filter_radius_px, opt.cost_filter_eps);
+  CrossScaleGuidedFilter filter(guide, opt.cost_filter_radius_px, opt.cost_filter_eps,
+                                opt.cost_filter_scales, opt.cost_filter_scale_lambda);
   // Windows below the thesis' texture threshold sigma_t correlate at random (up to +/- 1, as
   // strongly as texture): their NCC is 0 here, so the filter takes their cost from the textured
   // pixels around them (Tsukuba's dark shelves: bad>0.5 24.3 -> 21.1 %, RMS 1.34 -> 1.24 px).
@@ -133,33 +156,69 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
   // pixel it would pair with (a whole window of good background matches) and the check fails
   // on the object (tests/core/stereo: the thin bar; Tsukuba RMS 0.877 -> 0.841 px).
   const cv::Mat& right_guide = rv.colour.empty() ? right : rv.colour;
-  cv::Ptr<cv::ximgproc::GuidedFilter> right_filter =
-      cv::ximgproc::createGuidedFilter(right_guide, opt.cost_filter_radius_px, opt.cost_filter_eps);
-  cv::Mat right_best(left.size(), CV_32F, cv::Scalar(-2.0f));
-  cv::Mat right_d(left.size(), CV_32S, cv::Scalar(min_d));
-  cv::Mat rho, product, box, filtered, shifted(left.size(), CV_32F), right_filtered;
+  CrossScaleGuidedFilter right_filter(right_guide, opt.cost_filter_radius_px, opt.cost_filter_eps,
+                                      opt.cost_filter_scales, opt.cost_filter_scale_lambda);
+  // With coarser scales, the full-resolution volume's own winner is tracked as well, and the
+  // similarity it has at the cross-scale winner: where it beats that by more than
+  // cost_filter_fine_margin, the full resolution is sure and is kept (a thin object: the coarse
+  // scales do not resolve it and would take it for the background behind it).
+  const bool gated = filter.coarse_scales() > 0;
+  ShiftTracker fine_track;
+  cv::Mat fine_at_winner, right_fine_at_winner;
+  RightWinners right_cs, right_fine;
+  right_cs.Reset(left.size(), min_d);
+  if (gated) {
+    fine_track.Reset(left.size());
+    fine_at_winner.create(left.size(), CV_32F);
+    right_fine_at_winner.create(left.size(), CV_32F);
+    right_fine_at_winner.setTo(-2.0f);  // a right pixel no shift reaches: not kept
+    right_fine.Reset(left.size(), min_d);
+  }
+  cv::Mat rho, product, box, filtered, fine, shifted(left.size(), CV_32F), right_filtered, right_fine_filtered;
   for (int d = min_d; d <= max_d; ++d) {
     if (ncc) {
       NccAtShift(left, ls, right, rs, d, 0, opt.window_px, rho, product, box);
     } else {
       PixelSimilarityAtShift(lv, rv, d, rho);
     }
-    filter->filter(rho, filtered);
+    filter.Filter(rho, filtered, &fine);
     track.Add(d, filtered);
+    if (gated) {
+      fine_track.Add(d, fine);
+      ParallelRows(h, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const int* bs = track.best_shift.ptr<int>(y);
+          const float* f = fine.ptr<float>(y);
+          float* at = fine_at_winner.ptr<float>(y);
+          for (int x = 0; x < w; ++x) {
+            if (bs[x] == d) at[x] = f[x];
+          }
+        }
+      });
+    }
     // Right pixel xr pairs with left pixel xr + d; beyond the left image: no similarity (0).
     const int n = std::clamp(w - d, 0, w), first = std::clamp(-d, 0, w);
     shifted.setTo(0.0f);
     if (n > first) rho.colRange(first + d, n + d).copyTo(shifted.colRange(first, n));
-    right_filter->filter(shifted, right_filtered);
+    right_filter.Filter(shifted, right_filtered, &right_fine_filtered);
     ParallelRows(h, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         const float* r = right_filtered.ptr<float>(y);
-        float* rb = right_best.ptr<float>(y);
-        int* rd = right_d.ptr<int>(y);
+        const float* rf = right_fine_filtered.ptr<float>(y);
+        float* rb = right_cs.best.ptr<float>(y);
+        int* rd = right_cs.shift.ptr<int>(y);
+        float* rfb = gated ? right_fine.best.ptr<float>(y) : nullptr;
+        int* rfd = gated ? right_fine.shift.ptr<int>(y) : nullptr;
+        float* rat = gated ? right_fine_at_winner.ptr<float>(y) : nullptr;
         for (int xr = first; xr < n; ++xr) {
           if (r[xr] > rb[xr]) {
             rb[xr] = r[xr];
             rd[xr] = d;
+            if (gated) rat[xr] = rf[xr];
+          }
+          if (gated && rf[xr] > rfb[xr]) {
+            rfb[xr] = rf[xr];
+            rfd[xr] = d;
           }
         }
       }
@@ -171,7 +230,23 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
   filtered.release();
   shifted.release();
   right_filtered.release();
-  right_best.release();
+
+  // Where the full resolution is sure (see above): its winner, in both views.
+  const float margin = static_cast<float>(opt.cost_filter_fine_margin);
+  cv::Mat keep_fine;
+  cv::Mat right_d = right_cs.shift;
+  if (gated) {
+    keep_fine = (fine_track.best_rho - fine_at_winner) > margin;
+    const cv::Mat right_keep_fine = (right_fine.best - right_fine_at_winner) > margin;
+    right_fine.shift.copyTo(right_d, right_keep_fine);
+    fine_track.best_shift.copyTo(track.best_shift, keep_fine);
+    fine_track.best_rho.copyTo(track.best_rho, keep_fine);
+    fine_track.rho_before.copyTo(track.rho_before, keep_fine);
+    fine_track.rho_after.copyTo(track.rho_after, keep_fine);
+  }
+  fine_track = ShiftTracker{};
+  right_cs.best.release();
+  right_fine = RightWinners{};
 
   CostFilterResult out;
   out.disparity.create(left.size(), CV_32F);
@@ -199,9 +274,9 @@ CostFilterResult CostFilterMatch(const cv::Mat& left, const cv::Mat& right,
   track = ShiftTracker{};
   for (int pass = 0; pass < opt.cost_filter_refine_passes; ++pass) {
     if (ncc) {
-      RefinePass(left, ls, right, *filter, opt.window_px, out.disparity, out.rho);
+      RefinePass(left, ls, right, filter, keep_fine, opt.window_px, out.disparity, out.rho);
     } else {
-      RefinePassPixelCost(lv, rv, *filter, out.disparity, out.rho);
+      RefinePassPixelCost(lv, rv, filter, keep_fine, out.disparity, out.rho);
     }
   }
   out.disparity.setTo(std::numeric_limits<float>::quiet_NaN(), occluded);

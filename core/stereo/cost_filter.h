@@ -10,7 +10,11 @@
 // averages the similarity over a large window, but only across pixels of similar colour, so the
 // support stops at object edges. The similarity (`cost_filter_cost`) is Hosni et al.'s per-pixel
 // truncated colour + gradient difference (core/stereo/pixel_cost.h; the default) or the
-// thesis' 5 x 5 NCC, which loses thin objects of little texture. Then:
+// thesis' 5 x 5 NCC, which loses thin objects of little texture. The filter works at the full
+// resolution and `cost_filter_scales` coarser scales blended (cross-scale aggregation,
+// core/stereo/cross_scale.h), so that regions of little texture wider than the radius get the
+// surroundings' support; where the full-resolution volume alone is sure of another winner (by
+// `cost_filter_fine_margin`), that winner is kept, which keeps thin objects. Then:
 // - sub-pixel: a Gaussian through the filtered similarity at the winner and its neighbours,
 //   followed by `cost_filter_refine_passes` passes that resample the right image along that
 //   estimate (as the thesis' finer levels do: the window follows slanted surfaces) and fit the

@@ -64,6 +64,10 @@ void MatchOptions::Check() const {
   CheckOption(cost_filter_eps > 0.0, "cost_filter_eps", "> 0 (grey levels squared)");
   CheckOption(cost_filter_refine_passes >= 0 && cost_filter_refine_passes <= 10,
               "cost_filter_refine_passes", "in [0, 10]");
+  CheckOption(cost_filter_scales >= 0 && cost_filter_scales <= 8, "cost_filter_scales",
+              "in [0, 8] (0 = full resolution only)");
+  CheckOption(cost_filter_scale_lambda >= 0.0, "cost_filter_scale_lambda", ">= 0");
+  CheckOption(cost_filter_fine_margin >= 0.0, "cost_filter_fine_margin", ">= 0 (similarity)");
   CheckOption(cost_filter_cost == "ad_gradient" || cost_filter_cost == "ncc", "cost_filter_cost",
               "\"ad_gradient\" or \"ncc\"");
   CheckOption(cost_filter_median_radius_px >= 0 && cost_filter_median_radius_px <= 32,
@@ -122,6 +126,15 @@ void MatchOptions::Describe(OptionSet& set) {
           "guided filter regularization of the cost filter (grey levels squared)", 1e-6, 1e9);
   set.Add("cost_filter_refine_passes", &cost_filter_refine_passes,
           "sub-pixel passes of the cost filter along its estimate", 0, 10);
+  set.Add("cost_filter_scales", &cost_filter_scales,
+          "cost filter: coarser scales (each half the last) whose filtered cost is blended in (0 = off)",
+          0, 8);
+  set.Add("cost_filter_scale_lambda", &cost_filter_scale_lambda,
+          "cost filter: how strongly each scale's cost is tied to its neighbours' (0 = the finest only)",
+          0.0, 1000.0);
+  set.Add("cost_filter_fine_margin", &cost_filter_fine_margin,
+          "cost filter: the full-resolution winner is kept where it beats the cross-scale winner's "
+          "similarity by more than this", 0.0, 1.0);
   set.Add("cost_filter_cost", &cost_filter_cost,
           "similarity the cost filter filters: per-pixel colour + gradient difference, or window NCC",
           {"ad_gradient", "ncc"});

@@ -78,6 +78,15 @@ struct MatchOptions {
   int cost_filter_radius_px = 0;
   double cost_filter_eps = 100.0;     // the guided filter's regularization (grey levels^2)
   int cost_filter_refine_passes = 2;  // sub-pixel passes along the estimate (resampled right view)
+  // Cross-scale aggregation (core/stereo/cross_scale.h): the similarity is filtered at this many
+  // coarser scales too (each half the last) and the scales blended, tied to each other with the
+  // strength cost_filter_scale_lambda (Zhang et al., CVPR 2014). 0 = the full resolution only.
+  int cost_filter_scales = 4;
+  double cost_filter_scale_lambda = 4.0;
+  // ... but the full-resolution winner is kept where its filtered similarity (1 = identical)
+  // beats its similarity at the cross-scale winner by more than this: a thin object the coarse
+  // scales do not resolve.
+  double cost_filter_fine_margin = 0.02;
   // The similarity that is filtered: "ad_gradient" (Hosni et al.'s per-pixel cost,
   // core/stereo/pixel_cost.h) or "ncc" (the thesis' window NCC, which loses thin objects).
   std::string cost_filter_cost = "ad_gradient";

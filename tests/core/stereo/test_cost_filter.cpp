@@ -126,6 +126,9 @@ TEST(CostFilter, TheWeightedMedianRemovesFalseWinners) {
   MatchOptions with, without;
   with.cost_filter_radius_px = without.cost_filter_radius_px = 9;
   with.cost_filter_cost = without.cost_filter_cost = "ncc";
+  // The single-scale volume: with the coarser scales few false winners are left on this scene
+  // for the median to remove (measured 0.07 % without it, 0.11 % with it).
+  with.cost_filter_scales = without.cost_filter_scales = 0;
   without.cost_filter_median_radius_px = 0;
   ASSERT_GT(with.cost_filter_median_radius_px, 0);  // on by default with the option
   const MatchResult a = Match(scene.left, scene.right, 0, 23, without);
@@ -144,13 +147,21 @@ TEST(CostFilter, TheWeightedMedianRemovesFalseWinners) {
 // situation of Tsukuba's lamp arm: every 5 x 5 window on the bar is dominated by the background's
 // texture, so the window NCC matches the background there; the per-pixel cost (Hosni et al.)
 // leaves the support to the edge-aware filter, which keeps to the bar.
-TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
+struct BarScene {
+  cv::Mat left, right;  // CV_8U
+  cv::Mat truth;        // CV_32F
+  cv::Mat on_bar;       // CV_8U
+};
+
+BarScene MakeBarScene() {
   const cv::Size size(200, 120);
   const cv::Rect bar(90, 10, 5, 100);
   const int d_back = 4, d_bar = 12;
   const cv::Mat back = BandLimitedTexture(size, 21, 110.0, 25.0);
-  cv::Mat left(size, CV_32F), right(size, CV_32F), truth(size, CV_32F, cv::Scalar(d_back));
-  truth(bar).setTo(d_bar);
+  BarScene scene;
+  cv::Mat left(size, CV_32F), right(size, CV_32F);
+  scene.truth = cv::Mat(size, CV_32F, cv::Scalar(d_back));
+  scene.truth(bar).setTo(d_bar);
   for (int y = 0; y < size.height; ++y) {
     for (int x = 0; x < size.width; ++x) {
       left.at<float>(y, x) = bar.contains(cv::Point(x, y)) ? 60.0f : back.at<float>(y, x);
@@ -159,27 +170,51 @@ TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
     }
   }
   cv::RNG rng(22);
-  cv::Mat noise(size, CV_32F), l8, r8;
+  cv::Mat noise(size, CV_32F);
   rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-  cv::Mat(left + noise).convertTo(l8, CV_8U);
+  cv::Mat(left + noise).convertTo(scene.left, CV_8U);
   rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-  cv::Mat(right + noise).convertTo(r8, CV_8U);
-  cv::Mat on_bar(size, CV_8U, cv::Scalar(0));
-  on_bar(bar).setTo(255);
+  cv::Mat(right + noise).convertTo(scene.right, CV_8U);
+  scene.on_bar = cv::Mat(size, CV_8U, cv::Scalar(0));
+  scene.on_bar(bar).setTo(255);
+  return scene;
+}
+
+double BadOnBar(const BarScene& scene, const MatchOptions& options) {
+  const MatchResult r = Match(scene.left, scene.right, 0, 19, options);
+  return EvaluateDisparity(DensifyForEvaluation(r.disparity), scene.truth, scene.on_bar, {1.0}).bad_percent[0];
+}
+
+TEST(CostFilter, ThePerPixelCostKeepsAThinBarOfLittleTexture) {
+  const BarScene scene = MakeBarScene();
   MatchOptions ncc, per_pixel;
   ncc.cost_filter_radius_px = per_pixel.cost_filter_radius_px = 9;
   ncc.cost_filter_cost = "ncc";
   ASSERT_EQ(per_pixel.cost_filter_cost, "ad_gradient");  // the option's default
-  const MatchResult a = Match(l8, r8, 0, 19, ncc);
-  const MatchResult b = Match(l8, r8, 0, 19, per_pixel);
-  const DisparityErrors ea = EvaluateDisparity(DensifyForEvaluation(a.disparity), truth, on_bar, {1.0});
-  const DisparityErrors eb = EvaluateDisparity(DensifyForEvaluation(b.disparity), truth, on_bar, {1.0});
-  std::printf("on the bar: bad>1 %.1f %% (window NCC) -> %.1f %% (per-pixel cost)\n",
-              ea.bad_percent[0], eb.bad_percent[0]);
-  // Measured: 77.8 % -> 20.4 % (what remains is the bar's ends and edge columns).
-  EXPECT_GT(ea.bad_percent[0], 50.0);
-  EXPECT_LT(eb.bad_percent[0], 35.0);
-  EXPECT_LT(eb.bad_percent[0], 0.5 * ea.bad_percent[0]);
+  const double a = BadOnBar(scene, ncc), b = BadOnBar(scene, per_pixel);
+  std::printf("on the bar: bad>1 %.1f %% (window NCC) -> %.1f %% (per-pixel cost)\n", a, b);
+  // Measured: 79.6 % -> 23.0 % (what remains is the bar's ends and edge columns).
+  EXPECT_GT(a, 50.0);
+  EXPECT_LT(b, 35.0);
+  EXPECT_LT(b, 0.5 * a);
+}
+
+// The coarser scales do not resolve a bar 5 px wide and, blended in everywhere, take it for the
+// background; where the full resolution is sure of its winner, that winner is kept.
+TEST(CostFilter, TheFullResolutionWinnerKeepsTheThinBarFromTheCoarseScales) {
+  const BarScene scene = MakeBarScene();
+  MatchOptions gated, blended, single_scale;
+  gated.cost_filter_radius_px = blended.cost_filter_radius_px = single_scale.cost_filter_radius_px = 9;
+  ASSERT_GT(gated.cost_filter_scales, 0);  // on by default with the option
+  blended.cost_filter_fine_margin = 1.0;   // never sure: the blend everywhere
+  single_scale.cost_filter_scales = 0;
+  const double g = BadOnBar(scene, gated), b = BadOnBar(scene, blended), s = BadOnBar(scene, single_scale);
+  std::printf("on the bar: bad>1 %.1f %% blended, %.1f %% with the full-resolution winner kept, "
+              "%.1f %% single scale\n", b, g, s);
+  // Measured: 100 %, 23.0 %, 20.4 %.
+  EXPECT_GT(b, 80.0);
+  EXPECT_LT(g, 30.0);
+  EXPECT_LT(g, s + 5.0);
 }
 
 TEST(CostFilter, SubPixelPassesRefineWithTheVolumesOwnCost) {
@@ -204,8 +239,9 @@ TEST(CostFilter, SubPixelPassesRefineWithTheVolumesOwnCost) {
   const DisparityErrors e2 = EvaluateDisparity(
       DensifyForEvaluation(Match(plane.left, plane.right, 0, 24, passes).disparity), plane.disparity, inner, {0.5});
   std::printf("slanted plane, per-pixel cost: RMS %.4f px without passes, %.4f px with two\n", e0.rms, e2.rms);
-  EXPECT_LT(e2.rms, 0.8 * e0.rms);
-  EXPECT_LT(e2.rms, 0.13);  // measured 0.156 -> 0.114
+  // Measured 0.132 -> 0.106 (without the coarser scales: 0.156 -> 0.114).
+  EXPECT_LT(e2.rms, 0.85 * e0.rms);
+  EXPECT_LT(e2.rms, 0.115);
 }
 
 TEST(CostFilter, RejectsAnUnknownCostAndMedianRadius) {
