@@ -5,9 +5,14 @@
 //   fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] [--skip-middlebury]
 //                         [--skip-baselines-large] [--reps N] [--phase2-max-pixels N]
 //                         [--refits-per-level N] [--iterations N] [--retain-heap] [--pair NAME]
+//                         [--set NAME=VALUE]...
 //
 // --pair NAME: only the Middlebury pairs whose name contains NAME (e.g. tsukuba), and of the
 // matchers only ours proposed (with the option's rows) and SGBM: for quick looks at one pair.
+//
+// --set NAME=VALUE: a matcher option (MatchOptions, as `fabricqa-cli match` spells them) for
+// every row of ours, e.g. --set cost_filter_scales=0 to see the cost filter without its coarser
+// scales.
 //
 // --retain-heap: glibc keeps freed memory in the heap (no mmap per large block, no trim), so a
 // buffer freed by one stage is reused by the next without first-touch page faults, which cost
@@ -28,6 +33,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/common/option_set.h"
 #include "core/common/process_memory.h"
 #include "core/common/stopwatch.h"
 #include "core/stereo/evaluate.h"
@@ -98,6 +104,17 @@ struct Row {
 };
 
 std::string g_pair_filter;  // --pair
+std::vector<std::pair<std::string, std::string>> g_option_overrides;  // --set
+
+MatchOptions OursOptions(const std::string& method) {
+  MatchOptions o;
+  o.method = method;
+  OptionSet set;
+  o.Describe(set);
+  for (const auto& [name, value] : g_option_overrides) set.Set(name, value);
+  o.Check();
+  return o;
+}
 
 void PrintMiddlebury(const std::string& data_dir) {
   const std::vector<std::string> pairs = {"middlebury-tsukuba", "middlebury-venus",
@@ -115,8 +132,7 @@ void PrintMiddlebury(const std::string& data_dir) {
     };
     for (const char* method : {"proposed", "integer", "parabola", "gaussian"}) {
       if (!g_pair_filter.empty() && std::string(method) != "proposed") continue;
-      MatchOptions o;
-      o.method = method;
+      MatchOptions o = OursOptions(method);
       Stopwatch watch;
       MatchResult r = Match(pair.left, pair.right, 0, pair.num_disparities - 1, o);
       const double ms = watch.ElapsedMs();
@@ -192,8 +208,7 @@ void PrintLarge(double scale, bool baselines, int reps) {
     methods.push_back("gaussian");
   }
   for (const auto& m : methods) {
-    MatchOptions o;
-    o.method = m;
+    MatchOptions o = OursOptions(m);
     if (g_phase2_max_pixels >= 0) o.phase2_max_pixels = g_phase2_max_pixels;
     if (g_refits_per_level >= 0) o.refits_per_level = g_refits_per_level;
     if (g_iterations >= 0) o.iterations_per_level = g_iterations;
@@ -232,6 +247,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) data = argv[++i];
+    else if (a == "--set" && i + 1 < argc) {
+      const std::string assignment = argv[++i];
+      const auto eq = assignment.find('=');
+      if (eq == std::string::npos) {
+        std::cerr << "--set wants NAME=VALUE, got '" << assignment << "'\n";
+        return 2;
+      }
+      g_option_overrides.emplace_back(assignment.substr(0, eq), assignment.substr(eq + 1));
+    }
     else if (a == "--large-scale" && i + 1 < argc) large_scale = std::stod(argv[++i]);
     else if (a == "--skip-large") large = false;
     else if (a == "--reps" && i + 1 < argc) reps = std::stoi(argv[++i]);
@@ -247,9 +271,15 @@ int main(int argc, char** argv) {
     else {
       std::cerr << "usage: fabricqa-bench-stereo [--data DIR] [--large-scale S] [--skip-large] "
                    "[--skip-middlebury] [--skip-baselines-large] [--reps N] [--phase2-max-pixels N] [--refits-per-level N] "
-                   "[--iterations N] [--retain-heap] [--pair NAME]\n";
+                   "[--iterations N] [--retain-heap] [--pair NAME] [--set NAME=VALUE]...\n";
       return 2;
     }
+  }
+  try {
+    OursOptions("proposed");  // a bad --set fails here, before anything runs
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   }
   std::cout << "OpenCV " << CV_VERSION << ", " << cv::getNumThreads() << " threads\n\n";
   if (middlebury) PrintMiddlebury(data);
