@@ -1,7 +1,9 @@
 # The 3D surface viewer (issue 8): VTK inside Qt 6 through our own QOpenGLWidget adapter.
 fabricqa_add_library(ui_viewer
   SOURCES overlay_geometry.cpp profile_chart.cpp surface_mesh.cpp surface_probe.cpp
-          specimen_folder.cpp surface_scene.cpp surface_viewer.cpp
+          specimen_folder.cpp surface_scene.cpp surface_scene_camera.cpp surface_scene_export.cpp
+          surface_viewer.cpp surface_viewer_link.cpp
+          surface_viewer_toolbar.cpp
           vtk_opengl_widget.cpp
   DEPS fabricqa::surface fabricqa::common Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
        VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2

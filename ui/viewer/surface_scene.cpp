@@ -3,27 +3,22 @@
 #include <algorithm>
 #include <cmath>
 
-#include <QTemporaryDir>
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCubeAxesActor.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
-#include <vtkOBJWriter.h>
-#include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkSTLWriter.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkPointData.h>
 
-#include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "ui/viewer/overlay_geometry.h"
 #include "ui/viewer/surface_mesh.h"
@@ -31,8 +26,6 @@
 namespace fabricqa::ui {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 vtkSmartPointer<vtkActor> MakeOverlayActor(double r, double g, double b, double line_width) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -538,146 +531,5 @@ void SurfaceScene::setCrossSection(const cv::Point2d& start_uv_mm, const cv::Poi
 }
 
 void SurfaceScene::clearCrossSection() { cross_section_->VisibilityOff(); }
-
-void SurfaceScene::applyPreset(CameraPreset preset) {
-  if (!hasSurface()) {
-    return;
-  }
-  double bounds[6];
-  axes_->GetBounds(bounds);
-  const double centre[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-                            0.5 * (bounds[4] + bounds[5])};
-  double direction[3] = {0.0, 0.0, 1.0};
-  double up[3] = {0.0, 1.0, 0.0};
-  switch (preset) {
-    case CameraPreset::kTop:
-      break;
-    case CameraPreset::kOblique: {
-      const double elevation = 45.0 * kPi / 180.0, azimuth = 25.0 * kPi / 180.0;
-      direction[0] = std::cos(elevation) * std::sin(azimuth);
-      direction[1] = -std::cos(elevation) * std::cos(azimuth);
-      direction[2] = std::sin(elevation);
-      up[0] = 0.0, up[1] = 0.0, up[2] = 1.0;
-      break;
-    }
-    case CameraPreset::kSide:
-      direction[0] = 0.0, direction[1] = -1.0, direction[2] = 0.0;
-      up[0] = 0.0, up[1] = 0.0, up[2] = 1.0;
-      break;
-  }
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(centre[0] + direction[0], centre[1] + direction[1], centre[2] + direction[2]);
-  camera->SetViewUp(up);
-  camera->OrthogonalizeViewUp();
-  renderer_->ResetCamera(bounds);
-  renderer_->ResetCameraClippingRange();
-}
-
-void SurfaceScene::setOrthographic(bool orthographic) {
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  if (static_cast<bool>(camera->GetParallelProjection()) == orthographic) {
-    return;
-  }
-  camera->SetParallelProjection(orthographic);
-  if (orthographic) {
-    // Keep the focal plane's apparent size: the perspective frustum's half height there.
-    const double distance = camera->GetDistance();
-    camera->SetParallelScale(distance * std::tan(0.5 * camera->GetViewAngle() * kPi / 180.0));
-  }
-  renderer_->ResetCameraClippingRange();
-}
-
-bool SurfaceScene::orthographic() const {
-  return renderer_->GetActiveCamera()->GetParallelProjection() != 0;
-}
-
-std::optional<SurfacePoint> SurfaceScene::pick(double display_x, double display_y) const {
-  if (!hasSurface()) {
-    return std::nullopt;
-  }
-  double world[2][4];
-  for (int end = 0; end < 2; ++end) {
-    renderer_->SetDisplayPoint(display_x, display_y, end == 0 ? 0.0 : 1.0);
-    renderer_->DisplayToWorld();
-    renderer_->GetWorldPoint(world[end]);
-    if (world[end][3] != 0.0) {
-      for (int k = 0; k < 3; ++k) {
-        world[end][k] /= world[end][3];
-      }
-    }
-  }
-  // World (x, y, z) -> plane (u, v, h): v = -y, h = z / exaggeration.
-  const cv::Vec3d near_uvh(world[0][0], -world[0][1], world[0][2] / exaggeration_);
-  const cv::Vec3d far_uvh(world[1][0], -world[1][1], world[1][2] / exaggeration_);
-  return IntersectRay(map_, range_, near_uvh, far_uvh - near_uvh);
-}
-
-cv::Point2d SurfaceScene::toDisplay(const cv::Vec3d& uvh) const {
-  renderer_->SetWorldPoint(uvh[0], -uvh[1], uvh[2] * exaggeration_, 1.0);
-  renderer_->WorldToDisplay();
-  double display[3];
-  renderer_->GetDisplayPoint(display);
-  return {display[0], display[1]};
-}
-
-MeshFormat SurfaceScene::FormatForPath(const std::string& path) {
-  std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  auto ends_with = [&lower](const char* suffix) {
-    const std::string s(suffix);
-    return lower.size() >= s.size() && lower.compare(lower.size() - s.size(), s.size(), s) == 0;
-  };
-  if (ends_with(".ply")) return MeshFormat::kPly;
-  if (ends_with(".stl")) return MeshFormat::kStl;
-  if (ends_with(".obj")) return MeshFormat::kObj;
-  ThrowUsage("3D viewer export: '" + path + "' must end in .ply, .stl or .obj");
-}
-
-void SurfaceScene::exportMesh(const std::string& path, MeshFormat format) const {
-  if (!hasSurface()) {
-    ThrowUsage("3D viewer export: no surface is loaded");
-  }
-  vtkSmartPointer<vtkPolyData> mesh = BuildSurfaceMesh(map_, 1, format == MeshFormat::kObj);
-  // VTK's writers write files: write into a private directory, then publish the bytes
-  // atomically under the requested name.
-  QTemporaryDir scratch;
-  if (!scratch.isValid()) {
-    ThrowBadInput("3D viewer export: no temporary directory for '" + path + "' (" +
-                  scratch.errorString().toStdString() + ")");
-  }
-  // With the extension: VTK's PLY writer appends ".ply" to names without one.
-  const char* extension = format == MeshFormat::kPly ? "mesh.ply" : format == MeshFormat::kStl ? "mesh.stl" : "mesh.obj";
-  const std::string temporary = scratch.filePath(extension).toStdString();
-  int ok = 0;
-  if (format == MeshFormat::kPly) {
-    auto writer = vtkSmartPointer<vtkPLYWriter>::New();
-    writer->SetInputData(mesh);
-    writer->SetFileTypeToBinary();
-    // Vertex colours as on screen (height colour map and range).
-    writer->SetArrayName("height_mm");
-    writer->SetLookupTable(lookup_table_);
-    writer->SetColorModeToDefault();
-    writer->SetFileName(temporary.c_str());
-    ok = writer->Write();
-  } else if (format == MeshFormat::kStl) {
-    auto writer = vtkSmartPointer<vtkSTLWriter>::New();
-    writer->SetInputData(mesh);
-    writer->SetFileTypeToBinary();
-    writer->SetFileName(temporary.c_str());
-    ok = writer->Write();
-  } else {
-    auto writer = vtkSmartPointer<vtkOBJWriter>::New();
-    writer->SetInputData(mesh);
-    writer->SetFileName(temporary.c_str());
-    ok = writer->Write();
-  }
-  if (ok != 1) {
-    ThrowBadInput("3D viewer export: VTK could not write the mesh for '" + path +
-                  "' (temporary disk space?)");
-  }
-  WriteFileAtomically(path, ReadFileBytes(temporary));
-}
 
 }  // namespace fabricqa::ui

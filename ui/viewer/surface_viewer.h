@@ -126,6 +126,8 @@ class SurfaceViewer : public QWidget {
   void onCameraModified(vtkObject* caller, unsigned long event_id, void* call_data);
   void onInteractionEvent(vtkObject* caller, unsigned long event_id, void* call_data);
   void copyCameraFrom(const SurfaceViewer& source);
+  // Every live viewer, for "Link views" (surface_viewer_link.cpp).
+  static QList<QPointer<SurfaceViewer>>& allViewers();
   void updateHover(const QPointF& view_pos);
   void finishCrossSection();
   void askScreenshot();
