@@ -42,6 +42,7 @@ void MatchOptions::Check() const {
   CheckOption(refits_per_level >= 0 && refits_per_level <= 10, "refits_per_level", "in [0, 10]");
   CheckOption(refit_step_px > 0.0 && refit_step_px <= 1.0, "refit_step_px", "in (0, 1]");
   ParseSubpixelMethod(method);
+  CheckOption(vertical_min_gain >= 0.0 && vertical_min_gain < 1.0, "vertical_min_gain", "in [0, 1) (NCC)");
   CheckOption(vertical_search_px >= 0.0 && vertical_search_px <= 4.0, "vertical_search_px",
               "in [0, 4]");
   CheckOption(support_radius_px >= 0, "support_radius_px", ">= 0");
@@ -97,6 +98,10 @@ void MatchOptions::Describe(OptionSet& set) {
   set.Add("method", &method, "disparity method", {"proposed", "integer", "parabola", "gaussian"});
   set.Add("vertical_search_px", &vertical_search_px,
           "residual vertical disparity tolerated after rectification (0 = off)", 0.0, 4.0);
+  set.Add("vertical_check", &vertical_check,
+          "keep the estimated vertical disparity only where it makes the views correlate better");
+  set.Add("vertical_min_gain", &vertical_min_gain,
+          "vertical_check: the gain in mean NCC the vertical disparity must bring", 0.0, 1.0);
   set.Add("support_radius_px", &support_radius_px,
           "invalid unless a good match lies this close (px)", 0, 1000);
   set.Add("min_valid_fraction", &min_valid_fraction,

@@ -56,6 +56,10 @@ struct MatchOptions {
   std::string method = "proposed";
   // Beyond the thesis.
   double vertical_search_px = 1.0;  // residual vertical disparity tolerated (full-res px); 0 = off
+  // Keep each level's estimated vertical field only if the views correlate better with it than
+  // without (core/stereo/vertical.h: on a twill the fit can find an offset that is not there).
+  bool vertical_check = true;
+  double vertical_min_gain = 0.002;  // ... by more than this mean NCC
   int support_radius_px = 8;        // a pixel is valid only with a good match this close (full res)
   double min_valid_fraction = 0.01; // below this the pair has no usable texture (measurement error)
   int threads = 0;                  // 0 = all cores

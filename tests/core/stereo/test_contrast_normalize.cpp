@@ -208,6 +208,10 @@ TEST(Match, ContrastNormalizedFitRecoversReliefWhereTheAlbedoFollowsIt) {
     o.phase2_max_pixels = 2e4;  // level 0 takes the narrow fit, as a full-resolution pair does
     o.min_coarse_px = 40;
     o.normalized_fit_weight = weight;
+    // The views have no vertical disparity: the narrow fit alone (on these oblique ridges the
+    // vertical fit's offsets are rejected or not depending on the weight, which would blur what
+    // this test measures).
+    o.vertical_search_px = 0.0;
     const MatchResult r = Match(left, right, 8, 24, o);
     cv::Mat e = r.disparity - truth;
     mean_error = cv::mean(e, mask)[0];
@@ -220,8 +224,11 @@ TEST(Match, ContrastNormalizedFitRecoversReliefWhereTheAlbedoFollowsIt) {
   RecordProperty("rms_normalized", std::to_string(normalized.rms));
   std::printf("ridged scene: RMS %.4f -> %.4f px, mean error %.4f -> %.4f px\n", plain.rms,
               normalized.rms, mean_plain, mean_normalized);
+  // Measured: RMS 0.286 -> 0.202 px, mean -0.136 -> -0.101 px. (Before the vertical field was
+  // checked, the vertical search found an offset on these ridges that is not there, and it
+  // happened to pull both means towards the truth: -0.062 -> -0.022 px, RMS 0.279 -> 0.204.)
   EXPECT_LT(normalized.rms, 0.8 * plain.rms);
-  EXPECT_LT(std::abs(mean_normalized), 0.6 * std::abs(mean_plain));
+  EXPECT_LT(std::abs(mean_normalized), 0.85 * std::abs(mean_plain));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -15,6 +16,7 @@
 #include "core/sim/renderer.h"
 #include "core/sim/simulation.h"
 #include "core/sim/surface_score.h"
+#include "core/stereo/matcher.h"
 
 namespace fabricqa {
 namespace {
@@ -54,6 +56,46 @@ TEST(SimulatedSpecimen, WrinkledPilledPrintAtQuarterScale) {
   EXPECT_GT(s.valid, 0.98);
   EXPECT_LT(s.rms_mm, 0.28);
   EXPECT_LT(s.median_abs_mm, 0.09);
+}
+
+// The smooth denim at half scale, seed 9 (exact calibration: no vertical disparity). Its twill's
+// oblique stripes let the vertical search settle on an offset that is not there, which moves the
+// horizontal estimate along the stripes: the vertical field is kept only where it makes the views
+// correlate better (MatchOptions::vertical_check, core/stereo/vertical.h).
+TEST(SimulatedSpecimen, TheDenimsTwillDoesNotFakeAVerticalDisparity) {
+  sim::SimulationSpec spec;
+  spec.scene = "wrinkle";
+  spec.rig.scale = 0.5;
+  spec.specimen.texture = "denim";
+  spec.specimen.wrinkle_severity = 0.0;
+  spec.specimen.pilling_grade = 5;
+  spec.seed = 9;
+  spec = spec.Seeded();
+  const sim::VirtualRig rig(spec.rig);
+  const auto scene = sim::BuildSpecimenScene(spec, rig);
+  const sim::RenderedPair pair = sim::Renderer(rig, spec.render).RenderPair(*scene, 17);
+  auto run = [&](bool check, double& mean_vertical_px) {
+    ReconstructOptions options;
+    options.match.vertical_check = check;
+    Reconstruction rec;
+    cv::Mat right_rect;
+    ReconstructRectify(pair.left.image, pair.right.image, rig.Calibration(), options, rec, right_rect);
+    const stereo::MatchResult m =
+        stereo::Match(rec.left_rectified, right_rect, rec.min_disparity, rec.max_disparity, options.match);
+    mean_vertical_px = cv::mean(m.vertical_disparity)[0];
+    ReconstructMatch(right_rect, options, rec, {}, nullptr);
+    ReconstructSurface(rig.Calibration(), options, rec);
+    return sim::ScoreSurfaceAgainstTruth(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
+  };
+  double v_unchecked = 0, v_checked = 0;
+  const sim::SurfaceScore unchecked = run(false, v_unchecked), checked = run(true, v_checked);
+  std::printf("denim, half scale: vertical field %.3f -> %.3f px, height RMS %.4f -> %.4f mm\n",
+              v_unchecked, v_checked, unchecked.rms_mm, checked.rms_mm);
+  // Measured: -0.221 -> 0.000 px, RMS 0.0934 -> 0.0700 mm.
+  EXPECT_GT(std::abs(v_unchecked), 0.1);
+  EXPECT_LT(std::abs(v_checked), 0.03);
+  EXPECT_LT(checked.rms_mm, 0.85 * unchecked.rms_mm);
+  EXPECT_GT(checked.valid, 0.98);
 }
 
 }  // namespace
