@@ -366,8 +366,8 @@ MatchResult Match(const cv::Mat& left_in, const cv::Mat& right_in, int min_d, in
       // On a twill the fit can find a vertical offset that is not there (the denim of the
       // simulated rig, exact calibration: -0.25 px on average, 0.06 mm of height bias); it is
       // kept only where it makes the views correlate clearly better (core/stereo/vertical.h).
-      if (opt.vertical_check && !vertical.empty() && !VerticalFieldHelps(pl[l], pr[l], d_up, vertical, band.good, opt.window_px,
-                                                                 opt.vertical_min_gain)) {
+      if (opt.vertical_check && !vertical.empty() &&
+          !(VerticalFieldGain(pl[l], pr[l], d_up, vertical, band.good, opt.window_px) > opt.vertical_min_gain)) {
         vertical.setTo(0.0f);
       }
     }

@@ -137,46 +137,42 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
   });
 }
 
-double MeanPeakNccOnStrips(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
-                           const cv::Mat& vertical, const cv::Mat& good, int window_px) {
+double VerticalFieldGain(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
+                         const cv::Mat& vertical, const cv::Mat& good, int window_px) {
   const int h = left.rows, w = left.cols;
   constexpr int kStrips = 4;
   const int strip_h = std::min(h, std::max(16, h / 40)), margin = window_px / 2 + 2;
-  double sum = 0.0;
+  double sum_with = 0.0, sum_without = 0.0;
   long count = 0;
   cv::Mat warped, rho[3], product, box;
   for (int k = 0; k < kStrips; ++k) {
     const int y0 = std::clamp(static_cast<int>((k + 0.5) * h / kStrips) - strip_h / 2, 0, h - strip_h);
     const cv::Rect strip(0, y0, w, strip_h);
     const cv::Mat l = left(strip), d = disparity(strip), g = good(strip);
-    // The right view's strip at the same rows: a vertical shift of a pixel or two reads rows
-    // beyond it only within `margin` of its ends, which are not counted.
-    WarpRight(right(strip), d, vertical.empty() ? cv::Mat() : vertical(strip), warped);
     const WindowStats ls = ComputeWindowStats(l, window_px);
-    const WindowStats ws = ComputeWindowStats(warped, window_px);
-    for (int s = -1; s <= 1; ++s) NccAtShift(l, ls, warped, ws, s, 0, window_px, rho[s + 1], product, box);
-    for (int y = margin; y < strip_h - margin; ++y) {
-      const uchar* gy = g.ptr<uchar>(y);
-      const float *a = rho[0].ptr<float>(y), *b = rho[1].ptr<float>(y), *c = rho[2].ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        if (!gy[x]) continue;
-        // The horizontal peak (the disparity free to follow the vertical shift), capped at 1:
-        // the Gaussian's height extrapolates above it on sharp peaks.
-        const float peak = b[x] >= a[x] && b[x] >= c[x] ? FitGaussian(a[x], b[x], c[x]).rho0
-                                                        : std::max(a[x], c[x]);
-        sum += std::min(peak, 1.0f);
-        ++count;
+    for (const bool shifted : {true, false}) {
+      // The right view's strip at the same rows: a vertical shift of a pixel or two reads rows
+      // beyond it only within `margin` of its ends, which are not counted.
+      WarpRight(right(strip), d, shifted ? vertical(strip) : cv::Mat(), warped);
+      const WindowStats ws = ComputeWindowStats(warped, window_px);
+      for (int s = -1; s <= 1; ++s) NccAtShift(l, ls, warped, ws, s, 0, window_px, rho[s + 1], product, box);
+      double& sum = shifted ? sum_with : sum_without;
+      for (int y = margin; y < strip_h - margin; ++y) {
+        const uchar* gy = g.ptr<uchar>(y);
+        const float *a = rho[0].ptr<float>(y), *b = rho[1].ptr<float>(y), *c = rho[2].ptr<float>(y);
+        for (int x = 0; x < w; ++x) {
+          if (!gy[x]) continue;
+          // The horizontal peak (the disparity free to follow the vertical shift), capped at 1:
+          // the Gaussian's height extrapolates above it on sharp peaks.
+          const float peak = b[x] >= a[x] && b[x] >= c[x] ? FitGaussian(a[x], b[x], c[x]).rho0
+                                                          : std::max(a[x], c[x]);
+          sum += std::min(peak, 1.0f);
+          if (shifted) ++count;
+        }
       }
     }
   }
-  return count > 0 ? sum / static_cast<double>(count) : 0.0;
-}
-
-bool VerticalFieldHelps(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
-                        const cv::Mat& vertical, const cv::Mat& good, int window_px, double min_gain) {
-  const double with = MeanPeakNccOnStrips(left, right, disparity, vertical, good, window_px);
-  const double without = MeanPeakNccOnStrips(left, right, disparity, cv::Mat(), good, window_px);
-  return with - without > min_gain;
+  return count > 0 ? (sum_with - sum_without) / static_cast<double>(count) : 0.0;
 }
 
 }  // namespace fabricqa::stereo

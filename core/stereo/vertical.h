@@ -26,21 +26,17 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
                     const WindowStats& ws, const BandPeakSamples& band, double limit, int window_px,
                     cv::Mat& vertical);
 
-// The mean over good matches of the horizontal NCC peak (the Gaussian's height through the
-// shifts -1, 0, +1 around `disparity`, capped at 1) with the right view shifted vertically by
-// `vertical` (empty = 0), on 4 strips of rows spread over the image (1/10 of them at most).
-double MeanPeakNccOnStrips(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
-                           const cv::Mat& vertical, const cv::Mat& good, int window_px);
-
-// Whether `vertical` makes the views correlate better than no vertical shift at all, by more
-// than min_gain in MeanPeakNccOnStrips, the disparity free to follow either way. Why: on oblique stripes (a twill) a vertical shift and a
-// horizontal one look alike, and UpdateVertical's fit can settle on an offset that is not there
-// (the simulated denim, exact calibration: a field of -0.25 px on average and 0.06 mm of height
-// bias); the correlation with the disparity re-fitted does not rise for it at the half- and
-// full-resolution levels (gain -0.0005 .. 0, at the quarter-resolution one up to +0.008 from the
-// aliased twill, so each level is checked), and does for a real offset (a plane shifted by 1 px:
-// +0.03 and +0.13 at its two levels).
-bool VerticalFieldHelps(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
-                        const cv::Mat& vertical, const cv::Mat& good, int window_px, double min_gain);
+// How much better the views correlate with the right view shifted vertically by `vertical`
+// than with no vertical shift, the disparity free to follow either way: the difference of the
+// mean over good matches of the horizontal NCC peak (the Gaussian's height through the shifts
+// -1, 0, +1 around `disparity`, capped at 1), on 4 strips of rows spread over the image (1/10
+// of them at most). Why: on oblique stripes (a twill) a vertical shift and a horizontal one look
+// alike, and UpdateVertical's fit can settle on an offset that is not there (the simulated
+// denim, exact calibration: a field of -0.25 px on average and 0.06 mm of height bias); the
+// gain is -0.0005 .. 0 for it at the half- and full-resolution levels (up to +0.008 at the
+// quarter-resolution one, from the aliased twill: so every level is checked), and +0.03 / +0.13
+// for a real offset (a plane shifted by 1 px, at its two levels).
+double VerticalFieldGain(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
+                         const cv::Mat& vertical, const cv::Mat& good, int window_px);
 
 }  // namespace fabricqa::stereo
