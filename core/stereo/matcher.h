@@ -9,7 +9,9 @@
 // - verification: textured pixels outside M that do not correlate at their final disparity are
 //   invalid (verify_rho_t, images >= verify_min_pixels);
 // - the flat set-up prior (plane_prior.h, plane_relief_px; off here, on in the reconstruction);
-// - fractional re-fits of the data term, residual vertical disparity, support radius.
+// - fractional re-fits of the data term, residual vertical disparity (vertical.h; a field is
+//   kept only if the views correlate better with it, vertical_check), support radius;
+// - for scenes with depth edges, the cost filter (cost_filter.h, cost_filter_*; off).
 #include <functional>
 #include <string>
 #include <utility>
