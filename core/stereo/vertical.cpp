@@ -139,6 +139,7 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
 
 double VerticalFieldGain(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
                          const cv::Mat& vertical, const cv::Mat& good, int window_px) {
+  CV_Assert(!vertical.empty() && vertical.size() == left.size() && good.size() == left.size());
   const int h = left.rows, w = left.cols;
   constexpr int kStrips = 4;
   const int strip_h = std::min(h, std::max(16, h / 40)), margin = window_px / 2 + 2;

@@ -36,6 +36,7 @@ void UpdateVertical(const cv::Mat& left, const WindowStats& ls, const cv::Mat& w
 // gain is -0.0005 .. 0 for it at the half- and full-resolution levels (up to +0.008 at the
 // quarter-resolution one, from the aliased twill: so every level is checked), and +0.03 / +0.13
 // for a real offset (a plane shifted by 1 px, at its two levels).
+// left / right: this level's views; disparity, vertical (CV_32F, not empty), good: on its grid.
 double VerticalFieldGain(const cv::Mat& left, const cv::Mat& right, const cv::Mat& disparity,
                          const cv::Mat& vertical, const cv::Mat& good, int window_px);
 
