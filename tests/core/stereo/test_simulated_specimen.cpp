@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -21,23 +23,39 @@
 namespace fabricqa {
 namespace {
 
-// Scored as bench/pipeline does: heights against the specimen's height function where both
-// cameras see it, away from its rim.
-sim::SurfaceScore Reconstruct(const std::string& texture, double wrinkle_severity, double pilling_grade) {
+sim::SimulationSpec SpecimenSpec(const std::string& texture, double wrinkle_severity, double pilling_grade,
+                                 double scale, std::uint64_t seed) {
   sim::SimulationSpec spec;
   spec.scene = "wrinkle";
-  spec.rig.scale = 0.25;
+  spec.rig.scale = scale;
   spec.specimen.texture = texture;
   spec.specimen.wrinkle_severity = wrinkle_severity;
   spec.specimen.pilling_grade = pilling_grade;
-  spec.seed = 5;
-  spec = spec.Seeded();
-  const sim::VirtualRig rig(spec.rig);
-  const auto scene = sim::BuildSpecimenScene(spec, rig);
-  const sim::Renderer renderer(rig, spec.render);
-  const sim::RenderedPair pair = renderer.RenderPair(*scene, 17);
-  const Reconstruction rec = fabricqa::Reconstruct(pair.left.image, pair.right.image, rig.Calibration(), {});
-  return sim::ScoreSurfaceAgainstTruth(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
+  spec.seed = seed;
+  return spec.Seeded();
+}
+
+// A specimen of the simulated rig, rendered, with its truth.
+struct RenderedSpecimen {
+  sim::SimulationSpec spec;
+  sim::VirtualRig rig;
+  std::shared_ptr<sim::SpecimenScene> scene;
+  sim::RenderedPair pair;
+
+  explicit RenderedSpecimen(const sim::SimulationSpec& s)
+      : spec(s), rig(s.rig), scene(sim::BuildSpecimenScene(s, rig)),
+        pair(sim::Renderer(rig, s.render).RenderPair(*scene, 17)) {}
+
+  // Scored as bench/pipeline does: heights against the specimen's height function where both
+  // cameras see it, away from its rim.
+  sim::SurfaceScore Score(const cv::Mat& xyz_left) const {
+    return sim::ScoreSurfaceAgainstTruth(xyz_left, pair.left.xyz, scene->specimen(), rig);
+  }
+};
+
+sim::SurfaceScore Reconstruct(const std::string& texture, double wrinkle_severity, double pilling_grade) {
+  const RenderedSpecimen s(SpecimenSpec(texture, wrinkle_severity, pilling_grade, 0.25, 5));
+  return s.Score(fabricqa::Reconstruct(s.pair.left.image, s.pair.right.image, s.rig.Calibration(), {}).xyz_left);
 }
 
 // Measured 2026-12-13: valid 0.997, RMS 0.21 mm, median 0.087 mm (alpha-0 framing: valid 0.940,
@@ -63,17 +81,9 @@ TEST(SimulatedSpecimen, WrinkledPilledPrintAtQuarterScale) {
 // horizontal estimate along the stripes: the vertical field is kept only where it makes the views
 // correlate better (MatchOptions::vertical_check, core/stereo/vertical.h).
 TEST(SimulatedSpecimen, TheDenimsTwillDoesNotFakeAVerticalDisparity) {
-  sim::SimulationSpec spec;
-  spec.scene = "wrinkle";
-  spec.rig.scale = 0.5;
-  spec.specimen.texture = "denim";
-  spec.specimen.wrinkle_severity = 0.0;
-  spec.specimen.pilling_grade = 5;
-  spec.seed = 9;
-  spec = spec.Seeded();
-  const sim::VirtualRig rig(spec.rig);
-  const auto scene = sim::BuildSpecimenScene(spec, rig);
-  const sim::RenderedPair pair = sim::Renderer(rig, spec.render).RenderPair(*scene, 17);
+  const RenderedSpecimen denim(SpecimenSpec("denim", 0.0, 5, 0.5, 9));
+  const sim::RenderedPair& pair = denim.pair;
+  const sim::VirtualRig& rig = denim.rig;
   auto run = [&](bool check, double& mean_vertical_px) {
     ReconstructOptions options;
     options.match.vertical_check = check;
@@ -85,7 +95,7 @@ TEST(SimulatedSpecimen, TheDenimsTwillDoesNotFakeAVerticalDisparity) {
     mean_vertical_px = cv::mean(m.vertical_disparity)[0];
     ReconstructMatch(right_rect, options, rec, {}, nullptr);
     ReconstructSurface(rig.Calibration(), options, rec);
-    return sim::ScoreSurfaceAgainstTruth(rec.xyz_left, pair.left.xyz, scene->specimen(), rig);
+    return denim.Score(rec.xyz_left);
   };
   double v_unchecked = 0, v_checked = 0;
   const sim::SurfaceScore unchecked = run(false, v_unchecked), checked = run(true, v_checked);
